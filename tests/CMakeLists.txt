@@ -10,7 +10,6 @@ set(ZM_TESTS_IN_PROGRESS
   # test_name            reason
   test_document "issue 7, in progress: face painting undo text and recent-files ordering fail"
   test_studio   "issue 7, in progress: crashes in saveCloseReopenAndCompare (reopened document has no animal)"
-  test_annotate "issue 3, in progress: automatic annotation is being written"
 )
 
 # zm_add_qtest(NAME SOURCES a.cpp b.cpp LIBS zm_io ... [LABELS l] [TIMEOUT s] [GUI])

@@ -78,7 +78,7 @@ int runAnnotate(const Args& args) {
     o.segment = !p.has("keep-segmentation");
     o.rig = !p.has("no-rig");
 
-    for (const std::string& ext : {".seg", ".shape.json"}) {
+    for (const std::string ext : {".seg", ".shape.json"}) {
         const fs::path target = outDir / (stem + ext);
         if (fs::exists(target) && !p.has("force") && !(ext == std::string(".seg") && !o.segment))
             throw UsageError("", target.string() + " exists; pass --force to replace it");

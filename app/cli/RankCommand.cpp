@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -36,8 +37,14 @@ nlohmann::ordered_json matchesJson(const std::vector<RankEntry>& r) {
 
 void printRanking(const std::string& query, const std::vector<RankEntry>& r) {
     std::cout << query << ":\n";
+    std::size_t width = 0;
+    for (const RankEntry& e : r) width = std::max(width, e.name.size());
     int rank = 0;
-    for (const RankEntry& e : r) std::cout << "  " << ++rank << ". " << e.name << "  " << scoreText(e.score) << "\n";
+    for (const RankEntry& e : r) {
+        const std::string n = std::to_string(++rank) + ".";
+        std::cout << "  " << n << std::string(n.size() < 4 ? 4 - n.size() : 0, ' ') << e.name
+                  << std::string(width - e.name.size() + 2, ' ') << scoreText(e.score) << "\n";
+    }
     if (r.empty()) std::cout << "  (no candidates)\n";
 }
 

@@ -11,6 +11,7 @@
 namespace zm::cli {
 int runLibraryIndex(const Args& args);
 int runRank(const Args& args);
+int runAnnotate(const Args& args);
 }  // namespace zm::cli
 
 int main(int argc, char** argv) {
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
         if (command == "library" && !rest.empty() && rest[0] == "index")
             return runLibraryIndex(Args(rest.begin() + 1, rest.end()));
         if (command == "rank") return runRank(rest);
+        if (command == "annotate") return runAnnotate(rest);
         throw zm::UsageError("", "unknown command '" + command + "'");
     } catch (const zm::UsageError& e) {
         std::cerr << "zoomorph " << command << ": " << e.what() << "\n";

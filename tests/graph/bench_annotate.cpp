@@ -51,6 +51,7 @@ struct Mean {
 int main(int argc, char** argv) {
     std::string dir = std::string(ZM_SOURCE_ROOT) + "/../shared/data/benchmark";
     bool upright = false, segmentation = false;
+    std::string featuresCsv;  // --upright-features FILE: every candidate's features, for analysis
     AnnotateOptions options;
     options.rig = false;
     std::set<std::string> only;
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
         if (a == "--benchmark") dir = next();
         else if (a == "--upright") upright = true;
         else if (a == "--segmentation") segmentation = true;
+        else if (a == "--upright-features") featuresCsv = next(), upright = true;
         else if (a == "--clusters") options.sdf.clusters = std::stoi(next());
         else if (a == "--smoothing") options.sdf.smoothing = std::stod(next());
         else if (a == "--min-area") options.minSegmentArea = std::stod(next());
@@ -75,6 +77,8 @@ int main(int argc, char** argv) {
     const Manifest manifest = readManifest((fs::path(dir) / "manifest.csv").string());
 
     if (upright) {
+        FILE* csv = featuresCsv.empty() ? nullptr : std::fopen(featuresCsv.c_str(), "w");
+        if (csv) std::fprintf(csv, "id,category,truth,candidate,stability,flatSupport,centroidHeight,footprint,score\n");
         std::map<std::string, std::pair<int, int>> perCategory;  // (right, total)
         int right = 0, total = 0;
         std::vector<std::string> misses;
@@ -85,6 +89,11 @@ int main(int argc, char** argv) {
             o.discoverSidecars = false;
             const LoadedShape s = loadShape((fs::path(dir) / (id + ".off")).string(), o);
             const UprightEstimate est = estimateUpright(s.shape.mesh);
+            if (csv)
+                for (const UprightCandidate& c : est.candidates)
+                    std::fprintf(csv, "%s,%s,%s,%s,%.6f,%.6f,%.6f,%.6f,%.6f\n", id.c_str(), e.category.c_str(),
+                                 e.up->toString().c_str(), c.up.toString().c_str(), c.stability, c.flatSupport,
+                                 c.centroidHeight, c.footprint, c.score);
             const bool ok = est.up == *e.up;
             right += ok, ++total;
             auto& c = perCategory[e.category];
@@ -95,6 +104,7 @@ int main(int argc, char** argv) {
                     since(t0));
         for (const auto& [c, v] : perCategory) std::printf("    %-10s %d/%d\n", c.c_str(), v.first, v.second);
         for (const std::string& m : misses) std::printf("    miss %s\n", m.c_str());
+        if (csv) std::fclose(csv);
     }
 
     if (segmentation) {

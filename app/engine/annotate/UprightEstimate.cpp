@@ -107,8 +107,7 @@ UprightEstimate estimateUpright(const TriangleMesh& mesh) {
         }
         cand.flatSupport = flat / m.area();
         const bool conventional = cand.up.sign > 0 && (cand.up.axis == 1 || cand.up.axis == 2);
-        cand.score = std::clamp(cand.stability, -0.5, 0.5) + cand.flatSupport + 0.5 * cand.footprint +
-                     (conventional ? kAxisPrior : 0.0);
+        cand.score = cand.flatSupport + cand.footprint + cand.centroidHeight + (conventional ? kAxisPrior : 0.0);
     }
     const bool anyStable = std::any_of(est.candidates.begin(), est.candidates.end(),
                                        [](const UprightCandidate& x) { return x.stability > 0; });

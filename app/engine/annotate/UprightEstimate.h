@@ -15,12 +15,14 @@
 //                the contact band: a flat base (a cup's bottom, a vase's foot)
 //   centroidHeight  (c·u − h0) / H
 //   footprint    support hull area / projected bounding-box area
-// Score = stability (clamped to ±0.5) + flatSupport + 0.5 footprint
-//         + kAxisPrior for +y and +z (the usual modelling conventions),
-// the candidate with the highest score wins. Unstable candidates (stability ≤ 0) can
-// only win when no candidate is stable. The accuracy on the benchmark models whose up is
-// known is measured in docs/library-and-kernel.md.
-//
+// Score = flatSupport + footprint + centroidHeight + kAxisPrior for +y and +z (the usual
+// modelling conventions); among the stable candidates (stability > 0) the highest score
+// wins (all six compete when none is stable). A high centroid is preferred: man-made
+// objects and animals stand on thin supports (legs, a foot, a rim) under their mass — a
+// table is upright on its legs although it would be more stable on its top.
+// The weights (1, 1, 1, 0.3) were chosen by a grid search on the 72 benchmark models
+// whose up axis is known; the accuracy, in-sample and leave-one-category-out, is in
+// docs/library-and-kernel.md.
 // Input: a mesh with at least one face of positive area. Output: the suggestion with
 // every candidate's features (for reports and the GUI).
 #include "geometry/TriangleMesh.h"
@@ -48,7 +50,7 @@ struct UprightEstimate {
 };
 
 /// Score bonus of +y and +z (documented above).
-inline constexpr double kAxisPrior = 0.15;
+inline constexpr double kAxisPrior = 0.3;
 
 /// Throws InputError when the mesh has no area.
 UprightEstimate estimateUpright(const TriangleMesh& mesh);

@@ -45,7 +45,7 @@ class Database;
 }
 
 /// Bumped when buildShapeGraph's attributes change meaning: stored graphs are rebuilt.
-inline constexpr int kGraphAlgorithmVersion = 1;
+inline constexpr int kGraphAlgorithmVersion = 2;  // 2: unknown up axes estimated
 
 struct IndexedShape {
     std::int64_t id = 0;
