@@ -8,8 +8,6 @@ get_filename_component(ZM_SHARED_DATA_DIR "${ZM_SOURCE_ROOT}/../shared/data" ABS
 # its test passes.
 set(ZM_TESTS_IN_PROGRESS
   # test_name            reason
-  test_document "issue 7, in progress: face painting undo text and recent-files ordering fail"
-  test_studio   "issue 7, in progress: crashes in saveCloseReopenAndCompare (reopened document has no animal)"
 )
 
 # zm_add_qtest(NAME SOURCES a.cpp b.cpp LIBS zm_io ... [LABELS l] [TIMEOUT s] [GUI])

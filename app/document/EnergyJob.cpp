@@ -43,6 +43,13 @@ void evaluate(QPromise<EnergyResult>& promise, std::shared_ptr<PluginService> pl
         if (!stage(70, tr("Evaluating the energy terms…"))) return;
         const Configuration phi = evaluator.restConfiguration();
         result.breakdown = evaluator.evaluate(phi, request.weights);
+        auto placed = std::make_shared<TriangleMesh>();
+        placed->vertices = evaluator.deformedAnimal();
+        placed->faces = problem.animalProxy().mesh.faces;
+        if (placed->vertexCount() == problem.animalProxy().mesh.vertexCount()) {
+            result.placedAnimal = placed;
+            if (evaluator.animalZones().size() == placed->vertices.size()) result.animalZones = evaluator.animalZones();
+        }
         result.status = EnergyResult::Status::Ok;
     } catch (const std::exception& e) {
         result.status = EnergyResult::Status::Failed;

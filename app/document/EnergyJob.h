@@ -16,8 +16,10 @@
 #include <QObject>
 #include <QStringList>
 
+#include <cstdint>
 #include <memory>
 #include <mutex>
+#include <vector>
 
 namespace zm {
 class PluginHost;
@@ -57,6 +59,10 @@ struct EnergyResult {
     EnergyBreakdown breakdown;
     double seconds = 0;
     QStringList pluginProblems;  ///< plugins refused / failed / disabled (after the run)
+    /// The animal proxy as evaluated (placed on the base, in the base's frame) and the VDR
+    /// zone of each of its vertices (+1 free, -1 restricted; empty if no term asked).
+    std::shared_ptr<const TriangleMesh> placedAnimal;
+    std::vector<std::int8_t> animalZones;
 };
 
 class EnergyJob : public QObject {

@@ -20,6 +20,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace zm::gui {
@@ -285,9 +286,17 @@ void DesignDock::showResult() {
     bold.setBold(true);
     for (int c = 0; c < 4; ++c)
         if (results_->item(row, c)) results_->item(row, c)->setFont(bold);
-    status_->setText(tr("%1, animal at rest: E(φ, w) = %2 (evaluated in %3 s).")
-                         .arg(evaluatedPair_, finite ? number(total) : QStringLiteral("∞"))
-                         .arg(last_->seconds, 0, 'f', 2));
+    QString text = tr("%1, animal at rest: E(φ, w) = %2 (evaluated in %3 s).")
+                       .arg(evaluatedPair_, finite ? number(total) : QStringLiteral("∞"))
+                       .arg(last_->seconds, 0, 'f', 2);
+    if (!last_->animalZones.empty()) {
+        const auto restricted = std::count_if(last_->animalZones.begin(), last_->animalZones.end(),
+                                              [](std::int8_t z) { return z < 0; });
+        text += QLatin1Char(' ') + tr("%1 of %2 animal proxy vertices lie in restricted zones (magenta in the view).")
+                                       .arg(restricted)
+                                       .arg(last_->animalZones.size());
+    }
+    status_->setText(text);
 }
 
 }  // namespace zm::gui

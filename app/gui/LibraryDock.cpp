@@ -141,7 +141,9 @@ LibraryDock::LibraryDock(doc::ShapeCatalog* catalog, QWidget* parent)
     connect(role_, &QComboBox::currentIndexChanged, this, [this] { filter_->setRole(role_->currentData().toString()); });
     connect(category_, &QComboBox::currentIndexChanged, this,
             [this] { filter_->setCategory(category_->currentData().toString()); });
+    // Enter (activated) and double-click; using the same shape twice is harmless.
     connect(view_, &QListView::activated, this, [this] { useSelected(); });
+    connect(view_, &QListView::doubleClicked, this, [this] { useSelected(); });
     connect(view_->selectionModel(), &QItemSelectionModel::currentChanged, this,
             [this](const QModelIndex& current) { use_->setEnabled(current.isValid()); });
     connect(use_, &QPushButton::clicked, this, &LibraryDock::useSelected);

@@ -82,6 +82,13 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
     createMenus();
     createStatusBar();
     controller_ = new SceneController(doc_, scene_.get(), viewport_, labels_, this);
+    connect(design_, &DesignDock::evaluationFinished, controller_, &SceneController::showEvaluation);
+    QAction* placement = action(QStringLiteral("actionShowPlacement"));
+    connect(controller_, &SceneController::placementChanged, this, [placement](bool available) {
+        placement->setEnabled(available);
+        placement->setChecked(available);
+    });
+    connect(placement, &QAction::toggled, this, [this](bool on) { scene_->setPlacementVisible(on); });
 
     connect(doc_, &doc::ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(doc_, &doc::ProjectDocument::filePathChanged, this, &MainWindow::updateTitle);
@@ -250,6 +257,12 @@ void MainWindow::createMenus() {
     skeleton->setCheckable(true);
     skeleton->setChecked(true);
     connect(skeleton, &QAction::toggled, this, [this](bool on) { scene_->setSkeletonVisible(on); });
+    QAction* placement = addAction(view, QStringLiteral("actionShowPlacement"), tr("Show &Evaluated Placement"),
+                                   QKeySequence(tr("Ctrl+Shift+E")));
+    placement->setCheckable(true);
+    placement->setEnabled(false);
+    placement->setStatusTip(tr("After \"Evaluate energy\": the animal where the design places it on the base, with "
+                               "the parts that intrude into restricted zones in magenta"));
     view->addSeparator();
     QMenu* docks = view->addMenu(tr("&Docks"));
     for (QDockWidget* d : {static_cast<QDockWidget*>(library_), static_cast<QDockWidget*>(labels_),
@@ -469,6 +482,7 @@ bool MainWindow::useShape(const QString& nameOrPath, bool asAnimal) {
         const doc::ShapeSource source = doc::ShapeSource::library(nameOrPath);
         try {
             doc_->openShape(source, *catalog_->shapeFor(source), as);
+            doc::Log::info(tr("Using %1 as the %2.").arg(nameOrPath, asAnimal ? tr("animal") : tr("base")));
             return true;
         } catch (const std::exception& e) {
             showError(tr("Open shape"), QString::fromUtf8(e.what()));

@@ -2,6 +2,7 @@
 
 #include "gui/LabelsDock.h"
 
+#include "document/EnergyJob.h"
 #include "document/ProjectDocument.h"
 #include "render/ShapeScene.h"
 #include "render/Viewport.h"
@@ -13,11 +14,18 @@ namespace zm::gui {
 SceneController::SceneController(doc::ProjectDocument* document, render::ShapeScene* scene, render::Viewport* viewport,
                                  LabelsDock* labels, QObject* parent)
     : QObject(parent), doc_(document), scene_(scene), viewport_(viewport), labels_(labels) {
-    connect(doc_, &doc::ProjectDocument::baseChanged, this, [this] { showSlot(render::BaseSlot); });
-    connect(doc_, &doc::ProjectDocument::animalChanged, this, [this] { showSlot(render::AnimalSlot); });
+    connect(doc_, &doc::ProjectDocument::baseChanged, this, [this] {
+        clearEvaluation();
+        showSlot(render::BaseSlot);
+    });
+    connect(doc_, &doc::ProjectDocument::animalChanged, this, [this] {
+        clearEvaluation();
+        showSlot(render::AnimalSlot);
+    });
     connect(doc_, &doc::ProjectDocument::shapeEdited, this, [this](const QString& id) {
         for (int slot : {int(render::BaseSlot), int(render::AnimalSlot)}) {
             if (idOf(slot) != id) continue;
+            clearEvaluation();
             const zm::Shape* s = doc_->shape(id);
             if (!s) continue;
             // An up-axis change moves the shapes (layout and views): rebuild; labels and
@@ -44,6 +52,21 @@ SceneController::SceneController(doc::ProjectDocument* document, render::ShapeSc
     });
 }
 
+void SceneController::showEvaluation(const doc::EnergyResult& result) {
+    if (result.status != doc::EnergyResult::Status::Ok || !result.placedAnimal) return;
+    scene_->setPlacement(result.placedAnimal.get(), result.animalZones);
+    scene_->setPlacementVisible(true);
+    scene_->resetCamera();
+    emit placementChanged(true);
+}
+
+void SceneController::clearEvaluation() {
+    if (!scene_->hasPlacement()) return;
+    scene_->setPlacement(nullptr);
+    scene_->resetCamera();
+    emit placementChanged(false);
+}
+
 QString SceneController::idOf(int slot) const { return slot == render::AnimalSlot ? doc_->animalId() : doc_->baseId(); }
 
 void SceneController::showSlot(int slot) {
@@ -56,8 +79,8 @@ QVector<int> SceneController::facesUnderBrush(const render::PickResult& pick, do
     if (!pick.hit()) return faces;
     const zm::Shape* s = doc_->shape(idOf(pick.slot));
     if (!s) return faces;
-    const auto off = scene_->slotOffset(pick.slot);
-    const Vec3 centre(pick.position[0] - off[0], pick.position[1] - off[1], pick.position[2] - off[2]);
+    const auto p = scene_->toShapeCoordinates(pick.slot, pick.position);
+    const Vec3 centre(p[0], p[1], p[2]);
     const double r = radiusFraction * s->mesh.bounds().diagonal().norm();
     for (int f = 0; f < s->mesh.faceCount(); ++f)
         if ((s->mesh.faceCentroid(f) - centre).squaredNorm() <= r * r) faces.push_back(f);

@@ -9,7 +9,8 @@
 
 namespace zm::doc {
 class ProjectDocument;
-}
+struct EnergyResult;
+}  // namespace zm::doc
 namespace zm::render {
 class ShapeScene;
 class Viewport;
@@ -27,6 +28,14 @@ public:
 
     /// Faces of `slot`'s shape within the brush radius of a picked point (scene coordinates).
     QVector<int> facesUnderBrush(const render::PickResult& pick, double radiusFraction) const;
+
+    /// Shows an evaluation's placement (the animal on the base, intrusions magenta). Any later
+    /// change of the base, the animal or their labels clears it (it would be stale).
+    void showEvaluation(const doc::EnergyResult& result);
+    void clearEvaluation();
+
+signals:
+    void placementChanged(bool available);
 
 private:
     void showSlot(int slot);

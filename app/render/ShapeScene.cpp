@@ -10,6 +10,8 @@
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
 #include <vtkGlyph3D.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
 #include <vtkLightKit.h>
 #include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
@@ -47,6 +49,12 @@ vtkSmartPointer<vtkPolyData> surfaceOf(const TriangleMesh& mesh) {
     vtkNew<vtkPolyData> raw;
     raw->SetPoints(points);
     raw->SetPolys(polys);
+    // The original vertex of every point, kept through the normals filter's splitting.
+    vtkNew<vtkIntArray> vertexIds;
+    vertexIds->SetName("zm-vertex");
+    vertexIds->SetNumberOfTuples(mesh.vertexCount());
+    for (int i = 0; i < mesh.vertexCount(); ++i) vertexIds->SetValue(i, i);
+    raw->GetPointData()->AddArray(vertexIds);
 
     // Smooth shading with sharp creases kept; splitting duplicates points but keeps the
     // cells (and their order), so cell i is still face i.
@@ -174,13 +182,12 @@ void ShapeScene::setShape(int slot, const Shape* shape) {
             s.bonesActor->GetProperty()->SetLineWidth(3.0);
             s.bonesActor->GetProperty()->LightingOff();
             s.bonesActor->PickableOff();
-            s.jointsActor->SetVisibility(d.skeletonVisible);
-            s.bonesActor->SetVisibility(d.skeletonVisible);
             d.overlay->AddActor(s.bonesActor);
             d.overlay->AddActor(s.jointsActor);
         }
     }
     d.layout();
+    d.updateVisibility();
     d.legend->SetVisibility(!empty());
     if (wasEmpty && !empty()) resetCamera();
     d.notify();
@@ -221,12 +228,55 @@ SceneColorMode ShapeScene::colorMode() const { return impl_->mode; }
 void ShapeScene::setSkeletonVisible(bool visible) {
     Impl& d = *impl_;
     d.skeletonVisible = visible;
-    for (SlotActors& s : d.entries) {
-        if (s.jointsActor) s.jointsActor->SetVisibility(visible);
-        if (s.bonesActor) s.bonesActor->SetVisibility(visible);
-    }
+    d.updateVisibility();
     d.notify();
 }
+
+void ShapeScene::setPlacement(const TriangleMesh* mesh, const std::vector<std::int8_t>& zones) {
+    Impl& d = *impl_;
+    if (d.placement) d.renderer->RemoveActor(d.placement);
+    d.placement = nullptr;
+    if (mesh && !mesh->empty()) {
+        vtkSmartPointer<vtkPolyData> poly = surfaceOf(*mesh);
+        // Point colours: the normals filter may split points, so each point's zone is
+        // looked up through the original vertex id it carries ("zm-vertex").
+        vtkNew<vtkUnsignedCharArray> colors;
+        colors->SetNumberOfComponents(3);
+        colors->SetName("zones");
+        const vtkIdType n = poly->GetNumberOfPoints();
+        colors->SetNumberOfTuples(n);
+        vtkDataArray* ids = poly->GetPointData()->GetArray("zm-vertex");
+        for (vtkIdType i = 0; i < n; ++i) {
+            const auto v = static_cast<std::size_t>(ids ? ids->GetTuple1(i) : static_cast<double>(i));
+            const bool restricted = v < zones.size() && zones[v] < 0;
+            const unsigned char intrusion[3] = {190, 30, 170}, sand[3] = {226, 205, 165};
+            colors->SetTypedTuple(i, restricted ? intrusion : sand);
+        }
+        poly->GetPointData()->SetScalars(colors);
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputData(poly);
+        mapper->SetScalarModeToUsePointData();
+        mapper->SetColorModeToDirectScalars();
+        d.placement = vtkSmartPointer<vtkActor>::New();
+        d.placement->SetMapper(mapper);
+        d.placement->PickableOff();
+        d.renderer->AddActor(d.placement);
+    }
+    d.updateVisibility();
+    d.updateLegend();
+    d.notify();
+}
+
+bool ShapeScene::hasPlacement() const { return impl_->placement != nullptr; }
+
+void ShapeScene::setPlacementVisible(bool visible) {
+    impl_->placementVisible = visible;
+    impl_->updateVisibility();
+    impl_->updateLegend();
+    impl_->notify();
+}
+
+bool ShapeScene::placementVisible() const { return impl_->placementVisible; }
 
 bool ShapeScene::skeletonVisible() const { return impl_->skeletonVisible; }
 
@@ -310,6 +360,17 @@ std::array<double, 3> ShapeScene::slotOffset(int slot) const {
     return impl_->entries[static_cast<std::size_t>(slot)].offset;
 }
 
+double ShapeScene::slotScale(int slot) const {
+    if (slot < 0 || slot >= SlotCount) return 1;
+    return impl_->entries[static_cast<std::size_t>(slot)].scale;
+}
+
+std::array<double, 3> ShapeScene::toShapeCoordinates(int slot, const std::array<double, 3>& p) const {
+    const std::array<double, 3> o = slotOffset(slot);
+    const double s = slotScale(slot);
+    return {(p[0] - o[0]) / s, (p[1] - o[1]) / s, (p[2] - o[2]) / s};
+}
+
 // ---- Impl
 
 void ShapeScene::Impl::recolor(int slot) {
@@ -325,28 +386,53 @@ UpAxis ShapeScene::Impl::viewUp() const {
 }
 
 void ShapeScene::Impl::layout() {
-    // The base stays where it is; the animal stands beside it along the base's side axis
-    // (x for +y up), with a gap, on the same ground level and depth centre.
+    // The base stays where it is. The animal is scaled to the base's bounding-box
+    // diagonal (the design problem's placement) and stands on the same ground diagonally
+    // to the left of and in front of the base (along −side + front: the screen's left in
+    // the three-quarter view), far enough that their ground footprints do not overlap.
     SlotActors& base = entries[BaseSlot];
     SlotActors& animal = entries[AnimalSlot];
     base.offset = {0, 0, 0};
+    base.scale = 1;
     animal.offset = {0, 0, 0};
+    animal.scale = 1;
     if (base.present && animal.present) {
         const UpAxis up = base.up;
-        const int side = (up.axis + 2) % 3;
-        const int front = (up.axis + 1) % 3;
-        const double gap = 0.15 * std::max(diagonal(base.bounds), diagonal(animal.bounds));
-        animal.offset[static_cast<std::size_t>(side)] = base.bounds.max()[side] - animal.bounds.min()[side] + gap;
-        animal.offset[static_cast<std::size_t>(front)] = base.bounds.center()[front] - animal.bounds.center()[front];
+        const auto side = static_cast<std::size_t>((up.axis + 2) % 3);
+        const auto front = static_cast<std::size_t>((up.axis + 1) % 3);
+        const double db = diagonal(base.bounds), da = diagonal(animal.bounds);
+        animal.scale = da > 0 && db > 0 ? db / da : 1.0;
+        const Eigen::AlignedBox3d a(animal.bounds.min() * animal.scale, animal.bounds.max() * animal.scale);
+        auto footprint = [&](const Eigen::AlignedBox3d& b) {
+            return 0.5 * std::hypot(b.sizes()[static_cast<int>(side)], b.sizes()[static_cast<int>(front)]);
+        };
+        const double d = (footprint(base.bounds) + footprint(a)) * 1.1;
+        const Vec3 bc = base.bounds.center(), ac = a.center();
+        animal.offset[side] = bc[static_cast<int>(side)] - ac[static_cast<int>(side)] - d / std::sqrt(2.0);
+        animal.offset[front] = bc[static_cast<int>(front)] - ac[static_cast<int>(front)] + d / std::sqrt(2.0);
         animal.offset[static_cast<std::size_t>(up.axis)] =
-            up.sign > 0 ? base.bounds.min()[up.axis] - animal.bounds.min()[up.axis]
-                        : base.bounds.max()[up.axis] - animal.bounds.max()[up.axis];
+            up.sign > 0 ? base.bounds.min()[up.axis] - a.min()[up.axis] : base.bounds.max()[up.axis] - a.max()[up.axis];
     }
     for (SlotActors& s : entries) {
         if (!s.present) continue;
-        s.surfaceActor->SetPosition(s.offset.data());
-        if (s.jointsActor) s.jointsActor->SetPosition(s.offset.data());
-        if (s.bonesActor) s.bonesActor->SetPosition(s.offset.data());
+        for (vtkActor* actor : {s.surfaceActor.GetPointer(), s.jointsActor.GetPointer(), s.bonesActor.GetPointer()}) {
+            if (!actor) continue;
+            actor->SetPosition(s.offset.data());
+            actor->SetScale(s.scale);
+        }
+    }
+}
+
+void ShapeScene::Impl::updateVisibility() {
+    const bool placed = placement && placementVisible;
+    if (placement) placement->SetVisibility(placed);
+    for (int i = 0; i < SlotCount; ++i) {
+        SlotActors& s = entries[static_cast<std::size_t>(i)];
+        if (!s.present) continue;
+        const bool shown = !(placed && i == AnimalSlot);
+        s.surfaceActor->SetVisibility(shown);
+        if (s.jointsActor) s.jointsActor->SetVisibility(shown && skeletonVisible);
+        if (s.bonesActor) s.bonesActor->SetVisibility(shown && skeletonVisible);
     }
 }
 
@@ -360,6 +446,8 @@ void ShapeScene::Impl::updateLegend() {
         case SceneColorMode::Salience: text = tr("Colours: salience (orange = salient)"); break;
         case SceneColorMode::Plain: text = tr("Colours: plain"); break;
     }
+    if (placement && placementVisible)
+        text += QLatin1Char('\n') + tr("Evaluated placement: the animal on the base; magenta = inside a restricted zone");
     legend->SetInput(text.toUtf8().constData());
 }
 

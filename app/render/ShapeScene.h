@@ -12,12 +12,15 @@
 #include <QColor>
 #include <QString>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <vector>
 
 namespace zm {
 struct Shape;
-}
+struct TriangleMesh;
+}  // namespace zm
 
 namespace zm::render {
 
@@ -40,6 +43,15 @@ public:
     SceneColorMode colorMode() const;
     void setSkeletonVisible(bool visible);
     bool skeletonVisible() const;
+    /// The evaluated placement: the animal (a proxy mesh) where the design problem puts
+    /// it, in the base's frame, each vertex coloured by its VDR zone (vertexZones: +1 free,
+    /// -1 restricted = intrusion, drawn magenta; empty = no zone colours). While shown, the
+    /// animal slot (beside the base) is hidden. nullptr clears it.
+    void setPlacement(const TriangleMesh* animalInBaseFrame, const std::vector<std::int8_t>& vertexZones = {});
+    bool hasPlacement() const;
+    void setPlacementVisible(bool visible);
+    bool placementVisible() const;
+
     /// Brightens one segment of one slot (segment < 0: none).
     void setHighlight(int slot, int segment);
 
@@ -54,8 +66,13 @@ public:
 
     /// World-space bounding-box diagonal of everything shown (0 when empty).
     double sceneSize() const;
-    /// Offset added to the slot's mesh coordinates to place it in the scene.
+    /// Placement of a slot's mesh in the scene: scene = scale · mesh + offset. With both
+    /// shapes shown, the animal is scaled to the base's size (as the design problem places
+    /// it) and stands beside the base.
     std::array<double, 3> slotOffset(int slot) const;
+    double slotScale(int slot) const;
+    /// A scene point (e.g. PickResult::position) in the slot's mesh coordinates.
+    std::array<double, 3> toShapeCoordinates(int slot, const std::array<double, 3>& scenePoint) const;
 
     /// Called whenever the scene changed and should be redrawn (set by the widget).
     void setChangedCallback(std::function<void()> callback);

@@ -30,6 +30,7 @@ struct SlotActors {
     UpAxis up;
     int highlight = -1;
     std::array<double, 3> offset{0, 0, 0};
+    double scale = 1;
 };
 
 struct ShapeScene::Impl {
@@ -39,6 +40,8 @@ struct ShapeScene::Impl {
     std::array<SlotActors, SlotCount> entries;
     SceneColorMode mode = SceneColorMode::Segments;
     bool skeletonVisible = true;
+    vtkSmartPointer<vtkActor> placement;  // the evaluated animal placement, base frame
+    bool placementVisible = true;
     std::function<void()> changed;
 
     void notify() const {
@@ -46,6 +49,7 @@ struct ShapeScene::Impl {
     }
     void recolor(int slot);
     void layout();
+    void updateVisibility();
     void updateLegend();
     UpAxis viewUp() const;
 };

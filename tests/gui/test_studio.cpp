@@ -114,12 +114,16 @@ class TestStudio : public QObject {
         QTest::mouseClick(button, Qt::LeftButton);
     }
 
-    /// Row of the first segment of the base whose zone is free.
+    /// Row of the biggest segment of the base whose zone is free (-1 if none).
     int freeRow() const {
         SegmentTableModel* m = w_->labelsDock()->model();
-        for (int r = 0; r < m->rowCount(); ++r)
-            if (m->index(r, SegmentTableModel::ZoneColumn).data(Qt::EditRole).toString() == QLatin1String("free")) return r;
-        return -1;
+        int best = -1, faces = -1;
+        for (int r = 0; r < m->rowCount(); ++r) {
+            if (m->index(r, SegmentTableModel::ZoneColumn).data(Qt::EditRole).toString() != QLatin1String("free")) continue;
+            const int n = m->index(r, SegmentTableModel::FacesColumn).data().toInt();
+            if (n > faces) best = r, faces = n;
+        }
+        return best;
     }
 
 private slots:
@@ -171,12 +175,13 @@ private slots:
         LibraryDock* lib = w_->libraryDock();
         QVERIFY(lib->select(doc::ShapeSource::library(QStringLiteral("horse"))));
         const QRect r = lib->view()->visualRect(lib->view()->currentIndex());
+        QTest::mouseClick(lib->view()->viewport(), Qt::LeftButton, {}, r.center());
         QTest::mouseDClick(lib->view()->viewport(), Qt::LeftButton, {}, r.center());
         QTRY_VERIFY(doc()->animal());
         QCOMPARE(doc()->animal()->name, std::string("horse"));
         QVERIFY(w_->scene()->hasShape(render::BaseSlot));
         QVERIFY(w_->scene()->hasShape(render::AnimalSlot));
-        QCOMPARE(doc()->undoStack()->count(), 2);
+        QCOMPARE(doc()->undoStack()->index(), 2);
         QVERIFY(w_->isWindowModified());
     }
 
@@ -200,14 +205,15 @@ private slots:
         QDoubleSpinBox* spin = design->spinBox(term);
         QSlider* slider = design->slider(term);
         QVERIFY(spin && slider);
-        const int before = doc()->undoStack()->count();
+        const int before = doc()->undoStack()->index();
         spin->setValue(2.5);
         QCOMPARE(doc()->weight(term), 2.5);
         QCOMPARE(slider->value(), 250);
-        QCOMPARE(doc()->undoStack()->count(), before + 1);
+        QCOMPARE(doc()->undoStack()->index(), before + 1);
         QCOMPARE(doc()->undoStack()->undoText(), QStringLiteral("Set weight of Registration to 2.5"));
         // Ctrl+Z / Ctrl+Shift+Z through the window's shortcuts.
         w_->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(w_.get()));
         QTest::keyClick(w_.get(), Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(doc()->weight(term), 1.0);
         QCOMPARE(spin->value(), 1.0);
@@ -216,12 +222,12 @@ private slots:
         QCOMPARE(doc()->weight(term), 2.5);
         QCOMPARE(spin->value(), 2.5);
         // A slider drag is a single undo step.
-        const int count = doc()->undoStack()->count();
+        const int count = doc()->undoStack()->index();
         slider->setSliderDown(true);
         for (int v : {260, 280, 300, 320}) slider->setValue(v);
         slider->setSliderDown(false);
         QCOMPARE(doc()->weight(term), 3.2);
-        QCOMPARE(doc()->undoStack()->count(), count + 1);
+        QCOMPARE(doc()->undoStack()->index(), count + 1);
         w_->action(QStringLiteral("actionUndo"))->trigger();
         QCOMPARE(doc()->weight(term), 2.5);
     }
@@ -305,7 +311,7 @@ private slots:
         labels->setPaintMode(true);
         auto* spin = labels->findChild<QSpinBox*>(QStringLiteral("paintSegment"));
         spin->setValue(segment);
-        const int count = doc()->undoStack()->count();
+        const int count = doc()->undoStack()->index();
         QTest::mousePress(gl, Qt::LeftButton, {}, at);
         for (int i = 1; i <= 5; ++i) QTest::mouseMove(gl, at + QPoint(3 * i, 0));
         QTest::mouseRelease(gl, Qt::LeftButton, {}, at + QPoint(15, 0));
@@ -314,7 +320,7 @@ private slots:
         for (int s : doc()->base()->faceSegments) painted += s == segment;
         qInfo("%d faces painted into segment %d", painted, segment);
         QVERIFY(painted > 0);
-        QCOMPARE(doc()->undoStack()->count(), count + 1);  // one stroke, one step
+        QCOMPARE(doc()->undoStack()->index(), count + 1);  // one stroke, one step
         QVERIFY(labels->model()->rowOf(segment) >= 0);     // the new segment has a row
         w_->action(QStringLiteral("actionUndo"))->trigger();
         QCOMPARE(doc()->base()->faceSegments, before);
@@ -338,6 +344,10 @@ private slots:
         QVERIFY2(result.status == doc::EnergyResult::Status::Ok, qPrintable(result.error));
         QTableWidget* table = design->resultsTable();
         QCOMPARE(table->rowCount(), 6);  // five terms + total
+        // The view shows the evaluated placement; editing a base label makes it stale.
+        QVERIFY(w_->scene()->hasPlacement());
+        QVERIFY(w_->action(QStringLiteral("actionShowPlacement"))->isEnabled());
+        QVERIFY(!result.animalZones.empty());
         const QString total = table->item(5, 3)->text();
         qInfo("total %s after %.2f s", qPrintable(total), result.seconds);
         // Changing a weight re-weights the cached values at once.
@@ -360,6 +370,12 @@ private slots:
             QVERIFY(b->toolTip().contains(QStringLiteral("Not available yet")));
         }
         QVERIFY(!w_->action(QStringLiteral("actionSearch"))->isEnabled());
+        // The placement was kept through weight changes; a label edit clears it.
+        QVERIFY(w_->scene()->hasPlacement());
+        QVERIFY(doc()->setUpAxis(doc()->baseId(), UpAxis{2, 1}));
+        QVERIFY(!w_->scene()->hasPlacement());
+        QVERIFY(!w_->action(QStringLiteral("actionShowPlacement"))->isEnabled());
+        w_->action(QStringLiteral("actionUndo"))->trigger();
     }
 
     void saveCloseReopenAndCompare() {
@@ -379,8 +395,12 @@ private slots:
         w_ = std::make_unique<MainWindow>(options());
         w_->show();
         QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+        // The new window's catalog loads the default library in the background; later
+        // tests count its entries.
+        QTRY_VERIFY_WITH_TIMEOUT(w_->catalog()->isLoaded(), 180000);
         QVERIFY(!doc()->base());
         QVERIFY(w_->openPath(path));
+        QVERIFY(doc()->base() && doc()->animal());
         QCOMPARE(doc::serializeProject(doc()->contents(), path), saved);
         QCOMPARE(doc()->weight(QStringLiteral("visual-salience")), 0.75);
         QCOMPARE(doc()->base()->name, std::string("chair"));
@@ -425,6 +445,7 @@ private slots:
         // A good mesh (with sidecars) imports on a worker and becomes the base.
         const std::string mesh = saveShape(makeDefaultShape("stool"), tmp_.filePath(QStringLiteral("meshes")).toStdString(), "stool", "off");
         QSignalSpy done(w_.get(), &MainWindow::importFinished);
+        QTRY_VERIFY_WITH_TIMEOUT(w_->catalog()->isLoaded(), 180000);
         const int entries = w_->catalog()->count();
         QVERIFY(w_->importMesh(QString::fromStdString(mesh)));
         QVERIFY(done.wait(60000));

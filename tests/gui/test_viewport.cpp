@@ -138,6 +138,36 @@ private slots:
         QVERIFY(without < with / 10);
     }
 
+    void placementShowsIntrusionsAndHidesTheAnimal() {
+        ShapeScene scene;
+        scene.setBackground(Qt::white);
+        // Plain colours: the segment palette has its own magenta and purple, so in Segments
+        // mode the base may legitimately show magenta without any placement.
+        scene.setColorMode(SceneColorMode::Plain);
+        scene.setShape(BaseSlot, &chair_);
+        scene.setShape(AnimalSlot, &horse_);
+        Viewport view;
+        view.setScene(&scene);
+        auto magenta = [](int r, int g, int b) { return r > 140 && b > 120 && g < 90; };
+        QCOMPARE(countWhere(render(view), magenta), 0);
+        // Every other vertex of the horse "intrudes".
+        std::vector<std::int8_t> zones(horse_.mesh.vertices.size());
+        for (std::size_t i = 0; i < zones.size(); ++i) zones[i] = i % 2 ? -1 : 1;
+        scene.setPlacement(&horse_.mesh, zones);
+        QVERIFY(scene.hasPlacement());
+        scene.resetCamera();
+        const QImage placed = view.grabImage();
+        keep(placed, "viewport-placement");
+        QVERIFY(countWhere(placed, magenta) > 200);
+        // The animal beside the base is hidden: nothing is drawn left of the chair any more.
+        const PickResult p = view.glWidget()->pickAt(QPoint(view.glWidget()->width() / 2, view.glWidget()->height() / 2));
+        QVERIFY(!p.hit() || p.slot == BaseSlot);
+        scene.setPlacementVisible(false);
+        QCOMPARE(countWhere(view.grabImage(), magenta), 0);
+        scene.setPlacement(nullptr);
+        QVERIFY(!scene.hasPlacement());
+    }
+
     void pickReturnsAFaceOfTheRightShape() {
         ShapeScene scene;
         scene.setShape(BaseSlot, &chair_);
