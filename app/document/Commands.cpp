@@ -47,6 +47,10 @@ public:
         emit d->weightChanged(term, v);
     }
     static void edited(ProjectDocument* d, const QString& id) { emit d->shapeEdited(id); }
+    static void setResult(ProjectDocument* d, std::shared_ptr<const DesignResult> r) {
+        d->contents_.result = std::move(r);
+        emit d->resultChanged();
+    }
     static void segmentationEdited(ProjectDocument* d, const QString& id) {
         emit d->segmentationEdited(id);
         emit d->shapeEdited(id);
@@ -233,5 +237,19 @@ void PaintFacesCommand::undo() {
     p->segmentationEdited = wasEdited_;
     DocumentEditor::segmentationEdited(doc_, shapeId_);
 }
+
+// ---- SetResultCommand
+
+SetResultCommand::SetResultCommand(ProjectDocument* doc, std::shared_ptr<const DesignResult> result)
+    : doc_(doc), old_(doc->resultPointer()), new_(std::move(result)) {
+    if (new_)
+        setText(tr("Design %1 + %2").arg(new_->baseName, new_->animalName));
+    else
+        setText(tr("Remove the design result"));
+}
+
+void SetResultCommand::redo() { DocumentEditor::setResult(doc_, new_); }
+
+void SetResultCommand::undo() { DocumentEditor::setResult(doc_, old_); }
 
 }  // namespace zm::doc

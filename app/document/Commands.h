@@ -110,4 +110,16 @@ private:
     bool wasEdited_ = false;
 };
 
+/// Sets or removes the design result.
+class SetResultCommand : public QUndoCommand {
+public:
+    SetResultCommand(ProjectDocument* doc, std::shared_ptr<const DesignResult> result);
+    void redo() override;
+    void undo() override;
+
+private:
+    ProjectDocument* doc_;
+    std::shared_ptr<const DesignResult> old_, new_;
+};
+
 }  // namespace zm::doc

@@ -207,6 +207,12 @@ bool ProjectDocument::paintFaces(const QString& id, const QVector<int>& faces, i
     return true;
 }
 
+bool ProjectDocument::setResult(std::shared_ptr<const DesignResult> result) {
+    if (result == contents_.result) return false;
+    undo_->push(new SetResultCommand(this, std::move(result)));
+    return true;
+}
+
 // ---- whole document
 
 void ProjectDocument::clear() { setContents(ProjectContents{}, QString()); }
@@ -228,6 +234,7 @@ void ProjectDocument::setContents(ProjectContents contents, const QString& fileP
     emit shapesChanged();
     emit baseChanged(contents_.baseId);
     emit animalChanged(contents_.animalId);
+    emit resultChanged();
     for (auto it = contents_.weights.cbegin(); it != contents_.weights.cend(); ++it) emit weightChanged(it.key(), it.value());
     if (pathChanged) emit filePathChanged(filePath_);
     updateModified();

@@ -12,6 +12,7 @@
 //
 // Thread: GUI thread only. Shapes are handed out as const pointers valid until the next
 // mutation that removes them; copy what a background job needs.
+#include "document/DesignResult.h"
 #include "document/ShapeSource.h"
 
 #include "shape/Shape.h"
@@ -41,6 +42,7 @@ struct ProjectContents {
     std::vector<ProjectShape> shapes;
     QString baseId, animalId;
     QMap<QString, double> weights;  ///< term id -> weight; missing terms weigh kDefaultWeight
+    std::shared_ptr<const DesignResult> result;  ///< the last design run, or null
 };
 
 class ProjectDocument : public QObject {
@@ -65,6 +67,9 @@ public:
     double weight(const QString& term) const;
     /// All weights of the paper's terms (defaults filled in) plus any others set.
     QMap<QString, double> weights() const;
+    /// The current design result, or nullptr.
+    const DesignResult* result() const { return contents_.result.get(); }
+    std::shared_ptr<const DesignResult> resultPointer() const { return contents_.result; }
     /// A copy of the whole state (what a project file stores).
     ProjectContents contents() const;
 
@@ -94,6 +99,8 @@ public:
     /// Assigns faces to a segment (brush painting); creates the segment (free, not
     /// salient) when it does not exist yet.
     bool paintFaces(const QString& id, const QVector<int>& faces, int segment);
+    /// Replaces the design result (nullptr: removes it), as one undoable step.
+    bool setResult(std::shared_ptr<const DesignResult> result);
 
     // ---- whole-document operations (not undoable, clear the history)
     void clear();
@@ -112,6 +119,7 @@ signals:
     void weightChanged(const QString& term, double value);
     void filePathChanged(const QString& path);
     void modifiedChanged(bool modified);
+    void resultChanged();                          ///< the design result was set, replaced or removed
     void contentsReset();                          ///< everything replaced (new / open)
 
 private:

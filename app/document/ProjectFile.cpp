@@ -16,6 +16,7 @@
 #include <QJsonObject>
 #include <QJsonParseError>
 #include <QSet>
+#include <QtEndian>
 
 #include <cmath>
 #include <limits>
@@ -84,6 +85,56 @@ QJsonObject shapeToJson(const ProjectShape& p, const QString& projectDir) {
     return o;
 }
 
+QJsonValue energyValue(double e) { return std::isfinite(e) ? QJsonValue(e) : QJsonValue(QStringLiteral("inf")); }
+
+// Mesh arrays as base64 of little-endian float64 (vertices) and int32 (faces): exact and
+// a third of the size of JSON numbers.
+QString encodeVertices(const std::vector<Vec3>& v) {
+    QByteArray bytes(static_cast<qsizetype>(v.size() * 3 * sizeof(double)), Qt::Uninitialized);
+    auto* out = reinterpret_cast<uchar*>(bytes.data());
+    for (const Vec3& p : v)
+        for (int k = 0; k < 3; ++k, out += sizeof(double)) qToLittleEndian<double>(p[k], out);
+    return QString::fromLatin1(bytes.toBase64());
+}
+
+QString encodeFaces(const std::vector<Tri>& f) {
+    QByteArray bytes(static_cast<qsizetype>(f.size() * 3 * sizeof(qint32)), Qt::Uninitialized);
+    auto* out = reinterpret_cast<uchar*>(bytes.data());
+    for (const Tri& t : f)
+        for (int k = 0; k < 3; ++k, out += sizeof(qint32)) qToLittleEndian<qint32>(t[k], out);
+    return QString::fromLatin1(bytes.toBase64());
+}
+
+QJsonObject resultToJson(const DesignResult& r) {
+    QJsonObject o;
+    o.insert(QStringLiteral("base"), r.baseId);
+    o.insert(QStringLiteral("animal"), r.animalId);
+    o.insert(QStringLiteral("baseName"), r.baseName);
+    o.insert(QStringLiteral("animalName"), r.animalName);
+    o.insert(QStringLiteral("seed"), QString::number(r.seed));
+    o.insert(QStringLiteral("generations"), r.generations);
+    o.insert(QStringLiteral("evaluations"), r.evaluations);
+    QJsonObject energy;
+    energy.insert(QStringLiteral("afterSearch"), energyValue(r.searchedEnergy));
+    energy.insert(QStringLiteral("afterRefinement"), energyValue(r.refinedEnergy));
+    o.insert(QStringLiteral("energy"), energy);
+    QJsonArray history;
+    for (double e : r.history) history.append(energyValue(e));
+    o.insert(QStringLiteral("history"), history);
+    o.insert(QStringLiteral("voxelSize"), r.voxelSize);
+    o.insert(QStringLiteral("seconds"), r.seconds);
+    o.insert(QStringLiteral("problems"), QJsonArray::fromStringList(r.problems));
+    const QJsonDocument config = QJsonDocument::fromJson(r.configuration.toUtf8());
+    o.insert(QStringLiteral("configuration"), config.isObject() ? QJsonValue(config.object()) : QJsonValue());
+    QJsonObject mesh;
+    mesh.insert(QStringLiteral("vertexCount"), r.mesh.vertexCount());
+    mesh.insert(QStringLiteral("faceCount"), r.mesh.faceCount());
+    mesh.insert(QStringLiteral("vertices"), encodeVertices(r.mesh.vertices));
+    mesh.insert(QStringLiteral("faces"), encodeFaces(r.mesh.faces));
+    o.insert(QStringLiteral("mesh"), mesh);
+    return o;
+}
+
 // ---- reading, with the JSON path in every message
 
 class Reader {
@@ -128,6 +179,18 @@ public:
         if (z == QLatin1String("free")) return VdrLabel::Zone::Free;
         if (z == QLatin1String("restricted")) return VdrLabel::Zone::Restricted;
         fail(path, tr("expected \"free\" or \"restricted\""));
+    }
+    double energy(const QJsonValue& v, const QString& path) const {
+        if (v.isString() && v.toString() == QLatin1String("inf")) return std::numeric_limits<double>::infinity();
+        return number(v, path);
+    }
+    /// Base64 text decoding to exactly `bytes` bytes.
+    QByteArray binary(const QJsonValue& v, const QString& path, qsizetype bytes) const {
+        const auto decoded = QByteArray::fromBase64Encoding(string(v, path).toLatin1(), QByteArray::AbortOnBase64DecodingErrors);
+        if (!decoded) fail(path, tr("is not valid base64"));
+        if (decoded.decoded.size() != bytes)
+            fail(path, tr("holds %1 bytes, expected %2").arg(decoded.decoded.size()).arg(bytes));
+        return decoded.decoded;
     }
     const QString& file() const { return file_; }
 
@@ -250,6 +313,70 @@ ProjectShape shapeFromJson(const Reader& r, const QJsonObject& o, const QString&
     return p;
 }
 
+std::shared_ptr<const DesignResult> resultFromJson(const Reader& r, const QJsonObject& o, const QString& path,
+                                                  const QSet<QString>& ids) {
+    auto res = std::make_shared<DesignResult>();
+    auto shapeId = [&](const char* key) {
+        const QString id = r.string(o.value(QLatin1String(key)), at(path, QLatin1String(key)));
+        if (!ids.contains(id))
+            r.fail(at(path, QLatin1String(key)), tr("refers to shape \"%1\", which the project does not have").arg(id));
+        return id;
+    };
+    res->baseId = shapeId("base");
+    res->animalId = shapeId("animal");
+    res->baseName = r.string(o.value(QStringLiteral("baseName")), at(path, QStringLiteral("baseName")));
+    res->animalName = r.string(o.value(QStringLiteral("animalName")), at(path, QStringLiteral("animalName")));
+    bool seedOk = false;
+    res->seed = r.string(o.value(QStringLiteral("seed")), at(path, QStringLiteral("seed"))).toULongLong(&seedOk);
+    if (!seedOk) r.fail(at(path, QStringLiteral("seed")), tr("expected a non-negative integer in a string"));
+    res->generations = r.integer(o.value(QStringLiteral("generations")), at(path, QStringLiteral("generations")));
+    res->evaluations = r.integer(o.value(QStringLiteral("evaluations")), at(path, QStringLiteral("evaluations")));
+    const QString ep = at(path, QStringLiteral("energy"));
+    const QJsonObject energy = r.object(o.value(QStringLiteral("energy")), ep);
+    res->searchedEnergy = r.energy(energy.value(QStringLiteral("afterSearch")), at(ep, QStringLiteral("afterSearch")));
+    res->refinedEnergy = r.energy(energy.value(QStringLiteral("afterRefinement")), at(ep, QStringLiteral("afterRefinement")));
+    const QString hp = at(path, QStringLiteral("history"));
+    const QJsonArray history = r.array(o.value(QStringLiteral("history")), hp);
+    for (qsizetype i = 0; i < history.size(); ++i) res->history.push_back(r.energy(history.at(i), at(hp, i)));
+    res->voxelSize = r.number(o.value(QStringLiteral("voxelSize")), at(path, QStringLiteral("voxelSize")));
+    res->seconds = r.number(o.value(QStringLiteral("seconds")), at(path, QStringLiteral("seconds")));
+    const QString pp = at(path, QStringLiteral("problems"));
+    const QJsonArray problems = r.array(o.value(QStringLiteral("problems")), pp);
+    for (qsizetype i = 0; i < problems.size(); ++i) res->problems << r.string(problems.at(i), at(pp, i));
+    const QJsonValue config = o.value(QStringLiteral("configuration"));
+    if (config.isObject()) res->configuration = QString::fromUtf8(QJsonDocument(config.toObject()).toJson(QJsonDocument::Compact));
+    else if (!config.isNull()) r.fail(at(path, QStringLiteral("configuration")), tr("expected an object"));
+
+    const QString mp = at(path, QStringLiteral("mesh"));
+    const QJsonObject mesh = r.object(o.value(QStringLiteral("mesh")), mp);
+    const int nv = r.integer(mesh.value(QStringLiteral("vertexCount")), at(mp, QStringLiteral("vertexCount")));
+    const int nf = r.integer(mesh.value(QStringLiteral("faceCount")), at(mp, QStringLiteral("faceCount")));
+    if (nv < 0) r.fail(at(mp, QStringLiteral("vertexCount")), tr("must not be negative"));
+    if (nf < 0) r.fail(at(mp, QStringLiteral("faceCount")), tr("must not be negative"));
+    const QByteArray vb = r.binary(mesh.value(QStringLiteral("vertices")), at(mp, QStringLiteral("vertices")),
+                                   static_cast<qsizetype>(nv) * 3 * static_cast<qsizetype>(sizeof(double)));
+    const QByteArray fb = r.binary(mesh.value(QStringLiteral("faces")), at(mp, QStringLiteral("faces")),
+                                   static_cast<qsizetype>(nf) * 3 * static_cast<qsizetype>(sizeof(qint32)));
+    res->mesh.vertices.resize(static_cast<std::size_t>(nv));
+    const auto* vin = reinterpret_cast<const uchar*>(vb.constData());
+    for (int i = 0; i < nv; ++i)
+        for (int k = 0; k < 3; ++k, vin += sizeof(double)) {
+            const double x = qFromLittleEndian<double>(vin);
+            if (!std::isfinite(x)) r.fail(at(mp, QStringLiteral("vertices")), tr("vertex %1 is not finite").arg(i));
+            res->mesh.vertices[static_cast<std::size_t>(i)][k] = x;
+        }
+    res->mesh.faces.resize(static_cast<std::size_t>(nf));
+    const auto* fin = reinterpret_cast<const uchar*>(fb.constData());
+    for (int f = 0; f < nf; ++f)
+        for (int k = 0; k < 3; ++k, fin += sizeof(qint32)) {
+            const qint32 v = qFromLittleEndian<qint32>(fin);
+            if (v < 0 || v >= nv)
+                r.fail(at(mp, QStringLiteral("faces")), tr("face %1 refers to vertex %2 (the mesh has %3)").arg(f).arg(v).arg(nv));
+            res->mesh.faces[static_cast<std::size_t>(f)][k] = v;
+        }
+    return res;
+}
+
 }  // namespace
 
 ShapeResolver defaultShapeResolver() {
@@ -275,6 +402,7 @@ QByteArray serializeProject(const ProjectContents& contents, const QString& proj
     QJsonObject design;
     design.insert(QStringLiteral("weights"), weights);
     root.insert(QStringLiteral("design"), design);
+    if (contents.result) root.insert(QStringLiteral("result"), resultToJson(*contents.result));
     if (recovery) {
         QJsonObject rec;
         rec.insert(QStringLiteral("originalPath"), recovery->originalPath);
@@ -335,6 +463,9 @@ ProjectContents parseProject(const QByteArray& json, const QString& projectPath,
             }
         }
     }
+    if (root.contains(QStringLiteral("result")) && !root.value(QStringLiteral("result")).isNull())
+        c.result = resultFromJson(r, r.object(root.value(QStringLiteral("result")), QStringLiteral("result")),
+                                  QStringLiteral("result"), ids);
     if (recovery && root.contains(QStringLiteral("x-recovery"))) {
         const QJsonObject rec = root.value(QStringLiteral("x-recovery")).toObject();
         recovery->originalPath = rec.value(QStringLiteral("originalPath")).toString();

@@ -229,6 +229,66 @@ private slots:
         QVERIFY(id != base && id != animal);
     }
 
+    void designResultIsUndoableAndSavedExactly() {
+        ProjectDocument doc;
+        openPair(doc);
+        QSignalSpy changed(&doc, &ProjectDocument::resultChanged);
+        auto r = std::make_shared<DesignResult>();
+        r->baseId = doc.baseId();
+        r->animalId = doc.animalId();
+        r->baseName = QStringLiteral("chair");
+        r->animalName = QStringLiteral("horse");
+        r->mesh = library("stool").mesh;  // any closed mesh will do
+        r->mesh.vertices[0] += Vec3(1.0 / 3.0, 1e-17, -0.1);  // needs an exact round trip
+        r->searchedEnergy = std::numeric_limits<double>::infinity();
+        r->refinedEnergy = 0.125;
+        r->generations = 3;
+        r->evaluations = 99;
+        r->history = {2.0, 1.5, 0.125};
+        r->configuration = QStringLiteral(R"({"animalHandles": [0.5, 1], "baseScales": []})");
+        r->seed = 18446744073709551615ull;  // does not fit a double
+        r->voxelSize = 0.01;
+        r->problems = {QStringLiteral("has 2 pieces")};
+        const int steps = doc.undoStack()->index();
+        QVERIFY(doc.setResult(r));
+        QVERIFY(!doc.setResult(r));  // no change, no step
+        QCOMPARE(doc.undoStack()->index(), steps + 1);
+        QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("Design chair + horse"));
+        QCOMPARE(changed.count(), 1);
+        QVERIFY(doc.result() == r.get());
+        doc.undoStack()->undo();
+        QVERIFY(!doc.result());
+        doc.undoStack()->redo();
+        QVERIFY(doc.result() == r.get());
+        QCOMPARE(changed.count(), 3);
+
+        const QString path = tmp_.filePath(QStringLiteral("result.zoomorph"));
+        saveProject(doc.contents(), path);
+        const ProjectContents c = loadProject(path, cachedResolver());
+        QVERIFY(c.result);
+        const DesignResult& b = *c.result;
+        QCOMPARE(b.baseId, r->baseId);
+        QCOMPARE(b.animalId, r->animalId);
+        QCOMPARE(b.animalName, r->animalName);
+        QVERIFY(b.mesh.vertices == r->mesh.vertices);
+        QVERIFY(b.mesh.faces == r->mesh.faces);
+        QVERIFY(std::isinf(b.searchedEnergy));
+        QCOMPARE(b.refinedEnergy, 0.125);
+        QCOMPARE(b.history, r->history);
+        QCOMPARE(b.seed, r->seed);
+        QCOMPARE(b.generations, 3);
+        QCOMPARE(b.evaluations, 99);
+        QCOMPARE(b.problems, r->problems);
+        QVERIFY(b.configuration.contains(QStringLiteral("animalHandles")));
+        ProjectDocument again;
+        again.setContents(loadProject(path, cachedResolver()), path);
+        QCOMPARE(serializeProject(again.contents(), path), serializeProject(doc.contents(), path));
+        // Removing the result is a step too.
+        QVERIFY(doc.setResult(nullptr));
+        QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("Remove the design result"));
+        QVERIFY(!serializeProject(doc.contents(), {}).contains("\"result\""));
+    }
+
     void meshFilesAreReferencedRelativeAndAbsolute() {
         // A project referring to a mesh file: moved together, the relative path wins.
         QTemporaryDir dir;
@@ -287,6 +347,22 @@ private slots:
         QTest::newRow("negative weight")
             << QByteArray(R"({"format": "zoomorph-project", "version": 1, "shapes": [], "design": {"weights": {"gash": -2}}})")
             << "design.weights.gash: weights must not be negative";
+        const QByteArray result = R"({"format": "zoomorph-project", "version": 1, "shapes": [{"id": "s1", "source": {"library": "mug"}}],
+            "result": {"base": "s1", "animal": "s1", "baseName": "mug", "animalName": "mug", "seed": "1", "generations": 0,
+                       "evaluations": 0, "energy": {"afterSearch": 1, "afterRefinement": 1}, "history": [], "voxelSize": 0.1,
+                       "seconds": 1, "problems": [], "configuration": null, "mesh": MESH}})";
+        QTest::newRow("result mesh size")
+            << QByteArray(result).replace("MESH", R"({"vertexCount": 3, "faceCount": 1, "vertices": "AAAA", "faces": "AAAA"})")
+            << "result.mesh.vertices: holds 3 bytes, expected 72";
+        QTest::newRow("result mesh base64")
+            << QByteArray(result).replace("MESH", R"({"vertexCount": 0, "faceCount": 0, "vertices": "*not base64*", "faces": ""})")
+            << "result.mesh.vertices: is not valid base64";
+        QTest::newRow("result face index")  // one face (0, 0, 7) on no vertices
+            << QByteArray(result).replace("MESH", R"({"vertexCount": 0, "faceCount": 1, "vertices": "", "faces": "AAAAAAAAAAAHAAAA"})")
+            << "result.mesh.faces: face 0 refers to vertex 0 (the mesh has 0)";
+        QTest::newRow("result dangling shape")
+            << QByteArray(result).replace("\"animal\": \"s1\"", "\"animal\": \"s7\"").replace("MESH", "{}")
+            << "result.animal: refers to shape \"s7\"";
         QTest::newRow("duplicate id")
             << QByteArray(R"({"format": "zoomorph-project", "version": 1, "shapes": [{"id": "s1", "source": {"library": "mug"}},
                   {"id": "s1", "source": {"library": "mug"}}]})")

@@ -1,0 +1,31 @@
+#pragma once
+// The outcome of one "Run design" (search → refinement → full-resolution deformation →
+// removals and volumetric merge): the merged mesh and what the report needs. It is part
+// of the project document (an undoable "Design ..." step) and of the project file, so a
+// reopened project shows the same result without running the design again.
+#include "geometry/TriangleMesh.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <cstdint>
+#include <vector>
+
+namespace zm::doc {
+
+struct DesignResult {
+    QString baseId, animalId;        ///< the project shapes it was designed from
+    QString baseName, animalName;    ///< their names at the time (for display)
+    zm::TriangleMesh mesh;           ///< the merged object, closed and outward
+    double searchedEnergy = 0;       ///< E(φ̂) after the correspondence search (may be inf)
+    double refinedEnergy = 0;        ///< E after the CMA-ES refinement (may be inf)
+    int generations = 0, evaluations = 0;
+    std::vector<double> history;     ///< best energy per refinement generation
+    QString configuration;           ///< the refined configuration φ, JSON text
+    std::uint64_t seed = 1;
+    double voxelSize = 0;
+    double seconds = 0;              ///< wall time of the whole run
+    QStringList problems;            ///< printability problems of the mesh (empty: printable)
+};
+
+}  // namespace zm::doc
