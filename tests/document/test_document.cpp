@@ -3,6 +3,7 @@
 // with a clear message and leave the document alone, autosave/recovery and recent files
 // work, and the background energy job reports results, failures and cancellation.
 #include "document/Autosave.h"
+#include "document/DesignJob.h"
 #include "document/DesignTerms.h"
 #include "document/EnergyJob.h"
 #include "document/ProjectDocument.h"
@@ -505,6 +506,58 @@ private slots:
         }
         qInfo("evaluated in %.2f s", result.seconds);
         QVERIFY(!job.isRunning());
+    }
+
+    void designJobRunsChairAndHorseAndCancels() {
+        ProjectDocument doc;
+        openPair(doc);
+        auto plugins = std::make_shared<PluginService>();
+        if (plugins->host().energyTermIds().empty()) QSKIP("no energy-term plugins beside the test (build zm_plugins)");
+        DesignJob job(plugins);
+        QSignalSpy finished(&job, &DesignJob::finished);
+        QSignalSpy progress(&job, &DesignJob::progress);
+        DesignRequest r;
+        r.base = *doc.base();
+        r.animal = *doc.animal();
+        r.baseId = doc.baseId();
+        r.animalId = doc.animalId();
+        r.proxyFaces = 1000;
+        r.generations = 4;
+        QVERIFY(job.start(r));
+        QVERIFY(!job.start(r));  // one at a time
+        QVERIFY(finished.wait(300000));
+        const DesignJobResult out = finished.at(0).at(0).value<DesignJobResult>();
+        QVERIFY2(out.status == DesignJobResult::Status::Ok, qPrintable(out.error));
+        QVERIFY(out.result);
+        const DesignResult& d = *out.result;
+        qInfo("design: %d faces, E %g -> %g in %d generations, %.1f s, problems: %s", d.mesh.faceCount(), d.searchedEnergy,
+              d.refinedEnergy, d.generations, d.seconds, qPrintable(d.problems.join(QStringLiteral("; "))));
+        QVERIFY(d.mesh.faceCount() > 1000);
+        QCOMPARE(d.baseId, doc.baseId());
+        QCOMPARE(d.animalName, QStringLiteral("horse"));
+        QVERIFY(d.generations >= 1 && d.generations <= 4);
+        QCOMPARE(static_cast<int>(d.history.size()), d.generations);
+        QCOMPARE(static_cast<int>(job.history().size()), d.generations);
+        QVERIFY(std::isfinite(d.refinedEnergy));
+        QVERIFY(d.refinedEnergy <= d.searchedEnergy);  // refinement never makes it worse
+        QVERIFY(d.configuration.contains(QStringLiteral("animal")));
+        QVERIFY(d.voxelSize > 0);
+        // The merged object spans (about) the base: its box holds most of the chair's.
+        const auto box = d.mesh.bounds(), chair = doc.base()->mesh.bounds();
+        QVERIFY(box.diagonal().norm() > 0.5 * chair.diagonal().norm());
+        QVERIFY(progress.count() >= 4);
+        QVERIFY(!job.isRunning());
+
+        // Cancel: reported at once, the late result dropped, the worker stops early.
+        finished.clear();
+        QVERIFY(job.start(r));
+        QTest::qWait(50);
+        job.cancel();
+        QCOMPARE(finished.count(), 1);
+        QCOMPARE(finished.at(0).at(0).value<DesignJobResult>().status, DesignJobResult::Status::Cancelled);
+        QVERIFY(!job.isRunning());
+        QTest::qWait(200);
+        QCOMPARE(finished.count(), 1);
     }
 
     void energyJobReportsFailuresAndCancels() {
