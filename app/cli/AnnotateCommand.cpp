@@ -114,6 +114,7 @@ int runAnnotate(const Args& args) {
             {"upEstimated", r.upEstimated},
             {"upMargin", r.upright.margin},
             {"sdfSegments", r.sdfSegments},
+            {"smoothing", r.smoothing},
             {"segments", r.segments},
             {"rigged", r.rigged},
             {"joints", r.joints},

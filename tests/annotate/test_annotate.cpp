@@ -245,8 +245,81 @@ private slots:
         const AnnotateReport r = annotateShape(l.shape);
         qInfo("fish: %d segments, rigged %d (%d bones) %s; %.1f s + %.1f s + %.1f s", r.segments, int(r.rigged), r.bones,
               r.rigMessage.c_str(), r.segmentSeconds, r.skeletonSeconds, r.weightsSeconds);
-        QVERIFY(r.segments >= 1);
+        // At CGAL's default smoothing (0.26) the graph cut makes this coarse mesh (1886 faces)
+        // one segment; the retry with half the smoothing finds body, tail and fins.
+        QVERIFY2(r.segments >= 3, qPrintable(QString::number(r.segments)));
+        QVERIFY(r.smoothing < 0.26);
+        QCOMPARE(static_cast<int>(l.shape.segmentIds().size()), r.segments);
+        bool said = false;
+        for (const std::string& m : r.messages) said = said || m.find("used " ) != std::string::npos;
+        QVERIFY(said);
         QVERIFY(r.rigged || !r.rigMessage.empty());
+    }
+
+    void openSheetGetsAClearMessage() {
+        // A flat open grid: no inward ray meets the surface, the SDF is undefined.
+        Shape s;
+        s.name = "sheet";
+        const int n = 12;
+        for (int i = 0; i <= n; ++i)
+            for (int k = 0; k <= n; ++k) s.mesh.vertices.emplace_back(i / double(n), 0.0, k / double(n));
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < n; ++k) {
+                const int a = i * (n + 1) + k, b = a + 1, c = a + n + 1, d = c + 1;
+                s.mesh.faces.push_back({a, b, d});
+                s.mesh.faces.push_back({a, d, c});
+            }
+        AnnotateOptions o;
+        o.up = UpAxis{1, 1};
+        try {
+            annotateShape(s, o);
+            QFAIL("an open sheet was segmented");
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            QVERIFY2(what.rfind("sheet: ", 0) == 0 && what.find("shape diameter is undefined") != std::string::npos, e.what());
+        }
+    }
+
+    void inwardFacingMeshIsSegmentedLikeTheOutwardOne() {
+        Shape out;
+        out.name = "out";
+        out.mesh = tube(0.3, 2.0, 10, 12);
+        // A thick bulb on one end so that the SDF has two levels.
+        for (Vec3& v : out.mesh.vertices)
+            if (v.y() > 1.2) v = Vec3(v.x() * 3, v.y(), v.z() * 3);
+        Shape in = out;
+        for (Tri& t : in.mesh.faces) std::swap(t[1], t[2]);
+        AnnotateOptions o;
+        o.up = UpAxis{1, 1};
+        const AnnotateReport ro = annotateShape(out, o), ri = annotateShape(in, o);
+        QVERIFY(!ro.sdfFlipped);
+        QVERIFY(ri.sdfFlipped);
+        QVERIFY(ro.segments >= 2);
+        QCOMPARE(ri.segments, ro.segments);
+        QVERIFY(randIndexError(in.faceSegments, out.faceSegments) < 1e-9);
+    }
+
+    void realOpenMeshesAreSegmentedOrRefusedClearly() {
+        ZM_REQUIRE_SHARED_DATA();
+        // The alligator is an open surface (433 boundary edges); beetle open + 2 components.
+        for (const char* file : {"unlabeled/common/alligator.obj", "unlabeled/common/beetle.obj"}) {
+            LoadedShape l = loadShape(zmtest::sharedPath(file));
+            l.shape.annotations.role = ShapeRole::Animal;
+            AnnotateOptions o;
+            o.up = UpAxis{1, 1};
+            try {
+                const AnnotateReport r = annotateShape(l.shape, o);
+                qInfo("%s: %d segments (smoothing %.3g), rigged %d: %s", file, r.segments, r.smoothing, int(r.rigged),
+                      r.rigMessage.c_str());
+                QVERIFY(r.segments >= 1);
+                QCOMPARE(static_cast<int>(l.shape.faceSegments.size()), l.shape.mesh.faceCount());
+                QVERIFY(!r.rigged);
+                QVERIFY(r.rigMessage.find("boundary edge") != std::string::npos);
+            } catch (const InputError& e) {
+                qInfo("%s: %s", file, e.what());
+                QVERIFY2(std::string(e.what()).find("shape diameter") != std::string::npos, e.what());
+            }
+        }
     }
 
     void segmentsABenchmarkModelLikeAHuman() {

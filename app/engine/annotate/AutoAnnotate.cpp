@@ -6,13 +6,21 @@
 #include "graph/SurfaceMoments.h"
 
 #include <chrono>
+#include <cstdio>
 #include <map>
+#include <optional>
 
 namespace zm {
 namespace {
 
 double since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::string shortNumber(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return buf;
 }
 
 std::vector<int> renumberByFirstFace(const std::vector<int>& seg) {
@@ -82,12 +90,37 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     // 2. Segmentation (Shapira et al. SDF via CGAL), slivers merged.
     if (options.segment || !shape.segmented()) {
         const auto t0 = std::chrono::steady_clock::now();
-        const cgal::SdfResult sdf = cgal::sdfSegmentation(mesh, options.sdf);
+        std::optional<cgal::SdfSegmenter> segmenter;
+        try {
+            segmenter.emplace(mesh, options.sdf);
+        } catch (const InputError& e) {
+            throw InputError(shape.name, e.problem().empty() ? e.what() : e.problem());
+        }
+        r.sdfFlipped = segmenter->flipped();
+        if (r.sdfFlipped)
+            r.messages.push_back("the faces seem to point inwards: the shape diameter was measured on the reversed surface");
+        double smoothing = options.sdf.smoothing, used = smoothing;
+        cgal::SdfResult sdf = segmenter->segment(options.sdf.clusters, smoothing);
+        std::vector<int> merged = mergeSmallSegments(mesh, sdf.faceSegments, options.minSegmentArea);
+        const auto count = [](const std::vector<int>& seg) { return densify(seg).count(); };
+        for (int retry = 0; retry < options.smoothingRetries && count(merged) < options.minSegments && smoothing > 0; ++retry) {
+            smoothing *= 0.5;
+            cgal::SdfResult next = segmenter->segment(options.sdf.clusters, smoothing);
+            std::vector<int> nextMerged = mergeSmallSegments(mesh, next.faceSegments, options.minSegmentArea);
+            if (count(nextMerged) > count(merged)) sdf = std::move(next), merged = std::move(nextMerged), used = smoothing;
+        }
+        if (used != options.sdf.smoothing)
+            r.messages.push_back("SDF smoothing " + shortNumber(options.sdf.smoothing) + " left fewer than " +
+                                 std::to_string(options.minSegments) + " segments; used " + shortNumber(used));
+        if (count(merged) < options.minSegments)
+            r.messages.push_back("the SDF segmentation found only " + std::to_string(count(merged)) +
+                                 " segment(s) even with smoothing " + shortNumber(smoothing) + "; segment it by hand");
+        r.smoothing = used;
         r.sdfSegments = sdf.segments;
         if (sdf.facesNotInCgalMesh > 0)
             r.messages.push_back(std::to_string(sdf.facesNotInCgalMesh) +
                                  " non-manifold faces were segmented with a neighbouring face");
-        shape.faceSegments = mergeSmallSegments(mesh, sdf.faceSegments, options.minSegmentArea);
+        shape.faceSegments = std::move(merged);
         r.segmentSeconds = since(t0);
         a.segments.clear();
         a.faceOverrides.clear();

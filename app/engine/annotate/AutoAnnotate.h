@@ -6,7 +6,10 @@
 //  2. Segmentation: CGAL's Shape Diameter Function segmentation (CgalBackend.h), then
 //     segments under minSegmentArea of the surface are merged into the neighbour they
 //     share the longest boundary with (the SDF graph cut leaves slivers), and ids are
-//     renumbered 0..k−1 by first face.
+//     renumbered 0..k−1 by first face. On coarse meshes the graph cut can collapse the
+//     whole surface into one segment (a 1.9k-face fish at λ = 0.26): when fewer than
+//     minSegments remain, the same SDF is segmented again with half the smoothing, at
+//     most smoothingRetries times (the report says which smoothing was used).
 //  3. For animals: a skeleton from CGAL's mean curvature flow (SkeletonFromCurve.h) and
 //     bone-heat skinning weights (BoneHeat.h), as the LBS deformer. The flow needs a
 //     closed, manifold, single-component mesh: otherwise rigging is skipped with a
@@ -32,6 +35,8 @@ struct AnnotateOptions {
     bool rig = true;                ///< skeleton + weights for animals
     cgal::SdfOptions sdf;
     double minSegmentArea = 0.005;  ///< fraction of the surface area
+    int minSegments = 2;            ///< fewer after merging: retry with half the smoothing
+    int smoothingRetries = 3;
     SkeletonFromCurveOptions skeleton;
 };
 
@@ -41,6 +46,8 @@ struct AnnotateReport {
     UprightEstimate upright;         ///< when estimated
     int sdfSegments = 0;             ///< before merging slivers
     int segments = 0;                ///< after
+    double smoothing = 0;            ///< the graph-cut smoothing that was used
+    bool sdfFlipped = false;         ///< the SDF was computed with the faces reversed (inward-facing mesh)
     bool rigged = false;
     std::string rigMessage;          ///< why rigging was skipped (empty when rigged or not asked)
     int joints = 0, bones = 0;

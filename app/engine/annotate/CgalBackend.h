@@ -5,7 +5,11 @@
 //  - sdfSegmentation: the Shape Diameter Function segmentation of Shapira et al. 2008
 //    (CGAL::sdf_values + CGAL::segmentation_from_sdf_values): SDF per face from a cone of
 //    rays, soft clustering into `clusters` SDF levels, graph-cut smoothing with
-//    `smoothing`, then one segment per connected patch of a cluster.
+//    `smoothing`, then one segment per connected patch of a cluster. SdfSegmenter computes
+//    the SDF once and segments it at several smoothings (AutoAnnotate lowers the smoothing
+//    when the graph cut collapses a coarse mesh into one segment). When most inward rays
+//    miss (faces oriented inwards) the SDF is recomputed on the flipped surface; when no
+//    ray meets the surface at all (an open sheet) it throws InputError.
 //  - SegmentOcclusion: does a segment cross the surface? (AABB tree), for the visibility
 //    test of bone heat.
 //  - meanCurvatureSkeleton: the mean curvature flow curve skeleton of Tagliasacchi et
@@ -32,6 +36,26 @@ struct SdfResult {
     int segments = 0;
     int facesNotInCgalMesh = 0;     ///< non-manifold faces CGAL refused; given a neighbour's segment
 };
+
+/// The SDF of a mesh, computed once (rays, postprocessing), segmented on demand.
+class SdfSegmenter {
+public:
+    /// Throws InputError when no ray cast inward from any face meets the surface again.
+    SdfSegmenter(const TriangleMesh& mesh, const SdfOptions& options = {});
+    ~SdfSegmenter();
+    SdfSegmenter(const SdfSegmenter&) = delete;
+    SdfSegmenter& operator=(const SdfSegmenter&) = delete;
+    /// Soft clustering into `clusters` SDF levels + graph cut with `smoothing`.
+    SdfResult segment(int clusters, double smoothing) const;
+    bool flipped() const;          ///< the SDF was computed on the surface with faces reversed
+    double missFraction() const;   ///< fraction of faces none of whose rays met the surface
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// SdfSegmenter(mesh, options).segment(options.clusters, options.smoothing).
 SdfResult sdfSegmentation(const TriangleMesh& mesh, const SdfOptions& options = {});
 
 class SegmentOcclusion {

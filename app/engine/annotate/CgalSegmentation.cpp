@@ -8,6 +8,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/mesh_segmentation.h>
 
+#include "core/Error.h"
+
 #include <cmath>
 
 namespace zm::cgal {
@@ -18,8 +20,9 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 using VI = Mesh::Vertex_index;
 using FI = Mesh::Face_index;
 
-/// Surface_mesh of `mesh`; faces it refuses (non-manifold) get no CGAL face (-1 in map).
-Mesh toSurfaceMesh(const TriangleMesh& mesh, std::vector<int>& cgalFaceOfFace) {
+/// Surface_mesh of `mesh` (faces reversed when `flip`); faces it refuses (non-manifold)
+/// get no CGAL face (-1 in map).
+Mesh toSurfaceMesh(const TriangleMesh& mesh, std::vector<int>& cgalFaceOfFace, bool flip = false) {
     Mesh m;
     std::vector<VI> v;
     v.reserve(mesh.vertices.size());
@@ -27,7 +30,7 @@ Mesh toSurfaceMesh(const TriangleMesh& mesh, std::vector<int>& cgalFaceOfFace) {
     cgalFaceOfFace.assign(mesh.faces.size(), -1);
     for (int f = 0; f < mesh.faceCount(); ++f) {
         const Tri& t = mesh.faces[f];
-        const FI fi = m.add_face(v[t[0]], v[t[1]], v[t[2]]);
+        const FI fi = flip ? m.add_face(v[t[0]], v[t[2]], v[t[1]]) : m.add_face(v[t[0]], v[t[1]], v[t[2]]);
         if (fi != Mesh::null_face()) cgalFaceOfFace[f] = static_cast<int>(fi.idx());
     }
     return m;
@@ -35,14 +38,63 @@ Mesh toSurfaceMesh(const TriangleMesh& mesh, std::vector<int>& cgalFaceOfFace) {
 
 }  // namespace
 
-SdfResult sdfSegmentation(const TriangleMesh& mesh, const SdfOptions& options) {
+struct SdfSegmenter::Impl {
+    const TriangleMesh* source = nullptr;
+    Mesh mesh;
     std::vector<int> cgalFace;
-    Mesh m = toSurfaceMesh(mesh, cgalFace);
-    auto sdf = m.add_property_map<FI, double>("f:sdf", 0.0).first;
-    auto sid = m.add_property_map<FI, std::size_t>("f:sid", 0).first;
-    CGAL::sdf_values(m, sdf, options.coneAngleDegrees * CGAL_PI / 180.0, static_cast<std::size_t>(options.rays), true);
-    const std::size_t count = CGAL::segmentation_from_sdf_values(m, sdf, sid, static_cast<std::size_t>(options.clusters),
-                                                                 options.smoothing);
+    Mesh::Property_map<FI, double> sdf;
+    bool flipped = false;
+    double missFraction = 0;
+};
+
+SdfSegmenter::SdfSegmenter(const TriangleMesh& mesh, const SdfOptions& options) : impl_(std::make_unique<Impl>()) {
+    impl_->source = &mesh;
+    const double cone = options.coneAngleDegrees * CGAL_PI / 180.0;
+    const auto rays = static_cast<std::size_t>(options.rays);
+    // Raw SDF (no postprocessing): faces whose rays all miss get -1. Rays go against the
+    // face normal, so a surface oriented inwards misses almost everywhere: try it flipped.
+    for (const bool flip : {false, true}) {
+        std::vector<int> cgalFace;
+        Mesh m = toSurfaceMesh(mesh, cgalFace, flip);
+        auto sdf = m.add_property_map<FI, double>("f:sdf", 0.0).first;
+        CGAL::sdf_values(m, sdf, cone, rays, false);
+        std::size_t misses = 0, n = 0;
+        for (const FI f : faces(m)) misses += sdf[f] < 0, ++n;
+        const double miss = n ? static_cast<double>(misses) / static_cast<double>(n) : 1.0;
+        if (!flip || miss < impl_->missFraction) {
+            impl_->mesh = std::move(m);
+            impl_->cgalFace = std::move(cgalFace);
+            impl_->sdf = impl_->mesh.property_map<FI, double>("f:sdf").first;
+            impl_->flipped = flip;
+            impl_->missFraction = miss;
+        }
+        if (impl_->missFraction <= 0.5) break;
+    }
+    if (impl_->missFraction >= 1.0)
+        throw InputError("", "SDF segmentation: no ray cast inward from the surface meets it again, so the shape "
+                             "diameter is undefined (an open sheet or a one-sided surface?); close the mesh or segment it by hand");
+    // Faces without a hit get their neighbours' average, then bilateral smoothing and
+    // normalisation to [0, 1] (what sdf_values(..., true) does).
+    const auto range = CGAL::sdf_values_postprocessing(impl_->mesh, impl_->sdf);
+    bool finite = std::isfinite(range.first) && std::isfinite(range.second) && range.second >= range.first;
+    for (const FI f : faces(impl_->mesh)) finite = finite && std::isfinite(impl_->sdf[f]);
+    if (!finite)
+        throw InputError("", "SDF segmentation: the shape diameter could not be computed on most of the surface "
+                             "(an open or one-sided mesh?); close the mesh or segment it by hand");
+}
+
+SdfSegmenter::~SdfSegmenter() = default;
+bool SdfSegmenter::flipped() const { return impl_->flipped; }
+double SdfSegmenter::missFraction() const { return impl_->missFraction; }
+
+SdfResult SdfSegmenter::segment(int clusters, double smoothing) const {
+    const TriangleMesh& mesh = *impl_->source;
+    Mesh& m = impl_->mesh;
+    auto [sid, created] = m.add_property_map<FI, std::size_t>("f:sid", 0);
+    (void)created;
+    const std::size_t count =
+        CGAL::segmentation_from_sdf_values(m, impl_->sdf, sid, static_cast<std::size_t>(clusters), smoothing);
+    const std::vector<int>& cgalFace = impl_->cgalFace;
     SdfResult r;
     r.segments = static_cast<int>(count);
     r.faceSegments.assign(mesh.faces.size(), -1);
@@ -51,7 +103,7 @@ SdfResult sdfSegmentation(const TriangleMesh& mesh, const SdfOptions& options) {
         if (cgalFace[f] < 0) continue;
         const FI fi(static_cast<Mesh::size_type>(cgalFace[f]));
         r.faceSegments[f] = static_cast<int>(sid[fi]);
-        r.sdf[f] = sdf[fi];
+        r.sdf[f] = impl_->sdf[fi];
     }
     // Faces CGAL refused: the segment of a face sharing a vertex, propagated until none is left.
     for (int f = 0; f < mesh.faceCount(); ++f) r.facesNotInCgalMesh += cgalFace[f] < 0;
@@ -76,6 +128,10 @@ SdfResult sdfSegmentation(const TriangleMesh& mesh, const SdfOptions& options) {
             if (s < 0) s = 0;
     }
     return r;
+}
+
+SdfResult sdfSegmentation(const TriangleMesh& mesh, const SdfOptions& options) {
+    return SdfSegmenter(mesh, options).segment(options.clusters, options.smoothing);
 }
 
 struct SegmentOcclusion::Impl {
