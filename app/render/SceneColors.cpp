@@ -21,6 +21,7 @@ Rgba vdrLabelColor(const VdrLabel& label) {
 
 Rgba salientColor() { return Rgba{235, 85, 40, 255}; }
 Rgba neutralColor() { return Rgba{190, 190, 195, 255}; }
+Rgba resultColor() { return Rgba{214, 168, 112, 255}; }
 
 std::vector<Rgba> faceColors(const Shape& shape, SceneColorMode mode, int highlightSegment) {
     const int n = shape.mesh.faceCount();

@@ -15,6 +15,8 @@ namespace zm::render {
 Rgba vdrLabelColor(const VdrLabel& label);
 Rgba salientColor();
 Rgba neutralColor();
+/// The merged design result (one colour: it has no segments).
+Rgba resultColor();
 
 /// One colour per face of shape.mesh. highlightSegment >= 0 brightens that segment's
 /// faces (the segment selected in the Labels table). Unsegmented shapes use the

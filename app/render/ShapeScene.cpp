@@ -278,6 +278,40 @@ void ShapeScene::setPlacementVisible(bool visible) {
 
 bool ShapeScene::placementVisible() const { return impl_->placementVisible; }
 
+void ShapeScene::setResult(const TriangleMesh* merged) {
+    Impl& d = *impl_;
+    if (d.result) d.renderer->RemoveActor(d.result);
+    d.result = nullptr;
+    if (merged && !merged->empty()) {
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputData(surfaceOf(*merged));
+        mapper->ScalarVisibilityOff();
+        d.result = vtkSmartPointer<vtkActor>::New();
+        d.result->SetMapper(mapper);
+        const Rgba c = resultColor();
+        d.result->GetProperty()->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0);
+        d.result->GetProperty()->SetSpecular(0.25);
+        d.result->GetProperty()->SetSpecularPower(30);
+        d.result->PickableOff();
+        d.renderer->AddActor(d.result);
+    }
+    d.legend->SetVisibility(!empty() || d.result);
+    d.updateVisibility();
+    d.updateLegend();
+    d.notify();
+}
+
+bool ShapeScene::hasResult() const { return impl_->result != nullptr; }
+
+void ShapeScene::setResultVisible(bool visible) {
+    impl_->resultVisible = visible;
+    impl_->updateVisibility();
+    impl_->updateLegend();
+    impl_->notify();
+}
+
+bool ShapeScene::resultVisible() const { return impl_->resultVisible; }
+
 bool ShapeScene::skeletonVisible() const { return impl_->skeletonVisible; }
 
 void ShapeScene::setHighlight(int slot, int segment) {
@@ -424,12 +458,14 @@ void ShapeScene::Impl::layout() {
 }
 
 void ShapeScene::Impl::updateVisibility() {
-    const bool placed = placement && placementVisible;
+    const bool merged = result && resultVisible;
+    if (result) result->SetVisibility(merged);
+    const bool placed = placement && placementVisible && !merged;
     if (placement) placement->SetVisibility(placed);
     for (int i = 0; i < SlotCount; ++i) {
         SlotActors& s = entries[static_cast<std::size_t>(i)];
         if (!s.present) continue;
-        const bool shown = !(placed && i == AnimalSlot);
+        const bool shown = !merged && !(placed && i == AnimalSlot);
         s.surfaceActor->SetVisibility(shown);
         if (s.jointsActor) s.jointsActor->SetVisibility(shown && skeletonVisible);
         if (s.bonesActor) s.bonesActor->SetVisibility(shown && skeletonVisible);
@@ -446,7 +482,9 @@ void ShapeScene::Impl::updateLegend() {
         case SceneColorMode::Salience: text = tr("Colours: salience (orange = salient)"); break;
         case SceneColorMode::Plain: text = tr("Colours: plain"); break;
     }
-    if (placement && placementVisible)
+    if (result && resultVisible)
+        text = tr("Design result: the merged object (Ctrl+Shift+R shows the base and the animal)");
+    else if (placement && placementVisible)
         text += QLatin1Char('\n') + tr("Evaluated placement: the animal on the base; magenta = inside a restricted zone");
     legend->SetInput(text.toUtf8().constData());
 }

@@ -51,6 +51,12 @@ public:
     bool hasPlacement() const;
     void setPlacementVisible(bool visible);
     bool placementVisible() const;
+    /// The design result (the merged object, in the base's frame). While shown, the base,
+    /// the animal and any placement are hidden. nullptr clears it.
+    void setResult(const TriangleMesh* merged);
+    bool hasResult() const;
+    void setResultVisible(bool visible);
+    bool resultVisible() const;
 
     /// Brightens one segment of one slot (segment < 0: none).
     void setHighlight(int slot, int segment);

@@ -42,6 +42,8 @@ struct ShapeScene::Impl {
     bool skeletonVisible = true;
     vtkSmartPointer<vtkActor> placement;  // the evaluated animal placement, base frame
     bool placementVisible = true;
+    vtkSmartPointer<vtkActor> result;     // the merged design result, base frame
+    bool resultVisible = true;
     std::function<void()> changed;
 
     void notify() const {

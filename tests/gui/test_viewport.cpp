@@ -168,6 +168,46 @@ private slots:
         QVERIFY(!scene.hasPlacement());
     }
 
+    void resultReplacesTheShapesUntilHidden() {
+        ShapeScene scene;
+        scene.setBackground(Qt::white);
+        scene.setColorMode(SceneColorMode::Plain);  // grey shapes, told apart from the result's clay
+        scene.setSkeletonVisible(false);            // its joints are yellow
+        scene.setShape(BaseSlot, &chair_);
+        scene.setShape(AnimalSlot, &horse_);
+        Viewport view;
+        view.setScene(&scene);
+        // Clay: red well above blue (the grey shapes have r ≈ b).
+        auto clay = [](int r, int g, int b) { return r > 90 && r > b + 40 && g > b + 15; };
+        const QImage shapes = render(view);
+        QCOMPARE(countWhere(shapes, clay), 0);
+        // Any mesh stands for the merged object: the stool, in the base's frame.
+        const zm::Shape stool = zm::makeDefaultShape("stool");
+        scene.setResult(&stool.mesh);
+        QVERIFY(scene.hasResult());
+        scene.resetCamera();
+        const QImage merged = view.grabImage();
+        keep(merged, "viewport-result");
+        const int clayPixels = countWhere(merged, clay);
+        qInfo("result: %d clay pixels", clayPixels);
+        QVERIFY(clayPixels > merged.width() * merged.height() / 30);
+        // Base and animal are hidden: nothing grey is left (above the legend's line).
+        auto grey = [](int r, int g, int b) { return r > 90 && r < 235 && std::abs(r - b) < 12 && std::abs(r - g) < 12; };
+        const int greyBefore = countWhere(shapes.copy(0, 0, shapes.width(), shapes.height() - 40), grey);
+        const int greyAfter = countWhere(merged.copy(0, 0, merged.width(), merged.height() - 40), grey);
+        qInfo("grey pixels: %d with the shapes, %d with the result", greyBefore, greyAfter);
+        QVERIFY(greyBefore > clayPixels / 4);
+        QVERIFY(greyAfter < greyBefore / 50);
+        const PickResult p = view.glWidget()->pickAt(QPoint(view.glWidget()->width() / 2, view.glWidget()->height() / 2));
+        QVERIFY(!p.hit());  // the result is not pickable, the shapes are hidden
+        scene.setResultVisible(false);
+        QCOMPARE(countWhere(view.grabImage(), clay), 0);
+        scene.setResultVisible(true);
+        scene.setResult(nullptr);
+        QVERIFY(!scene.hasResult());
+        QCOMPARE(countWhere(view.grabImage(), clay), 0);
+    }
+
     void pickReturnsAFaceOfTheRightShape() {
         ShapeScene scene;
         scene.setShape(BaseSlot, &chair_);
