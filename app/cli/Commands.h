@@ -29,5 +29,8 @@ int runZone(const Args& args);
 int runDesign(const Args& args);
 int runLibraryIndex(const Args& args);  // args after "library index"
 int runRank(const Args& args);
+int runSearch(const Args& args);
+int runRefine(const Args& args);
+int runAnnotate(const Args& args);
 
 }  // namespace zm::cli

@@ -1,15 +1,16 @@
 // `zoomorph design --base SHAPE --animal SHAPE -o RESULT.(ply|obj|stl|off) [options]`
-// The main job, end to end: placement search → CMA-ES refinement → full-resolution
+// The main job, end to end: correspondence search → CMA-ES refinement → full-resolution
 // deformation → removals and volumetric merge → export, report and picture.
+// --start PHI.json skips the search and refines from a (possibly hand-edited) configuration.
 #include "ArgParser.h"
 #include "Commands.h"
-#include "PluginSupport.h"
+#include "DesignSupport.h"
 #include "RenderSupport.h"
-#include "ShapeArgument.h"
 
 #include "core/Error.h"
 #include "energy/EnergyEvaluator.h"
-#include "io/AtomicFile.h"
+#include "energy/FullResolution.h"
+#include "io/MeshIO.h"
 #include "merge/Printability.h"
 #include "merge/VolumetricMerge.h"
 #include "optimize/DesignOptimizer.h"
@@ -18,38 +19,21 @@
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
+#include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 
 namespace zm::cli {
-namespace {
-
-std::atomic<bool> gInterrupted{false};
-void onInterrupt(int) { gInterrupted = true; }
-
-nlohmann::ordered_json energyJson(const EnergyBreakdown& e) {
-    nlohmann::ordered_json j;
-    j["total"] = e.valid() ? nlohmann::ordered_json(e.total) : nlohmann::ordered_json("inf");
-    for (const TermValue& t : e.terms)
-        j["terms"][t.id] = {{"value", std::isfinite(t.value) ? nlohmann::ordered_json(t.value) : nlohmann::ordered_json("inf")},
-                            {"weight", t.weight}, {"disabled", t.disabled}};
-    return j;
-}
-
-}  // namespace
 
 int runDesign(const Args& args) {
     ArgParser p;
-    p.option("base").option("animal", true).option("output").option("weights").option("seed").option("voxel")
-        .option("report").option("render").option("export-parts").option("generations").option("proxy-faces")
-        .option("remove-base-segment", true).option("threads").option("plugin-path", true).option("base-seg")
-        .option("animal-seg").option("refine-step").flag("smooth");
+    declareDesignOptions(p);
+    p.option("output").option("voxel").option("report").option("render").option("export-parts")
+        .option("remove-base-segment", true).option("start").flag("smooth");
     p.parse(args);
     if (!p.has("base") || !p.has("animal") || !p.has("output") || !p.positionals().empty())
-        throw UsageError("", "usage: zoomorph design --base SHAPE --animal SHAPE -o RESULT.ply [--weights T=W,...] [--seed N] [--voxel SIZE] [--report R.json] [--render P.png] [--export-parts DIR]");
+        throw UsageError("", "usage: zoomorph design --base SHAPE --animal SHAPE -o RESULT.ply [--weights T=W,...] [--seed N] [--voxel SIZE] [--report R.json] [--render P.png] [--export-parts DIR] [--start PHI.json]");
     if (p.values("animal").size() > 1)
         throw UsageError("", "several animals on one base are not supported yet (give one --animal)");
     if (p.has("smooth"))
@@ -57,18 +41,7 @@ int runDesign(const Args& args) {
     const std::string output = p.value("output");
     if (!formatFromPath(output) || output.ends_with(".gltf") || output.ends_with(".glb"))
         throw UsageError("", "cannot write '" + output + "' (use .ply .obj .stl .off)");
-
-    OptimizerOptions options;
-    options.seed = static_cast<std::uint64_t>(p.number("seed", 1, 0, 1e18));
-    options.maxGenerations = static_cast<int>(p.number("generations", 150, 0, 100000));
-    options.threads = static_cast<int>(p.number("threads", 2, 1, 64));
-    options.initialStep = p.number("refine-step", options.initialStep, 1e-6, 1.0);
-    if (p.has("weights")) options.weights = parseWeights(p.value("weights"));
-    ProblemOptions problemOptions;
-    problemOptions.baseProxyFaces = problemOptions.animalProxyFaces =
-        static_cast<int>(p.number("proxy-faces", 3000, 0, 1e7));
-    // Reproducible optimisation: every evaluation independent of the previous one.
-    problemOptions.deformerParameters["warm-start"] = 0;
+    const OptimizerOptions options = optimizerOptionsFrom(p);
     std::vector<int> removals;
     for (const std::string& s : p.values("remove-base-segment")) {
         try {
@@ -78,38 +51,37 @@ int runDesign(const Args& args) {
         }
     }
 
-    std::signal(SIGINT, onInterrupt);
+    installInterruptHandler();
     const auto t0 = std::chrono::steady_clock::now();
-    const LoadedShape base = resolveShapeArgument(p.value("base"), {p.value("base-seg"), ""});
-    const LoadedShape animal = resolveShapeArgument(p.values("animal")[0], {p.value("animal-seg"), ""});
+    DesignSetup setup = prepareDesign(p);
+    const LoadedShape& base = setup.base;
+    const LoadedShape& animal = setup.animal;
+    PluginHost& host = *setup.host;
+    const DesignProblem& problem = *setup.problem;
     for (int id : removals) {
         const auto ids = base.shape.segmentIds();
         if (std::find(ids.begin(), ids.end(), id) == ids.end())
             throw UsageError("", "option --remove-base-segment: the base has no segment " + std::to_string(id));
     }
-    PluginHost host;
-    loadPlugins(host, p.values("plugin-path"));
-    std::cerr << "[prepare] " << base.shape.name << " + " << animal.shape.name << "\n";
-    DesignProblem problem(base.shape, animal.shape, problemOptions);
     DesignOptimizer optimizer(problem, host, options);
-    const OptimizerResult opt = optimizer.run(
-        [](const OptimizerProgress& pr) {
-            if (pr.stage == "refine")
-                std::cerr << "\r[refine] generation " << pr.step << "/" << pr.steps << "  E = " << pr.bestEnergy << "   " << std::flush;
-            else
-                std::cerr << "[" << pr.stage << "] placements\n";
-        },
-        &gInterrupted);
+    OptimizerResult opt;
+    if (p.has("start")) {
+        opt.searched = readConfigurationFor(p.value("start"), problem);
+        if (opt.searched.deformationNormalizer > 0) optimizer.pool().setDeformationNormalizer(opt.searched.deformationNormalizer);
+        opt.searchedEnergy = optimizer.pool()[0].evaluate(opt.searched, options.weights);
+        const auto t1 = std::chrono::steady_clock::now();
+        opt.refined = optimizer.refine(opt.searched, opt, printOptimizerProgress, &gInterrupted);
+        opt.refinedEnergy = optimizer.pool()[0].evaluate(opt.refined, options.weights);
+        opt.refineSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    } else {
+        opt = optimizer.run(printOptimizerProgress, &gInterrupted);
+    }
     std::cerr << "\n[refine] E " << opt.searchedEnergy.total << " -> " << opt.refinedEnergy.total << " in "
               << opt.generations << " generations\n";
 
     // Full-resolution deformation with the refined configuration.
-    auto fullDeformer = host.createDeformer(problem.deformerId());
-    fullDeformer->bind(problem.fullRig(), sdk::defaultsOf(fullDeformer->parameters()));
-    TriangleMesh deformedAnimal = problem.animal().mesh;
-    fullDeformer->deform({opt.refined.animalHandles.data(), opt.refined.animalHandles.size()}, deformedAnimal.vertices);
-    Shape deformedBase = problem.base();
-    problem.fullBaseModel().deform(opt.refined.baseScales, deformedBase.mesh.vertices);
+    const TriangleMesh deformedAnimal = deformedFullAnimal(problem, host, opt.refined);
+    Shape deformedBase = deformedFullBase(problem, opt.refined);
 
     MergeInputs in;
     in.base = deformedBase.mesh;
@@ -157,7 +129,11 @@ int runDesign(const Args& args) {
         j["seed"] = options.seed;
         j["configuration"] = nlohmann::ordered_json::parse(configurationToJson(opt.refined));
         j["energy"] = {{"afterSearch", energyJson(opt.searchedEnergy)}, {"afterRefinement", energyJson(opt.refinedEnergy)}};
-        j["search"] = {{"method", "placement (turns × scales × lifts)"}, {"placements", opt.placementsTried}};
+        j["correspondence"] = correspondenceJson(opt.refined.correspondence, problem);
+        if (p.has("start"))
+            j["search"] = {{"method", "none: refined from " + p.value("start")}};
+        else
+            j["search"] = searchJson(opt.search, problem, options.weights, 10);
         j["refinement"] = {{"generations", opt.generations}, {"evaluations", opt.evaluations}, {"history", opt.history}};
         j["removals"] = {{"baseSegments", removals}, {"restrictedAnimalVoxels", merged.stats.restrictedAnimalVoxels},
                          {"looseFragmentsRemoved", debris}};
@@ -172,8 +148,7 @@ int runDesign(const Args& args) {
                         {"mergeSeconds", merged.stats.seconds},
                         {"totalSeconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
         j["voxelSize"] = merged.stats.voxelSize;
-        const std::string text = j.dump(2) + "\n";
-        writeFileAtomically(p.value("report"), [&](std::ostream& out) { out << text; });
+        writeJsonFile(p.value("report"), j);
     }
     return kExitOk;  // printability problems are warnings and in the report
 }

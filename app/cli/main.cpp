@@ -17,7 +17,14 @@ usage: zoomorph COMMAND [ARGS...]
 commands:
   design --base SHAPE --animal SHAPE -o RESULT.ply [--render P.png] [--report R.json] [--export-parts DIR]
          [--weights TERM=W,...] [--seed N] [--voxel SIZE] [--generations N] [--remove-base-segment ID]
+         [--start PHI.json] [--search-nodes N] [--search-seconds S]
         the main job: search, refinement, removals and volumetric merge, end to end
+  search --base SHAPE --animal SHAPE -o PHI.json [--report R.json] [--weights TERM=W,...] [--search-nodes N]
+        the correspondence tree search (Section 7.1): the best configuration and its correspondence
+  refine --base SHAPE --animal SHAPE --configuration PHI.json -o REFINED.json [--report R.json] [--seed N]
+        CMA-ES refinement (Section 7.2) from a configuration, e.g. one whose pose you edited or pinned
+  annotate MESH [-o DIR] [--role base|animal] [--up AXIS] [--json]
+        automatic segmentation, skeleton, skinning weights and upright suggestion for an imported mesh
   info SHAPE [--seg FILE] [--annotations FILE] [--json]
         mesh and annotation summary with validation (open, non-manifold, components ...)
   convert IN OUT [--seg FILE] [--up AXIS] [--rotate AXIS:DEG] [--ascii] [--mesh-only]
@@ -61,6 +68,9 @@ int dispatch(const std::string& command, const zm::cli::Args& rest) {
     if (command == "zone") return runZone(rest);
     if (command == "design") return runDesign(rest);
     if (command == "rank") return runRank(rest);
+    if (command == "search") return runSearch(rest);
+    if (command == "refine") return runRefine(rest);
+    if (command == "annotate") return runAnnotate(rest);
     throw zm::UsageError("", "unknown command '" + command + "' (see zoomorph --help)");
 }
 

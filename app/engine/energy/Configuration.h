@@ -15,12 +15,17 @@ struct Configuration {
     /// φ_a: positions of the animal deformer's handles (LBS: joints; FFD: lattice points),
     /// in the base's coordinate frame.
     std::vector<Vec3> animalHandles;
+    /// Uniform scale σ of the animal about its placed centre (energy/AnimalScale.h).
+    double animalScale = 1;
     /// φ_b: the base deformation model's free scale variables (all 1 = undeformed).
     std::vector<double> baseScales;
     /// The correspondence c of Section 7.1: (animal segment id, base segment id) pairs.
     std::vector<std::pair<int, int>> correspondence;
     /// Handles the user pinned (pose constraints, Section 9): their positions are fixed.
     std::vector<int> pinnedHandles;
+    /// D_m of Eq. (3) found by the correspondence search (0: unknown), so that a later
+    /// refinement of this configuration measures deformation on the same scale.
+    double deformationNormalizer = 0;
     /// Informational: which shapes and deformer this configuration belongs to.
     std::string baseName, animalName, deformer;
 };

@@ -20,10 +20,12 @@ std::string configurationToJson(const Configuration& c) {
     if (!c.deformer.empty()) j["deformer"] = c.deformer;
     auto& handles = j["animalHandles"] = nlohmann::ordered_json::array();
     for (const Vec3& h : c.animalHandles) handles.push_back({h.x(), h.y(), h.z()});
+    if (c.animalScale != 1.0) j["animalScale"] = c.animalScale;
     j["baseScales"] = c.baseScales;
     auto& corr = j["correspondence"] = nlohmann::ordered_json::array();
     for (const auto& [a, b] : c.correspondence) corr.push_back({{"animal", a}, {"base", b}});
     j["pinnedHandles"] = c.pinnedHandles;
+    if (c.deformationNormalizer > 0) j["deformationNormalizer"] = c.deformationNormalizer;
     return j.dump(2) + "\n";
 }
 
@@ -40,7 +42,8 @@ Configuration parseConfigurationJson(const std::string& text, const std::string&
     };
     if (!j.is_object()) throw InputError(name, "a configuration must be a JSON object");
     static const std::set<std::string> known{"format", "version", "base", "animal", "deformer", "animalHandles",
-                                             "baseScales", "correspondence", "pinnedHandles"};
+                                             "baseScales", "correspondence", "pinnedHandles",
+                                             "deformationNormalizer", "animalScale"};
     for (auto it = j.begin(); it != j.end(); ++it)
         if (!known.count(it.key()) && it.key().rfind("x-", 0) != 0) fail(it.key(), "unknown key");
     if (j.contains("format") && j["format"] != "zoomorph-configuration") fail("format", "expected \"zoomorph-configuration\"");
@@ -92,6 +95,18 @@ Configuration parseConfigurationJson(const std::string& text, const std::string&
             if (!v.is_number_integer() || v.get<int>() < 0) fail("pinnedHandles", "expected non-negative integers");
             c.pinnedHandles.push_back(v.get<int>());
         }
+    }
+    if (j.contains("animalScale")) {
+        const json& d = j["animalScale"];
+        if (!d.is_number() || !(d.get<double>() > 0) || !std::isfinite(d.get<double>()))
+            fail("animalScale", "expected a positive number");
+        c.animalScale = d.get<double>();
+    }
+    if (j.contains("deformationNormalizer")) {
+        const json& d = j["deformationNormalizer"];
+        if (!d.is_number() || !(d.get<double>() > 0) || !std::isfinite(d.get<double>()))
+            fail("deformationNormalizer", "expected a positive number");
+        c.deformationNormalizer = d.get<double>();
     }
     return c;
 }

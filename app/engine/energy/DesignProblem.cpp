@@ -64,6 +64,7 @@ DesignProblem::DesignProblem(const Shape& base, const Shape& animal, const Probl
     if (!(animalDiagonal > 0)) throw InputError(animal_.name, "the animal mesh has zero size");
     placementScale_ = baseBox.diagonal().norm() / animalDiagonal;
     placementOffset_ = baseBox.center() - placementScale_ * animalBox.center();
+    animalCentre_ = baseBox.center();
     for (Vec3& v : animal_.mesh.vertices) v = placementScale_ * v + placementOffset_;
     if (animal_.annotations.lbs)
         for (Vec3& j : animal_.annotations.lbs->skeleton.joints) j = placementScale_ * j + placementOffset_;

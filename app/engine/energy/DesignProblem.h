@@ -64,6 +64,9 @@ public:
     /// The similarity that placed the animal: p_placed = scale · p + offset.
     double placementScale() const { return placementScale_; }
     const Vec3& placementOffset() const { return placementOffset_; }
+    /// The centre about which Configuration::animalScale scales the animal (its placed
+    /// bounding-box centre, which is the base's bounding-box centre).
+    const Vec3& animalCentre() const { return animalCentre_; }
 
 private:
     sdk::AnimalRig rigFor(const Shape& shape, const Eigen::MatrixXd* weights) const;
@@ -82,6 +85,7 @@ private:
     double geodesicDiameter_ = 1;
     double placementScale_ = 1;
     Vec3 placementOffset_ = Vec3::Zero();
+    Vec3 animalCentre_ = Vec3::Zero();
 };
 
 }  // namespace zm

@@ -1,6 +1,7 @@
 #include "energy/EnergyEvaluator.h"
 
 #include "core/Error.h"
+#include "energy/AnimalScale.h"
 #include "energy/SalienceViews.h"
 #include "vdr/ZoneField.h"
 
@@ -37,10 +38,21 @@ public:
                                      " animal handles, the " + problem_.deformerId() + " deformer has " +
                                      std::to_string(restHandles_.size()));
         haveAnimal_ = haveBase_ = haveZones_ = haveNormals_ = haveVisibility_ = haveValid_ = haveScales_ = false;
+        if (!(phi.animalScale > 0) || !std::isfinite(phi.animalScale))
+            throw UsageError("", "the configuration's animal scale must be a positive number");
+        unscaled_ = unscaledHandles(phi, problem_.animalCentre());
+        if (phi.animalScale != restScale_) {
+            // The rest the deformation energy compares against, scaled like the animal.
+            scaledRest_ = animalRest_;
+            scaleAbout(scaledRest_, phi.animalScale, problem_.animalCentre());
+            scaledRestHandles_ = restHandles_;
+            scaleAbout(scaledRestHandles_, phi.animalScale, problem_.animalCentre());
+            restScale_ = phi.animalScale;
+        }
     }
 
     // ---- animal
-    sdk::MeshView animalRest() override { return view(animalRest_, animalFaces_); }
+    sdk::MeshView animalRest() override { return view(restScale_ == 1.0 ? animalRest_ : scaledRest_, animalFaces_); }
     sdk::MeshView animalDeformed() override {
         ensureAnimal();
         return view(animalDeformed_, animalFaces_);
@@ -60,18 +72,21 @@ public:
     sdk::ArrayView<std::uint8_t> animalFaceSalient() override {
         return {problem_.animalFaceSalient().data(), problem_.animalFaceSalient().size()};
     }
-    sdk::ArrayView<Eigen::Vector3d> animalRestHandles() override { return {restHandles_.data(), restHandles_.size()}; }
+    sdk::ArrayView<Eigen::Vector3d> animalRestHandles() override {
+        const std::vector<Vec3>& h = restScale_ == 1.0 ? restHandles_ : scaledRestHandles_;
+        return {h.data(), h.size()};
+    }
     sdk::ArrayView<Eigen::Vector3d> animalHandles() override {
         return {phi_->animalHandles.data(), phi_->animalHandles.size()};
     }
     bool animalDeformationValid() override {
         if (!haveValid_) {
-            valid_ = deformer_.valid(animalHandles());
+            valid_ = deformer_.valid({unscaled_.data(), unscaled_.size()});  // C(φ_a) on the unscaled skeleton
             haveValid_ = true;
         }
         return valid_;
     }
-    double animalGeodesicDiameter() override { return problem_.animalGeodesicDiameter(); }
+    double animalGeodesicDiameter() override { return phi_->animalScale * problem_.animalGeodesicDiameter(); }
     double deformationNormalizer() override { return normalizer_; }
 
     // ---- base
@@ -152,7 +167,8 @@ private:
     }
     void ensureAnimal() {
         if (haveAnimal_) return;
-        deformer_.deform(animalHandles(), animalDeformed_);
+        deformer_.deform({unscaled_.data(), unscaled_.size()}, animalDeformed_);
+        if (phi_->animalScale != 1.0) scaleAbout(animalDeformed_, phi_->animalScale, problem_.animalCentre());
         haveAnimal_ = true;
     }
     void ensureBase() {
@@ -176,6 +192,8 @@ private:
     SalienceViews views_;
     const Configuration* phi_ = nullptr;
     std::vector<Vec3> animalRest_, animalDeformed_, baseDeformed_, normals_, restHandles_, scales_;
+    std::vector<Vec3> unscaled_, scaledRest_, scaledRestHandles_;  // see AnimalScale.h
+    double restScale_ = 1;
     std::vector<Tri> baseFaces_, animalFaces_;
     ZoneQueryResult result_;
     std::vector<std::uint8_t> drawn_;

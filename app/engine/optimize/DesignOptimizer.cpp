@@ -26,7 +26,7 @@ void checkCancel(const std::atomic<bool>* cancel) {
 DesignOptimizer::DesignOptimizer(const DesignProblem& problem, PluginHost& host, const OptimizerOptions& options)
     : problem_(problem), options_(options), pool_(problem, host, options.threads) {}
 
-Configuration DesignOptimizer::searchPlacement(EnergyBreakdown& energy, int& tried) {
+std::vector<Configuration> DesignOptimizer::placementCandidates() {
     const Configuration rest = pool_[0].restConfiguration();
     const auto box = problem_.base().mesh.bounds();
     const Vec3 centre = box.center();
@@ -62,27 +62,24 @@ Configuration DesignOptimizer::searchPlacement(EnergyBreakdown& energy, int& tri
                 for (Vec3& h : c.animalHandles) h = centre + scale * (R * (h - centre)) + lift * height * up;
                 candidates.push_back(c);
             }
-    // D_m (Eq. 3): the median animal deformation energy met in the search (with D_m = 1).
-    pool_.setDeformationNormalizer(1.0);
-    std::vector<EnergyBreakdown> raw = pool_.evaluateBreakdowns(candidates, options_.weights);
-    std::vector<double> deformations;
-    for (const auto& e : raw) {
-        const double d = e.term("animal-deformation");
-        if (std::isfinite(d) && d > 0) deformations.push_back(d);
-    }
-    double dm = 1.0;
-    if (!deformations.empty()) {
-        std::nth_element(deformations.begin(), deformations.begin() + deformations.size() / 2, deformations.end());
-        dm = deformations[deformations.size() / 2];
-    }
-    pool_.setDeformationNormalizer(dm);
-    const std::vector<EnergyBreakdown> scored = pool_.evaluateBreakdowns(candidates, options_.weights);
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < scored.size(); ++i)
-        if (scored[i].total < scored[best].total) best = i;
-    tried = static_cast<int>(candidates.size());
-    energy = scored[best];
-    return candidates[best];
+    return candidates;
+}
+
+CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::function<void(const OptimizerProgress&)>& progress,
+                                                                 const std::atomic<bool>* cancel) {
+    CorrespondenceSearchOptions o;
+    o.nodeBudget = options_.searchNodeBudget;
+    o.timeBudgetSeconds = options_.searchSeconds;
+    o.maxDepth = options_.searchMaxDepth;
+    o.weights = options_.weights;
+    o.minGlobalScale = options_.minAnimalScale;
+    o.maxGlobalScale = options_.maxAnimalScale;
+    CorrespondenceSearch search(problem_, pool_, o);
+    return search.run(options_.placementRoots ? placementCandidates() : std::vector<Configuration>{},
+                      [&](const SearchProgress& s) {
+                          if (progress) progress({"search", s.nodes, s.budget, s.bestEnergy});
+                      },
+                      cancel);
 }
 
 Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResult& result,
@@ -97,17 +94,26 @@ Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResul
         if (!pinned[h]) free.push_back(h);
     const int nHandles = static_cast<int>(free.size()) * 3;
     const int nScales = static_cast<int>(start.baseScales.size());
-    // x = [handle offsets / diagonal, log base scales]; x = 0 is the start.
+    // x = [handle offsets / diagonal, log base scales, log animal-scale change]; x = 0 is
+    // the start. A change of the animal's scale carries the handles with it (about the
+    // animal's centre), so it costs no deformation by itself.
+    const Vec3& centre = problem_.animalCentre();
     auto toConfiguration = [&](const Eigen::VectorXd& x) {
         Configuration c = start;
+        const double ratio = std::clamp(std::exp(x[nHandles + nScales]), options_.minAnimalScale / start.animalScale,
+                                        options_.maxAnimalScale / start.animalScale);
+        c.animalScale = start.animalScale * ratio;
+        for (int h = 0; h < static_cast<int>(c.animalHandles.size()); ++h)
+            if (!pinned[h]) c.animalHandles[h] = centre + ratio * (start.animalHandles[h] - centre);
         for (std::size_t k = 0; k < free.size(); ++k)
             c.animalHandles[free[k]] += diagonal * Vec3(x[3 * k], x[3 * k + 1], x[3 * k + 2]);
         for (int s = 0; s < nScales; ++s) c.baseScales[s] = start.baseScales[s] * std::exp(x[nHandles + s]);
         return c;
     };
-    CmaEs cma(Eigen::VectorXd::Zero(nHandles + nScales), options_.initialStep, options_.seed);
+    const int dimension = nHandles + nScales + 1;
+    CmaEs cma(Eigen::VectorXd::Zero(dimension), options_.initialStep, options_.seed);
     double startEnergy = pool_.evaluate({start}, options_.weights)[0];
-    Eigen::VectorXd bestX = Eigen::VectorXd::Zero(nHandles + nScales);
+    Eigen::VectorXd bestX = Eigen::VectorXd::Zero(dimension);
     double bestEnergy = startEnergy;
     result.history.clear();
     for (int g = 0; g < options_.maxGenerations; ++g) {
@@ -139,11 +145,15 @@ Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResul
 OptimizerResult DesignOptimizer::run(const std::function<void(const OptimizerProgress&)>& progress,
                                      const std::atomic<bool>* cancel) {
     OptimizerResult r;
-    auto t0 = std::chrono::steady_clock::now();
-    if (progress) progress({"search", 0, 1, 0});
-    r.searched = searchPlacement(r.searchedEnergy, r.placementsTried);
-    r.evaluations += 2 * r.placementsTried;
-    r.searchSeconds = seconds(t0);
+    r.search = searchCorrespondence(progress, cancel);
+    if (r.search.best < 0)
+        throw InputError(problem_.animal().name, "no feasible configuration: every correspondence and placement has infinite energy "
+                                                 "(the animal's deformation is invalid everywhere; check its skeleton)");
+    r.searched = r.search.bestNode().phi;
+    for (const CorrespondenceNode& n : r.search.nodes) r.placementsTried += n.placement;
+    r.evaluations += static_cast<int>(r.search.nodes.size());
+    r.searchSeconds = r.search.seconds;
+    r.searchedEnergy = pool_[0].evaluate(r.searched, options_.weights);
     checkCancel(cancel);
     auto t1 = std::chrono::steady_clock::now();
     r.refined = refine(r.searched, r, progress, cancel);

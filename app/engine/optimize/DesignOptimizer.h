@@ -1,15 +1,18 @@
 #pragma once
-// Search and refinement of the configuration (Sections 7.1–7.2), as far as built today:
+// Search and refinement of the configuration (Sections 7.1–7.2):
 //
-//  * Placement search (a stand-in for the correspondence tree search of Section 7.1,
-//    which is not implemented yet): rigid placements of the animal on the base — turns
-//    about the up axis by multiples of 90°, vertical offsets and uniform scales — each
-//    evaluated with the full energy; the lowest is the start φ̂. D_m (Eq. 3) is set
-//    from the median animal deformation energy of the refinement's first generation.
+//  * Correspondence search (CorrespondenceSearch.h): the tree search over symmetric
+//    segment correspondences. Rigid placements of the animal on the base (turns about the
+//    up axis by multiples of 90°, standing on the base's floor at a few heights, or
+//    centred at a few scales and lifts) are scored alongside as extra roots, so a pair
+//    whose segments correspond poorly still gets a sensible start. The lowest-energy node
+//    is φ̂; D_m (Eq. 3) is set by the search.
 //  * Refinement (Section 7.2): CMA-ES over all non-pinned handle offsets and the log
 //    base scales, candidates of a generation evaluated in parallel, stopping when the
 //    best energy has not decreased by more than `stallFraction` (10%) over the last
-//    `stallWindow` (25) generations, or after `maxGenerations`. Deterministic per seed.
+//    `stallWindow` (25) generations, or after `maxGenerations`. Deterministic per seed;
+//    never returns a configuration worse than its start.
+#include "optimize/CorrespondenceSearch.h"
 #include "optimize/ParallelEvaluation.h"
 
 #include <atomic>
@@ -27,6 +30,14 @@ struct OptimizerOptions {
     double stallFraction = 0.10;
     double initialStep = 0.005;  ///< CMA-ES σ₀ as a fraction of the base diagonal
     EnergyWeights weights;
+    int searchNodeBudget = 240;
+    double searchSeconds = 60;
+    int searchMaxDepth = 4;
+    bool placementRoots = true;  ///< score the rigid placements alongside the tree
+    /// Range of the animal's scale σ (relative to its placement, AnimalScale.h) in the
+    /// search and the refinement: without a bound the energy favours an animal shrunk
+    /// into a corner of the base, which hides gashes but is no zoomorphic design.
+    double minAnimalScale = 0.8, maxAnimalScale = 1.25;
 };
 
 struct OptimizerProgress {
@@ -36,7 +47,8 @@ struct OptimizerProgress {
 };
 
 struct OptimizerResult {
-    Configuration searched;  ///< φ̂ after the placement search
+    CorrespondenceSearchResult search;
+    Configuration searched;  ///< φ̂ after the correspondence search
     Configuration refined;   ///< after CMA-ES
     EnergyBreakdown searchedEnergy, refinedEnergy;
     int placementsTried = 0, generations = 0, evaluations = 0;
@@ -50,7 +62,11 @@ public:
     /// Throws Error("cancelled") when *cancel becomes true.
     OptimizerResult run(const std::function<void(const OptimizerProgress&)>& progress = {},
                         const std::atomic<bool>* cancel = nullptr);
-    Configuration searchPlacement(EnergyBreakdown& energy, int& tried);
+    /// The rigid placements scored as extra roots of the search (see above).
+    std::vector<Configuration> placementCandidates();
+    /// Section 7.1; sets the pool's D_m.
+    CorrespondenceSearchResult searchCorrespondence(const std::function<void(const OptimizerProgress&)>& progress,
+                                                    const std::atomic<bool>* cancel);
     Configuration refine(const Configuration& start, OptimizerResult& result,
                          const std::function<void(const OptimizerProgress&)>& progress, const std::atomic<bool>* cancel);
     EvaluatorPool& pool() { return pool_; }

@@ -25,16 +25,21 @@ std::vector<double> EvaluatorPool::evaluate(const std::vector<Configuration>& co
 std::vector<EnergyBreakdown> EvaluatorPool::evaluateBreakdowns(const std::vector<Configuration>& configs,
                                                                const EnergyWeights& weights) {
     std::vector<EnergyBreakdown> out(configs.size());
+    parallelFor(configs.size(), [&](EnergyEvaluator& e, std::size_t i) { out[i] = e.evaluate(configs[i], weights); });
+    return out;
+}
+
+void EvaluatorPool::parallelFor(std::size_t count, const std::function<void(EnergyEvaluator&, std::size_t)>& task) {
     const int n = size();
     std::vector<std::exception_ptr> errors(n);
     auto work = [&](int t) {
         try {
-            for (std::size_t i = t; i < configs.size(); i += n) out[i] = evaluators_[t]->evaluate(configs[i], weights);
+            for (std::size_t i = t; i < count; i += n) task(*evaluators_[t], i);
         } catch (...) {
             errors[t] = std::current_exception();
         }
     };
-    if (n == 1) {
+    if (n == 1 || count <= 1) {
         work(0);
     } else {
         std::vector<std::thread> threads;
@@ -44,7 +49,6 @@ std::vector<EnergyBreakdown> EvaluatorPool::evaluateBreakdowns(const std::vector
     }
     for (auto& e : errors)
         if (e) std::rethrow_exception(e);
-    return out;
 }
 
 }  // namespace zm

@@ -3,6 +3,7 @@
 // Candidate i always goes to evaluator i mod N, so results do not depend on timing.
 #include "energy/EnergyEvaluator.h"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -19,6 +20,9 @@ public:
     /// Total energies (weighted) of every configuration, in order.
     std::vector<double> evaluate(const std::vector<Configuration>& configs, const EnergyWeights& weights);
     std::vector<EnergyBreakdown> evaluateBreakdowns(const std::vector<Configuration>& configs, const EnergyWeights& weights);
+    /// Runs task(evaluator, i) for i in [0, count), item i on evaluator i mod size(), one
+    /// thread per evaluator; rethrows the first exception after all threads finished.
+    void parallelFor(std::size_t count, const std::function<void(EnergyEvaluator&, std::size_t)>& task);
 
 private:
     std::vector<std::unique_ptr<EnergyEvaluator>> evaluators_;

@@ -1,0 +1,157 @@
+#include "DesignSupport.h"
+
+#include "PluginSupport.h"
+#include "ShapeArgument.h"
+
+#include "core/Error.h"
+#include "io/AtomicFile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <iostream>
+
+namespace zm::cli {
+
+std::atomic<bool> gInterrupted{false};
+
+namespace {
+void onInterrupt(int) { gInterrupted = true; }
+
+std::string segmentName(const Shape& s, int id) {
+    auto it = s.annotations.segments.find(id);
+    return it == s.annotations.segments.end() || it->second.name.empty() ? "segment " + std::to_string(id) : it->second.name;
+}
+
+nlohmann::ordered_json number(double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json("inf");
+}
+}  // namespace
+
+void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
+
+void declareDesignOptions(ArgParser& p) {
+    p.option("base").option("animal", true).option("weights").option("seed").option("threads").option("generations")
+        .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("refine-step")
+        .option("search-nodes").option("search-seconds").option("search-depth");
+}
+
+OptimizerOptions optimizerOptionsFrom(const ArgParser& p) {
+    OptimizerOptions o;
+    o.seed = static_cast<std::uint64_t>(p.number("seed", 1, 0, 1e18));
+    o.maxGenerations = static_cast<int>(p.number("generations", 150, 0, 100000));
+    o.threads = static_cast<int>(p.number("threads", 2, 1, 64));
+    o.initialStep = p.number("refine-step", o.initialStep, 1e-6, 1.0);
+    o.searchNodeBudget = static_cast<int>(p.number("search-nodes", o.searchNodeBudget, 1, 1e6));
+    o.searchSeconds = p.number("search-seconds", o.searchSeconds, 0, 1e6);
+    o.searchMaxDepth = static_cast<int>(p.number("search-depth", o.searchMaxDepth, 1, 64));
+    if (p.has("weights")) o.weights = parseWeights(p.value("weights"));
+    return o;
+}
+
+DesignSetup prepareDesign(const ArgParser& p) {
+    if (!p.has("base") || !p.has("animal")) throw UsageError("", "--base SHAPE and --animal SHAPE are required");
+    if (p.values("animal").size() > 1)
+        throw UsageError("", "several animals on one base are not supported yet (give one --animal)");
+    ProblemOptions problemOptions;
+    problemOptions.baseProxyFaces = problemOptions.animalProxyFaces = static_cast<int>(p.number("proxy-faces", 3000, 0, 1e7));
+    // Reproducible optimisation: every evaluation independent of the previous one.
+    problemOptions.deformerParameters["warm-start"] = 0;
+    DesignSetup s;
+    s.base = resolveShapeArgument(p.value("base"), {p.value("base-seg"), ""});
+    s.animal = resolveShapeArgument(p.values("animal")[0], {p.value("animal-seg"), ""});
+    s.host = std::make_unique<PluginHost>();
+    loadPlugins(*s.host, p.values("plugin-path"));
+    std::cerr << "[prepare] " << s.base.shape.name << " + " << s.animal.shape.name << "\n";
+    s.problem = std::make_unique<DesignProblem>(s.base.shape, s.animal.shape, problemOptions);
+    return s;
+}
+
+void printOptimizerProgress(const OptimizerProgress& pr) {
+    if (pr.stage == "refine")
+        std::cerr << "\r[refine] generation " << pr.step << "/" << pr.steps << "  E = " << pr.bestEnergy << "   " << std::flush;
+    else
+        std::cerr << "\r[search] " << pr.step << "/" << pr.steps << " nodes  E = " << pr.bestEnergy << "   " << std::flush;
+}
+
+nlohmann::ordered_json energyJson(const EnergyBreakdown& e) {
+    nlohmann::ordered_json j;
+    j["total"] = number(e.total);
+    for (const TermValue& t : e.terms) j["terms"][t.id] = {{"value", number(t.value)}, {"weight", t.weight}, {"disabled", t.disabled}};
+    return j;
+}
+
+nlohmann::ordered_json correspondenceJson(const std::vector<std::pair<int, int>>& pairs, const DesignProblem& problem) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::array();
+    for (const auto& [a, b] : pairs)
+        j.push_back({{"animal", a}, {"animalName", segmentName(problem.animal(), a)}, {"base", b}, {"baseName", segmentName(problem.base(), b)}});
+    return j;
+}
+
+nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const DesignProblem& problem,
+                                  const EnergyWeights& weights, int top) {
+    nlohmann::ordered_json j;
+    j["method"] = "correspondence tree search (Section 7.1) with rigid placements as extra roots";
+    j["nodes"] = r.nodes.size();
+    j["expanded"] = r.expanded;
+    j["pruned"] = r.pruned;
+    j["budgetExhausted"] = r.budgetExhausted;
+    j["seconds"] = r.seconds;
+    j["deformationNormalizer"] = r.deformationNormalizer;
+    j["turns"] = r.turns;
+    auto symmetry = [](const BilateralSymmetry& s) {
+        nlohmann::ordered_json o;
+        o["symmetric"] = s.symmetric();
+        o["normalAxis"] = s.normalAxis;
+        o["coverage"] = s.coverage;
+        return o;
+    };
+    j["animalSymmetry"] = symmetry(r.animalSymmetry);
+    j["baseSymmetry"] = symmetry(r.baseSymmetry);
+    std::vector<int> order(r.nodes.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return r.nodes[a].total(weights) < r.nodes[b].total(weights); });
+    nlohmann::ordered_json best = nlohmann::ordered_json::array();
+    for (int k = 0; k < std::min<int>(top, static_cast<int>(order.size())); ++k) {
+        const CorrespondenceNode& n = r.nodes[order[k]];
+        nlohmann::ordered_json o;
+        o["node"] = order[k];
+        o["kind"] = n.placement ? "placement" : (n.pairs.empty() ? "root" : "correspondence");
+        o["turn"] = n.turn;
+        o["total"] = number(n.total(weights));
+        for (const TermValue& t : n.terms) o["terms"][t.id] = number(t.value);
+        o["correspondence"] = correspondenceJson(n.pairs, problem);
+        best.push_back(o);
+    }
+    j["best"] = best;
+    return j;
+}
+
+void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j) {
+    const std::string text = j.dump(2) + "\n";
+    writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem) {
+    Configuration c = readConfiguration(path);
+    const ShapeAnnotations& a = problem.animal().annotations;
+    const std::size_t handles = a.lbs ? a.lbs->skeleton.joints.size()
+                                      : static_cast<std::size_t>(a.ffd->nx) * a.ffd->ny * a.ffd->nz;
+    if (c.animalHandles.size() != handles)
+        throw InputError(path, "has " + std::to_string(c.animalHandles.size()) + " animal handles; the " + problem.deformerId() +
+                                   " deformer of '" + problem.animal().name + "' has " + std::to_string(handles));
+    if (static_cast<int>(c.baseScales.size()) != problem.baseModel().parameterCount())
+        throw InputError(path, "has " + std::to_string(c.baseScales.size()) + " base scales; the base '" + problem.base().name +
+                                   "' has " + std::to_string(problem.baseModel().parameterCount()));
+    for (int h : c.pinnedHandles)
+        if (h < 0 || h >= static_cast<int>(handles)) throw InputError(path, "pins handle " + std::to_string(h) + ", which does not exist");
+    const auto animalIds = problem.animal().segmentIds(), baseIds = problem.base().segmentIds();
+    for (const auto& [sa, sb] : c.correspondence)
+        if (std::find(animalIds.begin(), animalIds.end(), sa) == animalIds.end() ||
+            std::find(baseIds.begin(), baseIds.end(), sb) == baseIds.end())
+            throw InputError(path, "the correspondence pairs segments " + std::to_string(sa) + " and " + std::to_string(sb) +
+                                       ", which the shapes do not have");
+    return c;
+}
+
+}  // namespace zm::cli

@@ -1,0 +1,50 @@
+#pragma once
+// What `zoomorph design`, `search` and `refine` share: the common options, loading the
+// pair into a DesignProblem, and the JSON pieces of their reports (docs/cli.md).
+#include "ArgParser.h"
+
+#include "energy/DesignProblem.h"
+#include "optimize/DesignOptimizer.h"
+#include "pluginhost/PluginHost.h"
+#include "shape/ShapeIO.h"
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+namespace zm::cli {
+
+/// Declares --base --animal --weights --seed --threads --generations --proxy-faces
+/// --plugin-path --base-seg --animal-seg --refine-step --search-nodes --search-seconds
+/// --search-depth on p.
+void declareDesignOptions(ArgParser& p);
+OptimizerOptions optimizerOptionsFrom(const ArgParser& p);
+
+struct DesignSetup {
+    LoadedShape base, animal;
+    std::unique_ptr<PluginHost> host;
+    std::unique_ptr<DesignProblem> problem;
+};
+/// Loads both shapes and the plugins and prepares the problem; throws with the file named.
+DesignSetup prepareDesign(const ArgParser& p);
+
+/// Set by Ctrl-C after installInterruptHandler(); long work polls it.
+extern std::atomic<bool> gInterrupted;
+void installInterruptHandler();
+
+/// Prints search and refinement progress on stderr.
+void printOptimizerProgress(const OptimizerProgress& progress);
+
+nlohmann::ordered_json energyJson(const EnergyBreakdown& e);
+/// The correspondence with segment names, e.g. [{"animal": 4, "animalName": "leg-front-left", ...}].
+nlohmann::ordered_json correspondenceJson(const std::vector<std::pair<int, int>>& pairs, const DesignProblem& problem);
+/// Summary of the search: nodes, pruned, D_m, symmetry, timings, the `top` best nodes.
+nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const DesignProblem& problem,
+                                  const EnergyWeights& weights, int top);
+void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j);
+/// Reads a configuration and checks it fits the problem (handle and scale counts).
+Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem);
+
+}  // namespace zm::cli

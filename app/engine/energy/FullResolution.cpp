@@ -1,0 +1,25 @@
+#include "energy/FullResolution.h"
+
+#include "energy/AnimalScale.h"
+
+namespace zm {
+
+TriangleMesh deformedFullAnimal(const DesignProblem& problem, PluginHost& host, const Configuration& phi) {
+    auto deformer = host.createDeformer(problem.deformerId());
+    sdk::ParameterValues params = sdk::defaultsOf(deformer->parameters());
+    for (const auto& [name, value] : problem.options().deformerParameters) params.set(name, value);
+    deformer->bind(problem.fullRig(), params);
+    TriangleMesh animal = problem.animal().mesh;
+    const std::vector<Vec3> handles = unscaledHandles(phi, problem.animalCentre());
+    deformer->deform({handles.data(), handles.size()}, animal.vertices);
+    if (phi.animalScale != 1.0) scaleAbout(animal.vertices, phi.animalScale, problem.animalCentre());
+    return animal;
+}
+
+Shape deformedFullBase(const DesignProblem& problem, const Configuration& phi) {
+    Shape base = problem.base();
+    problem.fullBaseModel().deform(phi.baseScales, base.mesh.vertices);
+    return base;
+}
+
+}  // namespace zm

@@ -1,0 +1,329 @@
+#include "optimize/CorrespondenceSearch.h"
+
+#include "core/Error.h"
+#include "energy/AnimalScale.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <set>
+
+namespace zm {
+namespace {
+
+using Pairs = std::vector<std::pair<int, int>>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+const SegmentPoints* findSegment(const std::vector<SegmentPoints>& segments, int id) {
+    for (const SegmentPoints& s : segments)
+        if (s.id == id) return &s;
+    return nullptr;
+}
+
+}  // namespace
+
+double CorrespondenceNode::total(const EnergyWeights& weights) const {
+    if (terms.empty()) return kInf;
+    double sum = 0;
+    for (const TermValue& t : terms) {
+        if (t.disabled) continue;
+        auto it = weights.find(t.id);
+        const double w = it == weights.end() ? 1.0 : it->second;
+        if (w == 0) continue;
+        if (!std::isfinite(t.value)) return kInf;
+        sum += w * t.value;
+    }
+    return sum;
+}
+
+bool CorrespondenceNode::feasible() const { return std::isfinite(total({})); }
+
+int selectBestNode(const CorrespondenceSearchResult& result, const EnergyWeights& weights) {
+    int best = -1;
+    double bestTotal = kInf;
+    for (int i = 0; i < static_cast<int>(result.nodes.size()); ++i) {
+        const double t = result.nodes[i].total(weights);
+        if (t < bestTotal) bestTotal = t, best = i;
+    }
+    return best;
+}
+
+CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, EvaluatorPool& pool,
+                                           const CorrespondenceSearchOptions& options)
+    : problem_(problem), pool_(pool), options_(options) {
+    const Shape& animal = problem.animalProxy();
+    const Shape& base = problem.baseProxy();
+    if (!animal.segmented())
+        throw InputError(problem.animal().name, "the correspondence search needs a segmented animal (NAME.seg or --animal-seg)");
+    animalSegments_ = segmentPoints(animal.mesh, animal.faceSegments, problem.animal().name);
+    baseSegments_ = segmentPoints(base.mesh, base.faceSegments, problem.base().name);
+    rest_ = pool_[0].restConfiguration();
+
+    const auto box = problem.base().mesh.bounds();
+    centre_ = box.center();
+    const int upAxis = problem.base().annotations.up.axis;
+    up_ = Vec3::Zero();
+    up_[upAxis] = problem.base().annotations.up.sign;
+    const double diagonal = box.diagonal().norm();
+    animalSymmetry_ = detectBilateralSymmetry(animalSegments_, upAxis, diagonal);
+    baseSymmetry_ = detectBilateralSymmetry(baseSegments_, upAxis, diagonal);
+    const bool symmetric = animalSymmetry_.symmetric() && baseSymmetry_.symmetric();
+
+    for (int turn = 0; turn < 4; ++turn) {
+        if (symmetric) {
+            Vec3 n = Vec3::Zero();
+            n[animalSymmetry_.normalAxis] = 1;
+            if (std::abs(turned(centre_ + n, turn)[baseSymmetry_.normalAxis] - centre_[baseSymmetry_.normalAxis]) < 0.5)
+                continue;  // this turn does not map the animal's mirror plane onto the base's
+        }
+        turns_.push_back(turn);
+    }
+
+    // Pair groups per turn (see the header).
+    for (int turn : turns_) {
+        std::vector<Pairs>& groups = groups_[turn];
+        // The side of the base's plane an animal segment lands on after the turn: its side
+        // of its own plane, times ±1 for whether the turn maps the animal's plane normal
+        // onto the base's normal or its opposite.
+        auto animalSide = [&](const SegmentPoints& a) {
+            const int m = animalSymmetry_.mirrorOf(a.id);
+            if (m < 0 || m == a.id) return 0;
+            Vec3 n = Vec3::Zero();
+            n[animalSymmetry_.normalAxis] = 1;
+            const double flip = turned(centre_ + n, turn)[baseSymmetry_.normalAxis] - centre_[baseSymmetry_.normalAxis];
+            const int own = a.centroid[animalSymmetry_.normalAxis] > animalSymmetry_.planeOffset ? 1 : -1;
+            return flip > 0 ? own : -own;
+        };
+        auto baseSide = [&](const SegmentPoints& b) {
+            const int m = baseSymmetry_.mirrorOf(b.id);
+            if (m < 0 || m == b.id) return 0;
+            return b.centroid[baseSymmetry_.normalAxis] > baseSymmetry_.planeOffset ? 1 : -1;
+        };
+        for (const SegmentPoints& a : animalSegments_)
+            for (const SegmentPoints& b : baseSegments_) {
+                if (!symmetric) {
+                    groups.push_back({{a.id, b.id}});
+                    continue;
+                }
+                const int sa = animalSide(a), sb = baseSide(b);
+                if (sa == 0 && sb == 0) {
+                    groups.push_back({{a.id, b.id}});
+                } else if (sa > 0 && sb > 0) {
+                    Pairs g{{a.id, b.id}, {animalSymmetry_.mirrorOf(a.id), baseSymmetry_.mirrorOf(b.id)}};
+                    std::sort(g.begin(), g.end());
+                    groups.push_back(g);
+                }
+            }
+        for (const Pairs& g : groups)
+            for (const auto& [a, b] : g) {
+                const auto key = std::make_tuple(turn, a, b);
+                if (alignments_.count(key)) continue;
+                const SegmentPoints* sa = findSegment(animalSegments_, a);
+                const SegmentPoints* sb = findSegment(baseSegments_, b);
+                std::vector<Vec3> source, target;
+                for (int v : sa->vertices) source.push_back(turned(animal.mesh.vertices[v], turn));
+                for (int v : sb->vertices) target.push_back(base.mesh.vertices[v]);
+                alignments_[key] = alignSegment(source, target, options_.alignment);
+            }
+    }
+}
+
+Vec3 CorrespondenceSearch::turned(const Vec3& p, int turn) const {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(turn * std::numbers::pi / 2, up_).toRotationMatrix();
+    return centre_ + R * (p - centre_);
+}
+
+const SegmentAlignment& CorrespondenceSearch::alignment(int turn, int animalSegment, int baseSegment) const {
+    auto it = alignments_.find({turn, animalSegment, baseSegment});
+    if (it == alignments_.end())
+        throw UsageError("", "no alignment for animal segment " + std::to_string(animalSegment) + " and base segment " +
+                                 std::to_string(baseSegment) + " at turn " + std::to_string(turn));
+    return it->second;
+}
+
+bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, EnergyEvaluator& evaluator,
+                                            Configuration& out) const {
+    out = rest_;
+    for (Vec3& h : out.animalHandles) h = turned(h, turn);
+    out.correspondence = pairs;
+    if (pairs.empty()) return true;
+    const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
+    std::vector<int> ids;
+    std::vector<Vec3> sources, targets;
+    for (const auto& [a, b] : pairs) {
+        const AxisAffineMap& map = alignment(turn, a, b).map;
+        for (int v : evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment)) {
+            ids.push_back(v);
+            sources.push_back(turned(rest[v], turn));
+            targets.push_back(map.apply(sources.back()));
+        }
+    }
+    // The whole animal follows the similarity x ↦ mt + σ (x − ms) that best carries the
+    // paired segments to their targets: σ becomes the animal's scale (AnimalScale.h), the
+    // translation moves the handles. The deformer then fits, in the unscaled frame, the
+    // handles that bring the paired segments onto their targets exactly while the rest of
+    // the animal deforms as rigidly as possible.
+    Vec3 ms = Vec3::Zero(), mt = Vec3::Zero();
+    for (std::size_t k = 0; k < sources.size(); ++k) ms += sources[k], mt += targets[k];
+    ms /= static_cast<double>(sources.size()), mt /= static_cast<double>(sources.size());
+    double sxy = 0, sxx = 0;
+    for (std::size_t k = 0; k < sources.size(); ++k) {
+        sxy += (sources[k] - ms).dot(targets[k] - mt);
+        sxx += (sources[k] - ms).squaredNorm();
+    }
+    const double sigma = std::clamp(sxx > 0 ? sxy / sxx : 1.0, options_.minGlobalScale, options_.maxGlobalScale);
+    const Vec3& c = problem_.animalCentre();
+    const Vec3 shift = (mt - c - sigma * (ms - c)) / sigma;  // the translation, in the unscaled frame
+    std::vector<Vec3> initial = out.animalHandles;
+    for (Vec3& h : initial) h += shift;
+    for (Vec3& t : targets) t = c + (t - c) / sigma;
+    std::vector<bool> pinned(initial.size(), false);
+    std::vector<Vec3> handles;
+    if (!evaluator.deformer().fitHandles(ids, targets, initial, pinned, handles)) return false;
+    // Targets from independent local transforms are rarely consistent, and meeting them
+    // exactly can break the skeleton (C(φ_a) = ∞). Then the pose moves only part of the
+    // way from the rigidly placed one towards the fitted one; a correspondence that stays
+    // invalid even half way is infeasible and its subtree is pruned.
+    const std::vector<Vec3> fitted = handles;
+    for (double t : {0.75, 0.5}) {
+        if (evaluator.deformer().valid({handles.data(), handles.size()})) break;
+        for (std::size_t h = 0; h < handles.size(); ++h) handles[h] = initial[h] + t * (fitted[h] - initial[h]);
+    }
+    scaleAbout(handles, sigma, c);
+    out.animalHandles = std::move(handles);
+    out.animalScale = sigma;
+    return true;
+}
+
+CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configuration>& extraRoots,
+                                                     const std::function<void(const SearchProgress&)>& progress,
+                                                     const std::atomic<bool>* cancel) {
+    const auto t0 = std::chrono::steady_clock::now();
+    CorrespondenceSearchResult r;
+    r.animalSymmetry = animalSymmetry_;
+    r.baseSymmetry = baseSymmetry_;
+    r.turns = turns_;
+    std::set<std::pair<int, Pairs>> seen;
+    auto checkCancel = [&] {
+        if (cancel && cancel->load()) throw CancelledError();
+    };
+
+    // Fits (when needed) and evaluates nodes [from, end) in parallel.
+    auto evaluateNodes = [&](std::size_t from) {
+        checkCancel();
+        const std::size_t count = r.nodes.size() - from;
+        pool_.parallelFor(count, [&](EnergyEvaluator& e, std::size_t k) {
+            CorrespondenceNode& n = r.nodes[from + k];
+            if (!n.placement && !configurationFor(n.pairs, n.turn, e, n.phi)) {
+                n.terms.clear();  // the deformer cannot fit: infeasible
+                return;
+            }
+            n.terms = e.evaluate(n.phi, options_.weights).terms;
+        });
+        for (std::size_t i = from; i < r.nodes.size(); ++i) r.pruned += !r.nodes[i].feasible();
+        if (progress) {
+            const int best = selectBestNode(r, options_.weights);
+            progress({static_cast<int>(r.nodes.size()), options_.nodeBudget, best >= 0 ? r.nodes[best].total(options_.weights) : kInf});
+        }
+    };
+
+    // Level 0 and 1: the roots and all their children, evaluated with D_m = 1.
+    for (int turn : turns_) {
+        CorrespondenceNode root;
+        root.turn = turn;
+        root.expanded = true;
+        r.nodes.push_back(root);
+        seen.insert({turn, {}});
+    }
+    for (const Configuration& c : extraRoots) {
+        CorrespondenceNode n;
+        n.placement = true;
+        n.turn = -1;
+        n.phi = c;
+        r.nodes.push_back(n);
+    }
+    const std::size_t rootCount = r.nodes.size();
+    for (std::size_t i = 0; i < rootCount; ++i) {
+        if (r.nodes[i].placement) continue;
+        for (const Pairs& g : groups_.at(r.nodes[i].turn)) {
+            CorrespondenceNode child;
+            child.turn = r.nodes[i].turn;
+            child.parent = static_cast<int>(i);
+            child.depth = 1;
+            child.pairs = g;
+            seen.insert({child.turn, g});
+            r.nodes.push_back(child);
+        }
+    }
+    pool_.setDeformationNormalizer(1.0);
+    evaluateNodes(0);
+
+    // D_m (Eq. 3): the median raw animal deformation energy of this first level.
+    std::vector<double> raw;
+    for (const CorrespondenceNode& n : r.nodes)
+        for (const TermValue& t : n.terms)
+            if (t.id == "animal-deformation" && !t.disabled && std::isfinite(t.value) && t.value > 0) raw.push_back(t.value);
+    if (!raw.empty()) {
+        std::nth_element(raw.begin(), raw.begin() + raw.size() / 2, raw.end());
+        r.deformationNormalizer = raw[raw.size() / 2];
+    }
+    for (CorrespondenceNode& n : r.nodes)
+        for (TermValue& t : n.terms)
+            if (t.id == "animal-deformation") t.value /= r.deformationNormalizer;
+    pool_.setDeformationNormalizer(r.deformationNormalizer);
+    r.expanded = static_cast<int>(turns_.size());
+
+    // Best-first expansion within the budgets.
+    while (true) {
+        if (static_cast<int>(r.nodes.size()) >= options_.nodeBudget || secondsSince(t0) > options_.timeBudgetSeconds) {
+            r.budgetExhausted = true;
+            break;
+        }
+        int pick = -1;
+        double pickTotal = kInf;
+        for (int i = 0; i < static_cast<int>(r.nodes.size()); ++i) {
+            const CorrespondenceNode& n = r.nodes[i];
+            if (n.expanded || n.placement || n.depth >= options_.maxDepth) continue;
+            const double t = n.total(options_.weights);
+            if (t < pickTotal) pickTotal = t, pick = i;  // infinite energy: pruned, never picked
+        }
+        if (pick < 0) break;  // the whole (pruned) tree has been visited
+        r.nodes[pick].expanded = true;
+        ++r.expanded;
+        const CorrespondenceNode parent = r.nodes[pick];
+        std::set<int> usedA, usedB;
+        for (const auto& [a, b] : parent.pairs) usedA.insert(a), usedB.insert(b);
+        const std::size_t from = r.nodes.size();
+        for (const Pairs& g : groups_.at(parent.turn)) {
+            if (static_cast<int>(r.nodes.size()) >= options_.nodeBudget) break;
+            bool clash = false;
+            for (const auto& [a, b] : g) clash |= usedA.count(a) || usedB.count(b);
+            if (clash) continue;
+            Pairs merged = parent.pairs;
+            merged.insert(merged.end(), g.begin(), g.end());
+            std::sort(merged.begin(), merged.end());
+            if (!seen.insert({parent.turn, merged}).second) continue;
+            CorrespondenceNode child;
+            child.turn = parent.turn;
+            child.parent = pick;
+            child.depth = parent.depth + 1;
+            child.pairs = std::move(merged);
+            r.nodes.push_back(std::move(child));
+        }
+        if (r.nodes.size() > from) evaluateNodes(from);
+    }
+    for (CorrespondenceNode& n : r.nodes) n.phi.deformationNormalizer = r.deformationNormalizer;
+    r.best = selectBestNode(r, options_.weights);
+    r.seconds = secondsSince(t0);
+    return r;
+}
+
+}  // namespace zm

@@ -1,0 +1,130 @@
+#pragma once
+// The correspondence search of Section 7.1: a combinatorial tree search over partial
+// correspondences c = {(a_i, b_i)} between animal and base segments.
+//
+//  * Roots: the animal at its placed rest pose (DesignProblem), turned about the base's up
+//    axis by each quarter turn that is allowed (with bilateral symmetry on both shapes,
+//    only the turns that map the animal's mirror plane onto the base's). Extra rigid
+//    placements (DesignOptimizer's standing/lifted/scaled poses) may be given as further
+//    roots; they are scored but not expanded.
+//  * A child adds one *pair group* to its parent's correspondence: (a, b) for an animal
+//    segment and a base segment that both lie on their mirror planes, or {(a, b), (a', b')}
+//    for mirrored segments on the same side (a horse's front legs on a chair's front
+//    legs). So every correspondence is bilaterally symmetric. Without symmetry on either
+//    shape every (a, b) is a group and all four turns are roots.
+//  * φ(c): each paired animal segment is moved by its local transform onto its base
+//    segment (SegmentAlignment.h, computed once per (turn, a, b)); the whole animal first
+//    follows the least-squares similarity of those moves (so its proportions follow the
+//    paired parts), then the deformer's fitHandles() finds the handles that bring the
+//    paired segments onto their targets while the rest of the animal deforms as rigidly
+//    as possible (ARAP). The base stays at rest.
+//  * Every node is evaluated with the full energy; a node with infinite energy (invalid
+//    deformation) is pruned: its subtree is never expanded. Expansion is best-first by
+//    energy, within a node budget and a time budget; each batch of children is fitted and
+//    evaluated in parallel on the EvaluatorPool (deterministic: child i on evaluator i mod N).
+//  * D_m of Eq. (3) is the median raw animal deformation energy of the roots and their
+//    children (the first level of the search); the search goes on with that D_m.
+//  * Every node keeps its per-term energies, so new weights re-select φ̂ at once
+//    (selectBestNode; Section 8, "Correspondence Search").
+#include "energy/Configuration.h"
+#include "energy/EnergyEvaluator.h"
+#include "optimize/ParallelEvaluation.h"
+#include "optimize/SegmentAlignment.h"
+#include "optimize/SegmentSymmetry.h"
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace zm {
+
+struct CorrespondenceNode {
+    std::vector<std::pair<int, int>> pairs;  ///< (animal segment id, base segment id), sorted
+    int turn = 0;           ///< quarter turns of the animal about the base's up axis
+    int parent = -1;        ///< index of the parent node, -1 for roots
+    int depth = 0;          ///< number of pair groups
+    bool placement = false; ///< an extra rigid placement root (not expanded)
+    bool expanded = false;
+    Configuration phi;
+    std::vector<TermValue> terms;  ///< unweighted per-term energies (value) of φ(c)
+
+    /// Σ w_t E_t over the enabled terms (weight 1 for terms without an entry);
+    /// +∞ when a weighted term is infinite.
+    double total(const EnergyWeights& weights) const;
+    bool feasible() const;
+};
+
+struct CorrespondenceSearchOptions {
+    int nodeBudget = 240;            ///< nodes evaluated (roots included)
+    double timeBudgetSeconds = 60;   ///< stop expanding after this long
+    int maxDepth = 4;                ///< pair groups in one correspondence
+    int pointsPerSegment = 40;       ///< vertices of each paired segment given to fitHandles
+    double minGlobalScale = 0.5;     ///< limits of the animal's scale σ in φ(c)
+    double maxGlobalScale = 2.0;
+    EnergyWeights weights;
+    AlignmentOptions alignment{12, 200, 1.0, 0.5, 2.0};  ///< nearly similarity maps: see SegmentAlignment.h
+};
+
+struct CorrespondenceSearchResult {
+    std::vector<CorrespondenceNode> nodes;
+    int best = -1;                     ///< lowest total under the search weights
+    double deformationNormalizer = 1;  ///< D_m (Eq. 3)
+    int pruned = 0;                    ///< nodes with infinite energy (subtrees cut)
+    int expanded = 0;
+    bool budgetExhausted = false;      ///< stopped by the node or time budget
+    double seconds = 0;
+    BilateralSymmetry animalSymmetry, baseSymmetry;
+    std::vector<int> turns;            ///< the root turns
+    const CorrespondenceNode& bestNode() const { return nodes.at(best); }
+};
+
+/// Re-selection for new weights from the cached per-term energies (no evaluation):
+/// the feasible node with the lowest total, -1 when there is none.
+int selectBestNode(const CorrespondenceSearchResult& result, const EnergyWeights& weights);
+
+struct SearchProgress {
+    int nodes = 0, budget = 0;
+    double bestEnergy = 0;
+};
+
+class CorrespondenceSearch {
+public:
+    /// Precomputes segment points, symmetry and the local transforms of every pair.
+    /// Throws InputError when the animal proxy has no segmentation.
+    CorrespondenceSearch(const DesignProblem& problem, EvaluatorPool& pool, const CorrespondenceSearchOptions& options);
+
+    /// extraRoots: further rigid placements to score (not expanded). Throws CancelledError.
+    CorrespondenceSearchResult run(const std::vector<Configuration>& extraRoots = {},
+                                   const std::function<void(const SearchProgress&)>& progress = {},
+                                   const std::atomic<bool>* cancel = nullptr);
+
+    /// φ(c) for a correspondence under a turn, fitted on the given evaluator's deformer.
+    /// Returns false when the deformer cannot fit.
+    bool configurationFor(const std::vector<std::pair<int, int>>& pairs, int turn, EnergyEvaluator& evaluator,
+                          Configuration& out) const;
+    /// The local transform of (animal segment a, base segment b) under a turn.
+    const SegmentAlignment& alignment(int turn, int animalSegment, int baseSegment) const;
+    /// The pair groups allowed under a turn (see the header comment).
+    const std::vector<std::vector<std::pair<int, int>>>& pairGroups(int turn) const { return groups_.at(turn); }
+    const std::vector<int>& turns() const { return turns_; }
+    /// The animal proxy's rest vertex positions turned by `turn` quarter turns.
+    Vec3 turned(const Vec3& p, int turn) const;
+
+private:
+    const DesignProblem& problem_;
+    EvaluatorPool& pool_;
+    CorrespondenceSearchOptions options_;
+    std::vector<SegmentPoints> animalSegments_, baseSegments_;
+    BilateralSymmetry animalSymmetry_, baseSymmetry_;
+    std::vector<int> turns_;
+    std::map<int, std::vector<std::vector<std::pair<int, int>>>> groups_;
+    std::map<std::tuple<int, int, int>, SegmentAlignment> alignments_;
+    Configuration rest_;
+    Vec3 centre_ = Vec3::Zero(), up_ = Vec3::UnitY();
+};
+
+}  // namespace zm

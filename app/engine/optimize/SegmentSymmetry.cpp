@@ -1,0 +1,85 @@
+#include "optimize/SegmentSymmetry.h"
+
+#include <cmath>
+#include <limits>
+
+namespace zm {
+
+int BilateralSymmetry::mirrorOf(int segment) const {
+    auto it = mirror.find(segment);
+    return it == mirror.end() ? -1 : it->second;
+}
+
+int BilateralSymmetry::side(const Vec3& p, double band) const {
+    if (!symmetric()) return 0;
+    const double d = p[normalAxis] - planeOffset;
+    return std::abs(d) <= band ? 0 : (d > 0 ? 1 : -1);
+}
+
+namespace {
+
+BilateralSymmetry tryAxis(const std::vector<SegmentPoints>& segments, int axis, double tolerance) {
+    BilateralSymmetry sym;
+    sym.normalAxis = axis;
+    double total = 0, weighted = 0;
+    for (const SegmentPoints& s : segments) {
+        total += s.area;
+        weighted += s.area * s.centroid[axis];
+    }
+    if (!(total > 0)) return sym;
+    sym.planeOffset = weighted / total;
+    auto reflect = [&](Vec3 p) {
+        p[axis] = 2 * sym.planeOffset - p[axis];
+        return p;
+    };
+    // Nearest acceptable partner of every segment.
+    const int n = static_cast<int>(segments.size());
+    std::vector<int> nearest(n, -1);
+    for (int i = 0; i < n; ++i) {
+        const Vec3 r = reflect(segments[i].centroid);
+        double best = tolerance;
+        for (int j = 0; j < n; ++j) {
+            const double ratio = segments[i].area / std::max(segments[j].area, 1e-300);
+            if (ratio > 1.6 || ratio < 1 / 1.6) continue;
+            const double d = (r - segments[j].centroid).norm();
+            if (d < best) best = d, nearest[i] = j;
+        }
+    }
+    double covered = 0;
+    for (int i = 0; i < n; ++i)
+        if (nearest[i] >= 0 && nearest[nearest[i]] == i) {
+            sym.mirror[segments[i].id] = segments[nearest[i]].id;
+            covered += segments[i].area;
+        }
+    sym.coverage = covered / total;
+    return sym;
+}
+
+}  // namespace
+
+BilateralSymmetry detectBilateralSymmetry(const std::vector<SegmentPoints>& segments, int upAxis, double diagonal,
+                                          double tolerance, double minCoverage) {
+    BilateralSymmetry best;
+    best.normalAxis = -1;
+    for (int axis = 0; axis < 3; ++axis) {
+        if (axis == upAxis) continue;
+        BilateralSymmetry s = tryAxis(segments, axis, tolerance * diagonal);
+        // Prefer the axis that pairs distinct segments when coverage ties (a shape whose
+        // segments all sit on both candidate planes is symmetric about either).
+        auto pairs = [](const BilateralSymmetry& b) {
+            int k = 0;
+            for (const auto& [a, m] : b.mirror) k += a != m;
+            return k;
+        };
+        if (s.coverage > best.coverage + 1e-9 || (std::abs(s.coverage - best.coverage) <= 1e-9 && pairs(s) > pairs(best)))
+            best = std::move(s);
+    }
+    if (best.coverage < minCoverage) {
+        BilateralSymmetry none;
+        none.coverage = best.coverage;
+        return none;
+    }
+    return best;
+}
+
+}  // namespace zm

@@ -1,0 +1,35 @@
+#pragma once
+// Bilateral symmetry between the segments of a shape, for the correspondence search's
+// rule that only bilaterally symmetric correspondences are considered (Section 7.1).
+//
+// The mirror plane is taken perpendicular to one of the two horizontal axes (the shapes
+// are upright, and designers model them facing along an axis), through the area-weighted
+// centroid. Segment s mirrors to t when s's reflected centroid lies within `tolerance`
+// (a fraction of the shape's bounding-box diagonal) of t's centroid, t is the nearest
+// such segment and vice versa, and their areas differ by less than a factor 1.6. A
+// segment mirroring to itself lies on the plane (a torso, a seat). The axis whose
+// mirrored segments cover the most area wins; the shape counts as symmetric when at
+// least `minCoverage` of its area has a mirror.
+#include "optimize/SegmentPoints.h"
+
+#include <map>
+
+namespace zm {
+
+struct BilateralSymmetry {
+    int normalAxis = -1;     ///< world axis normal to the mirror plane; -1: not symmetric
+    double planeOffset = 0;  ///< the plane's coordinate along normalAxis
+    double coverage = 0;     ///< fraction of the area whose segment has a mirror
+    std::map<int, int> mirror;  ///< segment id → mirrored segment id (only matched ones)
+
+    bool symmetric() const { return normalAxis >= 0; }
+    /// The mirror of a segment, or -1.
+    int mirrorOf(int segment) const;
+    /// −1, 0 or +1: which side of the plane the point lies on (0 within `band` of it).
+    int side(const Vec3& p, double band) const;
+};
+
+BilateralSymmetry detectBilateralSymmetry(const std::vector<SegmentPoints>& segments, int upAxis, double diagonal,
+                                          double tolerance = 0.06, double minCoverage = 0.8);
+
+}  // namespace zm

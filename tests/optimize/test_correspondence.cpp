@@ -1,0 +1,149 @@
+// The correspondence search of Section 7.1 (optimize/CorrespondenceSearch.h) and its parts:
+// segment alignment against a hand-made transform, bilateral symmetry of default-library
+// shapes, the planted correspondence (an animal searched against a base that is the same
+// shape), pruning, and re-selection under new weights from the cached per-term energies.
+#include "library/DefaultLibrary.h"
+#include "optimize/CorrespondenceSearch.h"
+#include "optimize/DesignOptimizer.h"
+
+#include <QtTest>
+
+#include "core/Error.h"
+
+#include <cmath>
+#include <set>
+
+using namespace zm;
+
+namespace {
+
+int segmentByName(const Shape& s, const std::string& name) {
+    for (const auto& [id, info] : s.annotations.segments)
+        if (info.name == name) return id;
+    return -1;
+}
+
+/// The animal turned into a base shape: same mesh and segments, every segment free.
+Shape asBase(Shape s) {
+    s.annotations.role = ShapeRole::Base;
+    s.annotations.lbs.reset();
+    s.annotations.ffd.reset();
+    s.name += "-as-base";
+    return s;
+}
+
+}  // namespace
+
+class TestCorrespondence : public QObject {
+    Q_OBJECT
+    PluginHost host_;
+
+private slots:
+    void initTestCase() { host_.loadFrom({ZM_PLUGIN_DIR}); }
+
+    void alignmentRecoversAKnownScaleAndShift() {
+        // A 3 × 1 × 1 grid of points mapped by s = 0.7, t = (1, −2, 0.5): ICP from the
+        // bounding-box start must recover it to 1e-6.
+        std::vector<Vec3> source, target;
+        for (int i = 0; i <= 12; ++i)
+            for (int j = 0; j <= 4; ++j)
+                for (int k = 0; k <= 4; ++k) source.emplace_back(0.25 * i, 0.25 * j, 0.25 * k);
+        for (const Vec3& p : source) target.push_back(0.7 * p + Vec3(1, -2, 0.5));
+        AlignmentOptions o;
+        o.maxAnisotropy = 1.0;
+        const SegmentAlignment a = alignSegment(source, target, o);
+        QVERIFY((a.map.scale - Vec3::Constant(0.7)).norm() < 1e-6);
+        QVERIFY((a.map.shift - Vec3(1, -2, 0.5)).norm() < 1e-6);
+        QVERIFY(a.rms < 1e-6);
+        // Scale limits hold even when the data asks for more.
+        o.maxScale = 0.5;
+        QVERIFY(std::abs(alignSegment(source, target, o).map.scale.x() - 0.5) < 1e-12);
+        QVERIFY_THROWS_EXCEPTION(InputError, alignSegment({}, target));
+    }
+
+    void defaultShapesAreBilaterallySymmetric() {
+        for (const std::string name : {"horse", "chair"}) {
+            const Shape s = makeDefaultShape(name);
+            const auto segments = segmentPoints(s.mesh, s.faceSegments, s.name);
+            const BilateralSymmetry sym = detectBilateralSymmetry(segments, 1, s.mesh.bounds().diagonal().norm());
+            QVERIFY2(sym.symmetric(), name.c_str());
+            QCOMPARE(sym.coverage, 1.0);
+            const int fl = segmentByName(s, "leg-front-left"), fr = segmentByName(s, "leg-front-right");
+            QCOMPARE(sym.mirrorOf(fl), fr);
+            QCOMPARE(sym.mirrorOf(fr), fl);
+            const int middle = segmentByName(s, name == "horse" ? "torso" : "seat");
+            QCOMPARE(sym.mirrorOf(middle), middle);
+        }
+    }
+
+    void findsThePlantedCorrespondence() {
+        // Base = the horse itself: the identity correspondence (each segment on itself,
+        // unturned, unscaled) reproduces the base exactly and must be the best.
+        const Shape horse = makeDefaultShape("horse");
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 2000;
+        po.deformerParameters["warm-start"] = 0;
+        DesignProblem problem(asBase(horse), horse, po);
+        EvaluatorPool pool(problem, host_, 2);
+        CorrespondenceSearchOptions o;
+        o.nodeBudget = 120;
+        CorrespondenceSearch search(problem, pool, o);
+        QCOMPARE(search.turns(), (std::vector<int>{0, 2}));  // the mirror planes must coincide
+        const CorrespondenceSearchResult r = search.run();
+        QVERIFY(r.best >= 0);
+        const CorrespondenceNode& best = r.bestNode();
+        QCOMPARE(best.turn, 0);
+        for (const auto& [a, b] : best.pairs) QCOMPARE(a, b);
+        // Among the single pairs, the torso on the torso beats the torso on any other segment.
+        const int torso = segmentByName(horse, "torso");
+        double onItself = INFINITY, elsewhere = INFINITY;
+        for (const CorrespondenceNode& n : r.nodes)
+            if (n.turn == 0 && n.pairs.size() == 1 && n.pairs[0].first == torso)
+                (n.pairs[0].second == torso ? onItself : elsewhere) = std::min(n.pairs[0].second == torso ? onItself : elsewhere, n.total({}));
+        qInfo("torso on torso E = %.4f, best other E = %.4f, best node E = %.4f (%zu pairs), %zu nodes, %d pruned",
+              onItself, elsewhere, best.total({}), best.pairs.size(), r.nodes.size(), r.pruned);
+        QVERIFY(onItself < elsewhere);
+        QVERIFY(std::abs(best.phi.animalScale - 1.0) < 0.05);
+    }
+
+    void prunedNodesAreNeverExpandedAndWeightsReselect() {
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        po.deformerParameters["warm-start"] = 0;
+        DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("horse"), po);
+        EvaluatorPool pool(problem, host_, 2);
+        CorrespondenceSearchOptions o;
+        o.nodeBudget = 150;
+        const CorrespondenceSearchResult r = CorrespondenceSearch(problem, pool, o).run();
+        QVERIFY(r.nodes.size() <= 150);
+        int infeasible = 0;
+        for (const CorrespondenceNode& n : r.nodes) {
+            infeasible += !n.feasible();
+            if (n.parent >= 0) QVERIFY2(r.nodes[n.parent].feasible(), "a child of a pruned node was created");
+            if (!n.feasible()) QVERIFY(!n.expanded || n.parent < 0);
+            // Every correspondence is symmetric: one-to-one, at most one pair per segment.
+            std::set<int> as, bs;
+            for (const auto& [a, b] : n.pairs) QVERIFY(as.insert(a).second && bs.insert(b).second);
+        }
+        QCOMPARE(r.pruned, infeasible);
+        // Re-selection from the cache equals a brute-force argmin for new weights.
+        const EnergyWeights w{{"registration", 5.0}, {"gash", 0.1}};
+        int brute = -1;
+        for (int i = 0; i < static_cast<int>(r.nodes.size()); ++i)
+            if (r.nodes[i].feasible() && (brute < 0 || r.nodes[i].total(w) < r.nodes[brute].total(w))) brute = i;
+        QCOMPARE(selectBestNode(r, w), brute);
+        // The cached total is the weighted sum of the terms (hand check on the best node).
+        const CorrespondenceNode& n = r.nodes[brute];
+        double sum = 0;
+        for (const TermValue& t : n.terms) sum += (t.id == "registration" ? 5.0 : t.id == "gash" ? 0.1 : 1.0) * t.value;
+        QVERIFY(std::abs(sum - n.total(w)) < 1e-12);
+        // A fresh evaluation of the selected φ reproduces the cached energy.
+        pool.setDeformationNormalizer(r.deformationNormalizer);
+        const EnergyBreakdown e = pool[0].evaluate(n.phi, w);
+        QVERIFY2(std::abs(e.total - n.total(w)) < 1e-6 * std::max(1.0, std::abs(e.total)),
+                 qPrintable(QString("%1 vs %2").arg(e.total).arg(n.total(w))));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCorrespondence)
+#include "test_correspondence.moc"
