@@ -1,5 +1,5 @@
-// `zoomorph library index` and `zoomorph rank` as processes (through catalog_cli, the
-// same command code): progress on stderr, text and JSON output, errors and exit codes,
+// `zoomorph library index` and `zoomorph rank` as processes (the real `zoomorph`
+// executable of the build): progress on stderr, text and JSON output, errors and exit codes,
 // the stale-index warning, and Ctrl-C (SIGINT) leaving a consistent index that the next
 // run completes.
 #include "catalog/LibraryIndex.h"
@@ -28,7 +28,7 @@ struct Run {
 
 Run run(const QStringList& args) {
     QProcess p;
-    p.start(QStringLiteral(ZM_CATALOG_CLI), args);
+    p.start(QStringLiteral(ZM_ZOOMORPH), args);
     if (!p.waitForFinished(300000)) return {};
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, QString::fromUtf8(p.readAllStandardOutput()),
             QString::fromUtf8(p.readAllStandardError())};
@@ -157,7 +157,7 @@ private slots:
         exportDefaultLibrary(big.path(), 4);
         const int total = 4 * n_;
         QProcess p;
-        p.start(QStringLiteral(ZM_CATALOG_CLI), {"library", "index", big.path()});
+        p.start(QStringLiteral(ZM_ZOOMORPH), {"library", "index", big.path()});
         QVERIFY(p.waitForStarted());
         QByteArray err;
         while (!err.contains("[4/") && p.state() == QProcess::Running) {
