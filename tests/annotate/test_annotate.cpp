@@ -206,6 +206,7 @@ private slots:
         const TopologyReport topo = analyzeTopology(s.mesh);
         const AnnotateReport r = annotateShape(s);
         QVERIFY(r.upEstimated);
+        QVERIFY2(r.upright.margin >= 0 && r.upright.margin <= 4, qPrintable(QString::number(r.upright.margin)));
         QCOMPARE(static_cast<int>(s.faceSegments.size()), s.mesh.faceCount());
         QVERIFY(r.segments >= 2);
         QCOMPARE(static_cast<int>(s.segmentIds().size()), r.segments);
@@ -336,7 +337,7 @@ private slots:
         const double none = randIndexError(std::vector<int>(human.size(), 0), human);
         qInfo("chair 101: Rand Index error %.3f (one segment: %.3f)", err, none);
         QVERIFY(err < none / 1.5);
-        QVERIFY(err < 0.45);  // measured 0.377; the benchmark's chairs average 0.37 (docs/library-and-kernel.md)
+        QVERIFY(err < 0.45);  // measured 0.377; the benchmark's chairs average 0.35 (docs/library-and-kernel.md)
     }
 };
 

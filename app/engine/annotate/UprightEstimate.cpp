@@ -120,7 +120,10 @@ UprightEstimate estimateUpright(const TriangleMesh& mesh) {
     for (int k = 0; k < 6; ++k)
         if (k != best && (second < 0 || key(est.candidates[k]) > key(est.candidates[second]))) second = k;
     est.up = est.candidates[best].up;
-    est.margin = key(est.candidates[best]) - key(est.candidates[second]);
+    // The margin counts an unstable runner-up (when a stable candidate exists) as 1 lower
+    // rather than 1e6, so that it stays a readable number (scores are about 0..3.3).
+    const auto marginKey = [&](const UprightCandidate& x) { return (anyStable && x.stability <= 0) ? x.score - 1.0 : x.score; };
+    est.margin = std::max(0.0, marginKey(est.candidates[best]) - marginKey(est.candidates[second]));
     return est;
 }
 
