@@ -66,6 +66,20 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
     animalSegments_ = segmentPoints(animal.mesh, animal.faceSegments, problem.animal().name);
     baseSegments_ = segmentPoints(base.mesh, base.faceSegments, problem.base().name);
     rest_ = pool_[0].restConfiguration();
+    // Each handle belongs to the segment of the rest vertex nearest to it.
+    for (const Vec3& h : rest_.animalHandles) {
+        int nearest = 0;
+        double best = std::numeric_limits<double>::infinity();
+        for (int v = 0; v < animal.mesh.vertexCount(); ++v)
+            if (const double d = (animal.mesh.vertices[v] - h).squaredNorm(); d < best) best = d, nearest = v;
+        int segment = -1;
+        for (const SegmentPoints& s : animalSegments_)
+            if (std::binary_search(s.vertices.begin(), s.vertices.end(), nearest)) {
+                segment = s.id;
+                break;
+            }
+        handleSegment_.push_back(segment);
+    }
 
     const auto box = problem.base().mesh.bounds();
     centre_ = box.center();
@@ -156,49 +170,106 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     out.correspondence = pairs;
     if (pairs.empty()) return true;
     const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
+    // One scale σ for the whole animal: the geometric mean of the pairs' alignment scales
+    // (within the allowed range). Each paired segment is then placed by its alignment's
+    // centroid motion at that common scale, so the targets are similar copies of the
+    // segments and only their relative positions differ — which the ARAP fill-in absorbs
+    // by bending the unpaired parts. (Per-pair scales would ask a skeleton to grow one leg
+    // and shrink another, which no valid pose can do.)
+    double logScale = 0;
+    for (const auto& [a, b] : pairs) logScale += std::log(alignment(turn, a, b).map.scale.prod()) / 3.0;
+    double sigma = std::exp(logScale / pairs.size());
+    if (pairs.size() >= 2) {
+        // Several pairs: the scale that best matches the spread of the paired segments'
+        // centroids to the spread of their landing points (a horse's legs as far apart as
+        // the chair's), averaged with the segments' own scale in log space.
+        std::vector<Vec3> from, to;
+        for (const auto& [a, b] : pairs) {
+            from.push_back(turned(findSegment(animalSegments_, a)->centroid, turn));
+            to.push_back(alignment(turn, a, b).map.apply(from.back()));
+        }
+        Vec3 mf = Vec3::Zero(), mto = Vec3::Zero();
+        for (std::size_t k = 0; k < from.size(); ++k) mf += from[k], mto += to[k];
+        mf /= static_cast<double>(from.size()), mto /= static_cast<double>(from.size());
+        double sxy = 0, sxx = 0;
+        for (std::size_t k = 0; k < from.size(); ++k) sxy += (from[k] - mf).dot(to[k] - mto), sxx += (from[k] - mf).squaredNorm();
+        if (sxx > 0 && sxy > 0) sigma = std::sqrt(sigma * sxy / sxx);
+    }
+    sigma = std::clamp(sigma, options_.minGlobalScale, options_.maxGlobalScale);
     std::vector<int> ids;
     std::vector<Vec3> sources, targets;
     for (const auto& [a, b] : pairs) {
         const AxisAffineMap& map = alignment(turn, a, b).map;
-        for (int v : evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment)) {
+        const std::vector<int> subset = evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment);
+        Vec3 centroid = Vec3::Zero();
+        for (int v : subset) centroid += turned(rest[v], turn);
+        centroid /= static_cast<double>(subset.size());
+        const Vec3 landing = map.apply(centroid);
+        for (int v : subset) {
             ids.push_back(v);
             sources.push_back(turned(rest[v], turn));
-            targets.push_back(map.apply(sources.back()));
+            targets.push_back(landing + sigma * (sources.back() - centroid));
         }
     }
-    // The whole animal follows the similarity x ↦ mt + σ (x − ms) that best carries the
-    // paired segments to their targets: σ becomes the animal's scale (AnimalScale.h), the
-    // translation moves the handles. The deformer then fits, in the unscaled frame, the
-    // handles that bring the paired segments onto their targets exactly while the rest of
-    // the animal deforms as rigidly as possible.
+    // The whole animal follows the best similarity at scale σ (the mean motion of the
+    // paired points); σ becomes the animal's scale (AnimalScale.h). Handles of paired
+    // segments move rigidly with their segment's target; the other handles take the
+    // inverse-distance-weighted mean of the paired handles' departures from that
+    // similarity, so the unpaired parts bend smoothly between the fixed ones. The
+    // deformer's own ARAP solve (deform) then shapes the mesh with those handles.
     Vec3 ms = Vec3::Zero(), mt = Vec3::Zero();
     for (std::size_t k = 0; k < sources.size(); ++k) ms += sources[k], mt += targets[k];
     ms /= static_cast<double>(sources.size()), mt /= static_cast<double>(sources.size());
-    double sxy = 0, sxx = 0;
-    for (std::size_t k = 0; k < sources.size(); ++k) {
-        sxy += (sources[k] - ms).dot(targets[k] - mt);
-        sxx += (sources[k] - ms).squaredNorm();
+    std::map<int, std::pair<Vec3, Vec3>> segmentMotion;  // animal segment → (centroid, landing)
+    {
+        std::size_t k = 0;
+        for (const auto& [a, b] : pairs) {
+            const std::size_t n = evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment).size();
+            Vec3 centroid = Vec3::Zero(), landing = Vec3::Zero();
+            for (std::size_t i = 0; i < n; ++i, ++k) centroid += sources[k], landing += targets[k];
+            segmentMotion[a] = {centroid / static_cast<double>(n), landing / static_cast<double>(n)};
+        }
     }
-    const double sigma = std::clamp(sxx > 0 ? sxy / sxx : 1.0, options_.minGlobalScale, options_.maxGlobalScale);
-    const Vec3& c = problem_.animalCentre();
-    const Vec3 shift = (mt - c - sigma * (ms - c)) / sigma;  // the translation, in the unscaled frame
-    std::vector<Vec3> initial = out.animalHandles;
-    for (Vec3& h : initial) h += shift;
-    for (Vec3& t : targets) t = c + (t - c) / sigma;
-    std::vector<bool> pinned(initial.size(), false);
-    std::vector<Vec3> handles;
-    if (!evaluator.deformer().fitHandles(ids, targets, initial, pinned, handles)) return false;
-    // Targets from independent local transforms are rarely consistent, and meeting them
-    // exactly can break the skeleton (C(φ_a) = ∞). Then the pose moves only part of the
-    // way from the rigidly placed one towards the fitted one; a correspondence that stays
-    // invalid even half way is infeasible and its subtree is pruned.
-    const std::vector<Vec3> fitted = handles;
-    for (double t : {0.75, 0.5}) {
-        if (evaluator.deformer().valid({handles.data(), handles.size()})) break;
-        for (std::size_t h = 0; h < handles.size(); ++h) handles[h] = initial[h] + t * (fitted[h] - initial[h]);
+    const std::vector<Vec3> restHandles = out.animalHandles;  // turned
+    auto similarity = [&](const Vec3& p) { return Vec3(mt + sigma * (p - ms)); };
+    // Paired segments whose targets are far apart (a chair's legs spread wider than a
+    // horse's) can only be reached by breaking the skeleton (C(φ_a) = ∞). Then the paired
+    // handles move only a fraction λ of the way from the similarity to their targets; the
+    // largest λ in {1, ¾, ½, ¼} with a valid skeleton is kept, and a correspondence that is
+    // invalid even at ¼ is infeasible (pruned).
+    std::vector<Vec3> target(restHandles.size());
+    std::vector<bool> paired(restHandles.size(), false);
+    for (std::size_t h = 0; h < restHandles.size(); ++h) {
+        target[h] = similarity(restHandles[h]);
+        if (auto it = segmentMotion.find(handleSegment_[h]); it != segmentMotion.end()) {
+            target[h] = it->second.second + sigma * (restHandles[h] - it->second.first);
+            paired[h] = true;
+        }
     }
-    scaleAbout(handles, sigma, c);
-    out.animalHandles = std::move(handles);
+    const double eps = 1e-6 * problem_.base().mesh.bounds().diagonal().squaredNorm();
+    Configuration trial = out;
+    trial.animalScale = sigma;
+    for (double lambda : {1.0, 0.75, 0.5, 0.25}) {
+        for (std::size_t h = 0; h < restHandles.size(); ++h) {
+            if (!paired[h]) continue;
+            trial.animalHandles[h] = similarity(restHandles[h]) + lambda * (target[h] - similarity(restHandles[h]));
+        }
+        for (std::size_t h = 0; h < restHandles.size(); ++h) {
+            if (paired[h]) continue;
+            Vec3 d = Vec3::Zero();
+            double wsum = 0;
+            for (std::size_t k = 0; k < restHandles.size(); ++k) {
+                if (!paired[k]) continue;
+                const double w = 1.0 / ((restHandles[h] - restHandles[k]).squaredNorm() + eps);
+                d += w * (trial.animalHandles[k] - similarity(restHandles[k]));
+                wsum += w;
+            }
+            trial.animalHandles[h] = similarity(restHandles[h]) + (wsum > 0 ? Vec3(d / wsum) : Vec3::Zero());
+        }
+        const std::vector<Vec3> u = unscaledHandles(trial, problem_.animalCentre());
+        if (evaluator.deformer().valid({u.data(), u.size()})) break;
+    }
+    out.animalHandles = trial.animalHandles;
     out.animalScale = sigma;
     return true;
 }

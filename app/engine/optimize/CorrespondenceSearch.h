@@ -12,12 +12,19 @@
 //    for mirrored segments on the same side (a horse's front legs on a chair's front
 //    legs). So every correspondence is bilaterally symmetric. Without symmetry on either
 //    shape every (a, b) is a group and all four turns are roots.
-//  * φ(c): each paired animal segment is moved by its local transform onto its base
-//    segment (SegmentAlignment.h, computed once per (turn, a, b)); the whole animal first
-//    follows the least-squares similarity of those moves (so its proportions follow the
-//    paired parts), then the deformer's fitHandles() finds the handles that bring the
-//    paired segments onto their targets while the rest of the animal deforms as rigidly
-//    as possible (ARAP). The base stays at rest.
+//  * φ(c): each paired animal segment has a local transform onto its base segment
+//    (SegmentAlignment.h, computed once per (turn, a, b)). The animal gets one uniform
+//    scale σ (AnimalScale.h; the segments' own alignment scales, and with several pairs
+//    the spread of their centroids against the spread of their targets); each paired
+//    segment's handles then move rigidly (at scale σ) to where its alignment puts it, the
+//    other handles follow by inverse-distance weighting of the paired handles' motion, and
+//    the deformer's ARAP solve shapes the mesh (Sorkine & Alexa 2007 in the skinning
+//    subspace for LBS). When the targets cannot be reached without breaking the skeleton,
+//    the paired handles go only a fraction λ ∈ {¾, ½, ¼} of the way; a correspondence
+//    still invalid at ¼ has infinite energy. The base stays at rest.
+//    (The deformers' fitHandles() — an ARAP fit to vertex targets — was tried first: for
+//    targets on two or more segments it returned poses with bones stretched many times
+//    their length, so every multi-pair node was pruned.)
 //  * Every node is evaluated with the full energy; a node with infinite energy (invalid
 //    deformation) is pruned: its subtree is never expanded. Expansion is best-first by
 //    energy, within a node budget and a time budget; each batch of children is fitted and
@@ -124,6 +131,7 @@ private:
     std::map<int, std::vector<std::vector<std::pair<int, int>>>> groups_;
     std::map<std::tuple<int, int, int>, SegmentAlignment> alignments_;
     Configuration rest_;
+    std::vector<int> handleSegment_;  ///< animal segment of each handle (nearest rest vertex)
     Vec3 centre_ = Vec3::Zero(), up_ = Vec3::UnitY();
 };
 
