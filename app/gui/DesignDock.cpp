@@ -34,7 +34,10 @@ QString number(double v) {
 }  // namespace
 
 DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::PluginService> plugins, QWidget* parent)
-    : QDockWidget(tr("Design"), parent), doc_(document), job_(new doc::EnergyJob(std::move(plugins), this)) {
+    : QDockWidget(tr("Design"), parent),
+      doc_(document),
+      job_(new doc::EnergyJob(plugins, this)),
+      designJob_(new doc::DesignJob(plugins, this)) {
     setObjectName(QStringLiteral("designDock"));
     auto* scroll = new QScrollArea(this);
     scroll->setWidgetResizable(true);
@@ -122,24 +125,43 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     ev->addWidget(results_);
     v->addWidget(eval);
 
-    // ---- not yet available
-    auto* later = new QGroupBox(tr("Search and merge"), w);
-    auto* lv = new QHBoxLayout(later);
-    const QString notYet = tr("Not available yet: the engine's correspondence search, refinement and merge are still "
-                              "being written.");
-    for (const auto& [name, text] : {std::pair{"searchButton", tr("Search")}, std::pair{"refineButton", tr("Refine")},
-                                     std::pair{"mergeButton", tr("Merge")}}) {
-        auto* b = new QPushButton(text, later);
-        b->setObjectName(QString::fromLatin1(name));
-        b->setEnabled(false);
-        b->setToolTip(notYet);
-        lv->addWidget(b);
-    }
-    auto* note = new QLabel(tr("(not available yet)"), later);
-    note->setEnabled(false);
-    note->setToolTip(notYet);
-    lv->addWidget(note);
-    v->addWidget(later);
+    // ---- the whole design
+    auto* run = new QGroupBox(tr("Design (search, refine, merge)"), w);
+    auto* rv = new QVBoxLayout(run);
+    auto* runForm = new QFormLayout;
+    generations_ = new QSpinBox(run);
+    generations_->setObjectName(QStringLiteral("designGenerations"));
+    generations_->setRange(0, 5000);
+    generations_->setValue(150);
+    generations_->setToolTip(tr("CMA-ES refinement generations at most (it also stops when the energy stalls)"));
+    runForm->addRow(tr("Generations:"), generations_);
+    seed_ = new QSpinBox(run);
+    seed_->setObjectName(QStringLiteral("designSeed"));
+    seed_->setRange(0, 1000000);
+    seed_->setValue(1);
+    seed_->setToolTip(tr("Random seed of the refinement: the same seed gives the same design"));
+    runForm->addRow(tr("Seed:"), seed_);
+    rv->addLayout(runForm);
+    auto* runButtons = new QHBoxLayout;
+    runDesign_ = new QPushButton(QIcon(QStringLiteral(":/icons/design.svg")), tr("Run design"), run);
+    runDesign_->setObjectName(QStringLiteral("runDesignButton"));
+    runDesign_->setToolTip(tr("Search a placement, refine it and merge the animal into the base (Ctrl+R)"));
+    cancelDesign_ = new QPushButton(QIcon(QStringLiteral(":/icons/cancel.svg")), tr("Cancel"), run);
+    cancelDesign_->setObjectName(QStringLiteral("cancelDesignButton"));
+    cancelDesign_->setEnabled(false);
+    runButtons->addWidget(runDesign_);
+    runButtons->addWidget(cancelDesign_);
+    rv->addLayout(runButtons);
+    designProgress_ = new QProgressBar(run);
+    designProgress_->setObjectName(QStringLiteral("designProgress"));
+    designProgress_->setRange(0, 100);
+    designProgress_->setValue(0);
+    rv->addWidget(designProgress_);
+    designStatus_ = new QLabel(run);
+    designStatus_->setObjectName(QStringLiteral("designRunStatus"));
+    designStatus_->setWordWrap(true);
+    rv->addWidget(designStatus_);
+    v->insertWidget(1, run);  // right below the weights: the main action
     v->addStretch(1);
     scroll->setWidget(w);
     setWidget(scroll);
@@ -151,6 +173,15 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
         if (!stage.isEmpty()) status_->setText(stage);
     });
     connect(job_, &doc::EnergyJob::finished, this, &DesignDock::onFinished);
+    connect(runDesign_, &QPushButton::clicked, this, &DesignDock::runDesign);
+    connect(cancelDesign_, &QPushButton::clicked, this, &DesignDock::cancelDesign);
+    connect(designJob_, &doc::DesignJob::progress, this, [this](int percent, const QString& stage) {
+        designProgress_->setValue(percent);
+        if (!stage.isEmpty()) designStatus_->setText(stage);
+        emit designProgress(percent, stage, designJob_->history());
+    });
+    connect(designJob_, &doc::DesignJob::finished, this, &DesignDock::onDesignFinished);
+    connect(doc_, &doc::ProjectDocument::resultChanged, this, &DesignDock::showDesignResult);
     connect(doc_, &doc::ProjectDocument::weightChanged, this, &DesignDock::onWeightChanged);
     connect(doc_, &doc::ProjectDocument::baseChanged, this, &DesignDock::updateAvailability);
     connect(doc_, &doc::ProjectDocument::animalChanged, this, &DesignDock::updateAvailability);
@@ -177,6 +208,10 @@ void DesignDock::onWeightChanged(const QString& term, double value) {
 
 void DesignDock::updateAvailability() {
     const bool ready = doc_->base() && doc_->animal();
+    if (!designJob_->isRunning()) {
+        runDesign_->setEnabled(ready);
+        showDesignResult();
+    }
     if (!job_->isRunning()) {
         evaluate_->setEnabled(ready);
         if (!ready) status_->setText(tr("Choose a base and an animal in the Library to evaluate the energy."));
@@ -211,7 +246,92 @@ bool DesignDock::evaluate() {
     return true;
 }
 
-void DesignDock::cancel() { job_->cancel(); }
+void DesignDock::cancel() {
+    job_->cancel();
+    designJob_->cancel();
+}
+
+bool DesignDock::runDesign() {
+    if (designJob_->isRunning()) return false;
+    if (!doc_->base() || !doc_->animal()) {
+        designStatus_->setText(tr("Choose a base and an animal first."));
+        doc::Log::warning(tr("Run design: choose a base and an animal first."));
+        return false;
+    }
+    doc::DesignRequest request;
+    request.base = *doc_->base();
+    request.animal = *doc_->animal();
+    request.baseId = doc_->baseId();
+    request.animalId = doc_->animalId();
+    const QMap<QString, double> w = doc_->weights();
+    for (auto it = w.cbegin(); it != w.cend(); ++it) request.weights[it.key().toStdString()] = it.value();
+    request.proxyFaces = proxyFaces_->value();
+    request.generations = generations_->value();
+    request.seed = static_cast<std::uint64_t>(seed_->value());
+    if (!designJob_->start(std::move(request))) return false;
+    runDesign_->setEnabled(false);
+    cancelDesign_->setEnabled(true);
+    designProgress_->setValue(0);
+    designStatus_->setText(tr("Designing %1 + %2…")
+                               .arg(QString::fromStdString(doc_->base()->name), QString::fromStdString(doc_->animal()->name)));
+    doc::Log::info(designStatus_->text());
+    emit designStarted();
+    return true;
+}
+
+void DesignDock::cancelDesign() { designJob_->cancel(); }
+
+void DesignDock::onDesignFinished(const doc::DesignJobResult& result) {
+    cancelDesign_->setEnabled(false);
+    runDesign_->setEnabled(doc_->base() && doc_->animal());
+    for (const QString& p : result.pluginProblems) doc::Log::warning(tr("Plugin: %1").arg(p));
+    switch (result.status) {
+        case doc::DesignJobResult::Status::Cancelled:
+            designProgress_->setValue(0);
+            designStatus_->setText(tr("Design cancelled; nothing was changed."));
+            doc::Log::info(tr("Design cancelled."));
+            break;
+        case doc::DesignJobResult::Status::Failed:
+            designProgress_->setValue(0);
+            designStatus_->setText(tr("Failed: %1").arg(result.error));
+            doc::Log::error(tr("Design failed: %1").arg(result.error));
+            emit problem(tr("Run design"), tr("The design could not be made:\n%1").arg(result.error));
+            break;
+        case doc::DesignJobResult::Status::Ok: {
+            designProgress_->setValue(100);
+            const doc::DesignResult& r = *result.result;
+            doc::Log::info(tr("Designed %1 + %2 in %3 s: E %4 → %5 after %6 generations; %7 faces.")
+                               .arg(r.baseName, r.animalName)
+                               .arg(r.seconds, 0, 'f', 1)
+                               .arg(number(r.searchedEnergy), number(r.refinedEnergy))
+                               .arg(r.generations)
+                               .arg(r.mesh.faceCount()));
+            for (const QString& p : r.problems) doc::Log::warning(tr("Result: %1").arg(p));
+            doc_->setResult(result.result);  // one undoable step; shows it
+            break;
+        }
+    }
+    emit designFinished(result);
+}
+
+void DesignDock::showDesignResult() {
+    if (designJob_->isRunning()) return;
+    const doc::DesignResult* r = doc_->result();
+    if (!r) {
+        designStatus_->setText(doc_->base() && doc_->animal() ? tr("No design yet: press Run design.")
+                                                              : tr("Choose a base and an animal in the Library."));
+        return;
+    }
+    QString text = tr("Result: %1 + %2, %3 faces; E(φ, w) %4 after the search, %5 after %6 generations (seed %7).")
+                       .arg(r->baseName, r->animalName)
+                       .arg(r->mesh.faceCount())
+                       .arg(number(r->searchedEnergy), number(r->refinedEnergy))
+                       .arg(r->generations)
+                       .arg(r->seed);
+    text += QLatin1Char(' ') + (r->problems.isEmpty() ? tr("Printable (closed, manifold, one piece).")
+                                                      : tr("Printability: %1.").arg(r->problems.join(QStringLiteral("; "))));
+    designStatus_->setText(text);
+}
 
 void DesignDock::onFinished(const doc::EnergyResult& result) {
     cancel_->setEnabled(false);

@@ -3,8 +3,10 @@
 // step), "Evaluate energy" for the current base and animal on a worker thread with
 // progress and cancel, and the per-term result. When only the weights change after an
 // evaluation, the weighted total is recomputed at once from the cached term values.
-// Search, refinement and merging are not written yet in the engine: their buttons are
-// present, disabled, and say so.
+// "Run design" runs the whole pipeline (search, refinement, full deformation, merge) on a
+// worker (doc::DesignJob) with progress and cancel; its result becomes one undoable
+// "Design base + animal" step of the document.
+#include "document/DesignJob.h"
 #include "document/EnergyJob.h"
 
 #include <QDockWidget>
@@ -38,25 +40,43 @@ public:
     QPushButton* cancelButton() const { return cancel_; }
     QTableWidget* resultsTable() const { return results_; }
     doc::EnergyJob* job() const { return job_; }
+    doc::DesignJob* designJob() const { return designJob_; }
+    QPushButton* runDesignButton() const { return runDesign_; }
+    QPushButton* cancelDesignButton() const { return cancelDesign_; }
+    QSpinBox* generationsBox() const { return generations_; }
+    QSpinBox* seedBox() const { return seed_; }
+    QLabel* designStatus() const { return designStatus_; }
     /// The last successful evaluation, if any.
     const std::optional<doc::EnergyResult>& lastResult() const { return last_; }
 
     /// Starts "Evaluate energy"; false (with a message in the dock and the log) when the
     /// base or animal is missing or a job runs.
     bool evaluate();
+    /// Cancels whatever runs (evaluation and design).
     void cancel();
+    /// Starts "Run design"; false (with a message) when the base or animal is missing or
+    /// a design runs.
+    bool runDesign();
+    void cancelDesign();
+    bool isBusy() const { return job_->isRunning() || designJob_->isRunning(); }
 
     static constexpr int kSliderSteps = 100;  ///< slider units per weight unit
 
 signals:
     void evaluationStarted();
     void evaluationFinished(const zm::doc::EnergyResult& result);
+    void designStarted();
+    /// Progress of the running design (percent, stage) and its energy history so far.
+    void designProgress(int percent, const QString& stage, const std::vector<double>& history);
+    void designFinished(const zm::doc::DesignJobResult& result);
     /// Something the window should show the user (failure): title, text.
     void problem(const QString& title, const QString& text);
 
 private:
     void onWeightChanged(const QString& term, double value);
     void onFinished(const doc::EnergyResult& result);
+    void onDesignFinished(const doc::DesignJobResult& result);
+    void showDesignResult();
     void showResult();
     void updateAvailability();
 
@@ -71,6 +91,13 @@ private:
     QLabel* status_;
     QTableWidget* results_;
     QSpinBox* proxyFaces_;
+    doc::DesignJob* designJob_;
+    QPushButton* runDesign_;
+    QPushButton* cancelDesign_;
+    QProgressBar* designProgress_;
+    QLabel* designStatus_;
+    QSpinBox* generations_;
+    QSpinBox* seed_;
     std::optional<doc::EnergyResult> last_;
     QString evaluatedPair_;
 };

@@ -4,6 +4,7 @@
 #include "gui/LabelsDock.h"
 #include "gui/LibraryDock.h"
 #include "gui/LogDock.h"
+#include "gui/MonitorDock.h"
 #include "gui/SceneController.h"
 #include "gui/WindowCapture.h"
 
@@ -89,6 +90,27 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
         placement->setChecked(available);
     });
     connect(placement, &QAction::toggled, this, [this](bool on) { scene_->setPlacementVisible(on); });
+    QAction* showResult = action(QStringLiteral("actionShowResult"));
+    connect(controller_, &SceneController::resultChanged, this, [showResult](bool available) {
+        showResult->setEnabled(available);
+        if (available) showResult->setChecked(true);
+    });
+    controller_->showResult();
+    connect(design_, &DesignDock::designStarted, this, [this] {
+        monitor_->clear(tr("Designing…"));
+        raiseDock(QStringLiteral("monitor"));
+    });
+    connect(design_, &DesignDock::designProgress, this,
+            [this](int, const QString& stage, const std::vector<double>& history) { monitor_->setHistory(history, stage); });
+    connect(design_, &DesignDock::designFinished, this, [this](const doc::DesignJobResult& r) {
+        if (r.status == doc::DesignJobResult::Status::Ok)
+            monitor_->setHistory(r.result->history, tr("Refinement of %1 + %2: best energy per generation")
+                                                        .arg(r.result->baseName, r.result->animalName));
+        else if (r.status == doc::DesignJobResult::Status::Cancelled)
+            monitor_->setHistory(monitor_->history(), tr("Cancelled."));
+        else
+            monitor_->setHistory(monitor_->history(), tr("Failed: %1").arg(r.error));
+    });
 
     connect(doc_, &doc::ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(doc_, &doc::ProjectDocument::filePathChanged, this, &MainWindow::updateTitle);
@@ -137,6 +159,7 @@ void MainWindow::createDocks() {
     undoView->setObjectName(QStringLiteral("undoView"));
     undoView->setEmptyLabel(tr("<opened>"));
     undoDock_->setWidget(undoView);
+    monitor_ = new MonitorDock(this);
 
     addDockWidget(Qt::LeftDockWidgetArea, library_);
     addDockWidget(Qt::RightDockWidgetArea, design_);
@@ -146,6 +169,8 @@ void MainWindow::createDocks() {
     addDockWidget(Qt::BottomDockWidgetArea, log_);
     addDockWidget(Qt::BottomDockWidgetArea, undoDock_);
     tabifyDockWidget(log_, undoDock_);
+    addDockWidget(Qt::BottomDockWidgetArea, monitor_);
+    tabifyDockWidget(undoDock_, monitor_);
     log_->raise();
     resizeDocks({library_, design_}, {330, 420}, Qt::Horizontal);
     resizeDocks({log_}, {150}, Qt::Vertical);
@@ -266,7 +291,8 @@ void MainWindow::createMenus() {
     view->addSeparator();
     QMenu* docks = view->addMenu(tr("&Docks"));
     for (QDockWidget* d : {static_cast<QDockWidget*>(library_), static_cast<QDockWidget*>(labels_),
-                           static_cast<QDockWidget*>(design_), undoDock_, static_cast<QDockWidget*>(log_)})
+                           static_cast<QDockWidget*>(design_), undoDock_, static_cast<QDockWidget*>(log_),
+                           static_cast<QDockWidget*>(monitor_)})
         docks->addAction(d->toggleViewAction());
     connect(addAction(view, QStringLiteral("actionResetLayout"), tr("Reset &Layout"), {}), &QAction::triggered, this,
             &MainWindow::resetLayout);
@@ -282,16 +308,20 @@ void MainWindow::createMenus() {
                                 QStringLiteral("cancel"));
     connect(cancel, &QAction::triggered, design_, &DesignDock::cancel);
     design->addSeparator();
-    const QString notYet = tr("Not available yet: the engine's correspondence search, refinement and merge are still "
-                              "being written.");
-    for (const auto& [name, text] : {std::pair{"actionSearch", tr("&Search Correspondences (not available yet)")},
-                                     std::pair{"actionRefine", tr("&Refine (not available yet)")},
-                                     std::pair{"actionMerge", tr("&Merge (not available yet)")}}) {
-        QAction* a = addAction(design, QString::fromLatin1(name), text, {});
-        a->setEnabled(false);
-        a->setToolTip(notYet);
-        a->setStatusTip(notYet);
-    }
+    QAction* runDesign = addAction(design, QStringLiteral("actionRunDesign"), tr("&Run Design"), QKeySequence(tr("Ctrl+R")),
+                                   QStringLiteral("design"));
+    runDesign->setStatusTip(tr("Search a placement, refine it with CMA-ES and merge the animal into the base"));
+    connect(runDesign, &QAction::triggered, this, [this] {
+        raiseDock(QStringLiteral("design"));
+        design_->runDesign();
+    });
+    QAction* showResult = addAction(design, QStringLiteral("actionShowResult"), tr("Show Design &Result"),
+                                    QKeySequence(tr("Ctrl+Shift+R")));
+    showResult->setCheckable(true);
+    showResult->setChecked(true);
+    showResult->setEnabled(false);
+    showResult->setStatusTip(tr("Show the merged object instead of the base and the animal"));
+    connect(showResult, &QAction::toggled, this, [this](bool on) { scene_->setResultVisible(on); });
     design->setToolTipsVisible(true);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -317,6 +347,8 @@ void MainWindow::createMenus() {
     tools->addAction(skeleton);
     tools->addSeparator();
     tools->addAction(evaluate);
+    tools->addAction(action(QStringLiteral("actionRunDesign")));
+    tools->addAction(action(QStringLiteral("actionCancel")));
 }
 
 void MainWindow::createStatusBar() {
@@ -539,6 +571,7 @@ void MainWindow::raiseDock(const QString& name) {
     else if (name == QLatin1String("design")) d = design_;
     else if (name == QLatin1String("undo")) d = undoDock_;
     else if (name == QLatin1String("log")) d = log_;
+    else if (name == QLatin1String("monitor")) d = monitor_;
     if (!d) return;
     d->show();
     d->raise();
@@ -596,7 +629,7 @@ bool MainWindow::offerRecovery() {
 
 QImage MainWindow::capture() { return captureWindow(this); }
 
-bool MainWindow::isBusy() const { return catalog_->isLoading() || importsRunning_ > 0 || design_->job()->isRunning(); }
+bool MainWindow::isBusy() const { return catalog_->isLoading() || importsRunning_ > 0 || design_->isBusy(); }
 
 void MainWindow::whenIdle(std::function<void(bool)> fn, int timeoutMs) {
     auto* timer = new QTimer(this);

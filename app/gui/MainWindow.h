@@ -1,6 +1,6 @@
 #pragma once
 // The workstation's main window: the 3D viewport in the centre; docks for the Library,
-// Labels, Design, Undo history and Log (movable, floatable, layout remembered); menus
+// Labels, Design, Undo history, Log and Optimisation monitor (movable, floatable, layout remembered); menus
 // with shortcuts; the project document with undo, files, autosave and recent files.
 //
 // Errors never end the program: every file, engine or plugin failure is shown in a
@@ -41,6 +41,7 @@ class DesignDock;
 class LabelsDock;
 class LibraryDock;
 class LogDock;
+class MonitorDock;
 class SceneController;
 
 class MainWindow : public QMainWindow {
@@ -69,6 +70,7 @@ public:
     DesignDock* designDock() const { return design_; }
     LogDock* logDock() const { return log_; }
     QDockWidget* undoDock() const { return undoDock_; }
+    MonitorDock* monitorDock() const { return monitor_; }
     QAction* action(const QString& objectName) const;
 
     // ---- files (false = failed or cancelled; failures are shown and logged)
@@ -89,7 +91,7 @@ public:
 
     void setColorMode(render::SceneColorMode mode);
     void setStandardView(render::StandardView view);
-    /// "library", "labels", "design", "undo", "log".
+    /// "library", "labels", "design", "undo", "log", "monitor".
     void raiseDock(const QString& name);
     void resetLayout();
 
@@ -143,6 +145,7 @@ private:
     DesignDock* design_ = nullptr;
     LogDock* log_ = nullptr;
     QDockWidget* undoDock_ = nullptr;
+    MonitorDock* monitor_ = nullptr;
     SceneController* controller_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QActionGroup* colorModes_ = nullptr;

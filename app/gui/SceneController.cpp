@@ -22,6 +22,7 @@ SceneController::SceneController(doc::ProjectDocument* document, render::ShapeSc
         clearEvaluation();
         showSlot(render::AnimalSlot);
     });
+    connect(doc_, &doc::ProjectDocument::resultChanged, this, &SceneController::showResult);
     connect(doc_, &doc::ProjectDocument::shapeEdited, this, [this](const QString& id) {
         for (int slot : {int(render::BaseSlot), int(render::AnimalSlot)}) {
             if (idOf(slot) != id) continue;
@@ -58,6 +59,14 @@ void SceneController::showEvaluation(const doc::EnergyResult& result) {
     scene_->setPlacementVisible(true);
     scene_->resetCamera();
     emit placementChanged(true);
+}
+
+void SceneController::showResult() {
+    const doc::DesignResult* r = doc_->result();
+    const bool had = scene_->hasResult();
+    scene_->setResult(r ? &r->mesh : nullptr);
+    if (r || had) scene_->resetCamera();
+    emit resultChanged(r != nullptr);
 }
 
 void SceneController::clearEvaluation() {

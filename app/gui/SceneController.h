@@ -33,9 +33,12 @@ public:
     /// change of the base, the animal or their labels clears it (it would be stale).
     void showEvaluation(const doc::EnergyResult& result);
     void clearEvaluation();
+    /// Shows the document's design result (or removes it from the view).
+    void showResult();
 
 signals:
     void placementChanged(bool available);
+    void resultChanged(bool available);
 
 private:
     void showSlot(int slot);

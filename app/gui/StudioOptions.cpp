@@ -22,11 +22,18 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, in
     const QCommandLineOption size(QStringLiteral("size"), tr("Window size, e.g. 1440x900."), tr("WxH"));
     const QCommandLineOption color(QStringLiteral("color-mode"), tr("Colour mode: segments, vdr, salience or plain."), tr("mode"));
     const QCommandLineOption view(QStringLiteral("view"), tr("Camera: front, side, top or iso."), tr("view"));
-    const QCommandLineOption dock(QStringLiteral("dock"), tr("Bring this dock to the front: library, labels, design, undo or log."), tr("name"));
+    const QCommandLineOption dock(QStringLiteral("dock"), tr("Bring this dock to the front: library, labels, design, undo, log or monitor."), tr("name"));
     const QCommandLineOption evaluate(QStringLiteral("evaluate"), tr("Evaluate the energy of the base and animal after opening."));
+    const QCommandLineOption design(QStringLiteral("design"),
+                                    tr("Run the design (search, refinement, merge) of the base and animal after opening."));
+    const QCommandLineOption generations(QStringLiteral("generations"), tr("Refinement generations at most for --design."),
+                                         tr("n"));
+    const QCommandLineOption saveAs(QStringLiteral("save-project"),
+                                    tr("After everything else (and before --screenshot), save the project to this file."),
+                                    tr("file"));
     const QCommandLineOption noRestore(QStringLiteral("no-restore"), tr("Do not restore the saved window layout."));
     const QCommandLineOption pluginPath(QStringLiteral("plugin-path"), tr("Also load plugins from this folder."), tr("dir"));
-    p.addOptions({open, base, animal, shot, size, color, view, dock, evaluate, noRestore, pluginPath});
+    p.addOptions({open, base, animal, shot, size, color, view, dock, evaluate, design, generations, saveAs, noRestore, pluginPath});
     p.addPositionalArgument(QStringLiteral("file"), tr("A project or mesh file to open."), QStringLiteral("[file...]"));
 
     *exitCode = 0;
@@ -53,6 +60,13 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, in
     o.view = p.value(view).toLower();
     o.dock = p.value(dock).toLower();
     o.evaluate = p.isSet(evaluate);
+    o.design = p.isSet(design);
+    o.saveProject = p.value(saveAs);
+    if (p.isSet(generations)) {
+        bool ok = false;
+        o.generations = p.value(generations).toInt(&ok);
+        if (!ok || o.generations < 0 || o.generations > 100000) return failWith(tr("--generations expects a number from 0 to 100000"));
+    }
     o.restoreLayout = !p.isSet(noRestore) && o.screenshot.isEmpty();
     o.pluginPaths = p.values(pluginPath);
     if (p.isSet(size)) {
@@ -67,8 +81,8 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, in
         return failWith(tr("--color-mode must be segments, vdr, salience or plain"));
     if (!o.view.isEmpty() && !QStringList{"front", "side", "top", "iso"}.contains(o.view))
         return failWith(tr("--view must be front, side, top or iso"));
-    if (!o.dock.isEmpty() && !QStringList{"library", "labels", "design", "undo", "log"}.contains(o.dock))
-        return failWith(tr("--dock must be library, labels, design, undo or log"));
+    if (!o.dock.isEmpty() && !QStringList{"library", "labels", "design", "undo", "log", "monitor"}.contains(o.dock))
+        return failWith(tr("--dock must be library, labels, design, undo, log or monitor"));
     return o;
 }
 

@@ -3,12 +3,14 @@
 //
 //   zoomorph-studio [PROJECT_OR_SHAPE] [--open PROJECT_OR_SHAPE]... [--base NAME] [--animal NAME]
 //                   [--screenshot FILE.png] [--size WxH] [--color-mode MODE] [--view VIEW]
-//                   [--dock NAME] [--evaluate] [--no-restore] [--plugin-path DIR]...
+//                   [--dock NAME] [--evaluate] [--design [--generations N]] [--save-project FILE]
+//                   [--no-restore] [--plugin-path DIR]...
 //
 // --open takes a project (.zoomorph) or a mesh file (with sidecars), and may repeat.
 // --base/--animal preselect a default-library name or a mesh file. --screenshot opens
-// everything, waits until the library, the view and any --evaluate run are ready, saves
-// a picture of the whole window and exits (status 0 on success).
+// everything, waits until the library, the view and any --evaluate or --design run are
+// ready, saves a picture of the whole window and exits (status 0 on success). --design
+// runs the whole design (its result is one undo step); --save-project then saves.
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -26,8 +28,11 @@ struct StudioOptions {
     QSize size;            ///< window size (screenshots default to 1440x900)
     QString colorMode;     ///< segments | vdr | salience | plain
     QString view;          ///< front | side | top | iso
-    QString dock;          ///< library | labels | design | undo | log: raise this dock's tab
+    QString dock;          ///< library | labels | design | undo | log | monitor: raise this dock's tab
     bool evaluate = false; ///< evaluate the energy after opening
+    bool design = false;   ///< run the design after opening
+    int generations = -1;  ///< refinement generations for the design (-1: the dock's default)
+    QString saveProject;   ///< save the project here once idle (before the screenshot)
     bool restoreLayout = true;
     QStringList pluginPaths;
 };

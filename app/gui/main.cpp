@@ -11,6 +11,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QImageWriter>
+#include <QSpinBox>
 #include <QTimer>
 
 #include <cstdio>
@@ -79,6 +80,22 @@ int main(int argc, char** argv) {
     if (options->evaluate) {
         window.raiseDock(options->dock.isEmpty() ? QStringLiteral("design") : options->dock);
         QTimer::singleShot(0, &window, [&window] { window.designDock()->evaluate(); });
+    }
+    if (options->design) {
+        if (options->generations >= 0) window.designDock()->generationsBox()->setValue(options->generations);
+        // After any evaluation (one job at a time per kind; both may run together).
+        QTimer::singleShot(0, &window, [&window, &options] {
+            window.designDock()->runDesign();
+            if (!options->dock.isEmpty()) window.raiseDock(options->dock);
+        });
+    }
+    if (!options->saveProject.isEmpty()) {
+        const QString file = options->saveProject;
+        const bool quit = !screenshot;
+        window.whenIdle([&window, file, quit](bool) {
+            const bool saved = window.saveProjectAs(file);
+            if (quit) QApplication::exit(saved ? 0 : 3);
+        }, 600000);
     }
 
     if (screenshot) {

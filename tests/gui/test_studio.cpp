@@ -11,9 +11,11 @@
 #include "gui/LibraryDock.h"
 #include "gui/LogDock.h"
 #include "gui/MainWindow.h"
+#include "gui/MonitorDock.h"
 #include "gui/SegmentTableModel.h"
 
 #include "document/Autosave.h"
+#include "document/DesignJob.h"
 #include "document/DesignTerms.h"
 #include "document/ProjectDocument.h"
 #include "document/ProjectFile.h"
@@ -30,11 +32,13 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListView>
 #include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QSettings>
 #include <QSlider>
 #include <QStandardPaths>
@@ -363,19 +367,82 @@ private slots:
         QCOMPARE(finished.count(), 1);
         QCOMPARE(finished.at(0).at(0).value<doc::EnergyResult>().status, doc::EnergyResult::Status::Cancelled);
         QVERIFY(design->evaluateButton()->isEnabled());
-        // Search / refine / merge are present, disabled and say why.
-        for (const char* name : {"searchButton", "refineButton", "mergeButton"}) {
-            auto* b = design->findChild<QPushButton*>(QString::fromLatin1(name));
-            QVERIFY(b && !b->isEnabled());
-            QVERIFY(b->toolTip().contains(QStringLiteral("Not available yet")));
-        }
-        QVERIFY(!w_->action(QStringLiteral("actionSearch"))->isEnabled());
         // The placement was kept through weight changes; a label edit clears it.
         QVERIFY(w_->scene()->hasPlacement());
         QVERIFY(doc()->setUpAxis(doc()->baseId(), UpAxis{2, 1}));
         QVERIFY(!w_->scene()->hasPlacement());
         QVERIFY(!w_->action(QStringLiteral("actionShowPlacement"))->isEnabled());
         w_->action(QStringLiteral("actionUndo"))->trigger();
+    }
+
+    void runDesignSeeTheResultUndoRedo() {
+        DesignDock* design = w_->designDock();
+        QVERIFY(design->runDesignButton()->isEnabled());
+        QVERIFY(!doc()->result());
+        QVERIFY(!w_->action(QStringLiteral("actionShowResult"))->isEnabled());
+        const QImage before = w_->viewport()->grabImage();
+        // Cancel first: nothing changes, and the button is back.
+        QSignalSpy finished(design, &DesignDock::designFinished);
+        const int steps = doc()->undoStack()->index();
+        QTest::mouseClick(design->runDesignButton(), Qt::LeftButton);
+        QVERIFY(design->designJob()->isRunning());
+        QVERIFY(design->cancelDesignButton()->isEnabled());
+        QTest::mouseClick(design->cancelDesignButton(), Qt::LeftButton);
+        QCOMPARE(finished.count(), 1);
+        QCOMPARE(finished.at(0).at(0).value<doc::DesignJobResult>().status, doc::DesignJobResult::Status::Cancelled);
+        QCOMPARE(doc()->undoStack()->index(), steps);
+        QVERIFY(!doc()->result());
+        QVERIFY(design->runDesignButton()->isEnabled());
+        // A short run (few generations) through the menu shortcut.
+        finished.clear();
+        design->generationsBox()->setValue(5);
+        QSignalSpy progress(design, &DesignDock::designProgress);
+        w_->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+        QTest::keyClick(w_.get(), Qt::Key_R, Qt::ControlModifier);
+        QVERIFY(design->designJob()->isRunning());
+        QVERIFY(finished.wait(600000));
+        const auto out = finished.at(0).at(0).value<doc::DesignJobResult>();
+        QVERIFY2(out.status == doc::DesignJobResult::Status::Ok, qPrintable(out.error));
+        QVERIFY(progress.count() >= 3);
+        // The result is in the document as one step, in the view, in the monitor.
+        QVERIFY(doc()->result());
+        QCOMPARE(doc()->undoStack()->index(), steps + 1);
+        QCOMPARE(doc()->undoStack()->undoText(), QStringLiteral("Design chair + horse"));
+        QVERIFY(doc()->result()->mesh.faceCount() > 1000);
+        QVERIFY(w_->scene()->hasResult() && w_->scene()->resultVisible());
+        QVERIFY(w_->action(QStringLiteral("actionShowResult"))->isEnabled());
+        QCOMPARE(w_->monitorDock()->history().size(), doc()->result()->history.size());
+        QVERIFY(!w_->monitorDock()->history().empty());
+        QVERIFY(design->designStatus()->text().contains(QStringLiteral("Result: chair + horse")));
+        QVERIFY(w_->logDock()->plainText().contains(QStringLiteral("Designed chair + horse")));
+        const QImage merged = w_->viewport()->grabImage();
+        auto clay = [](const QImage& img) {
+            int n = 0;
+            for (int y = 0; y < img.height(); y += 2)
+                for (int x = 0; x < img.width(); x += 2) {
+                    const QColor c = img.pixelColor(x, y);
+                    n += std::abs(c.red() - 214) + std::abs(c.green() - 168) + std::abs(c.blue() - 112) < 90 &&
+                         c.red() > c.blue() + 50;
+                }
+            return n;
+        };
+        qInfo("clay pixels: %d before, %d with the result", clay(before), clay(merged));
+        QVERIFY(clay(merged) > 10 * std::max(1, clay(before)));
+        // Undo removes it from the document and the view; redo brings it back.
+        w_->action(QStringLiteral("actionUndo"))->trigger();
+        QVERIFY(!doc()->result());
+        QVERIFY(!w_->scene()->hasResult());
+        QVERIFY(!w_->action(QStringLiteral("actionShowResult"))->isEnabled());
+        QVERIFY(w_->scene()->hasShape(render::BaseSlot));
+        w_->action(QStringLiteral("actionRedo"))->trigger();
+        QVERIFY(doc()->result());
+        QVERIFY(w_->scene()->hasResult());
+        // Ctrl+Shift+R shows the base and the animal again, and back.
+        w_->action(QStringLiteral("actionShowResult"))->trigger();
+        QVERIFY(!w_->scene()->resultVisible());
+        w_->action(QStringLiteral("actionShowResult"))->trigger();
+        QVERIFY(w_->scene()->resultVisible());
     }
 
     void saveCloseReopenAndCompare() {
@@ -390,6 +457,9 @@ private slots:
         QVERIFY(w_->windowTitle().startsWith(QStringLiteral("horse-chair.zoomorph")));
         QVERIFY(w_->recentFiles()->files().contains(QFileInfo(path).absoluteFilePath()));
         const QByteArray saved = doc::serializeProject(doc()->contents(), path);
+        QVERIFY(doc()->result());
+        const TriangleMesh savedMesh = doc()->result()->mesh;
+        const std::vector<double> savedHistory = doc()->result()->history;
 
         w_->close();
         w_ = std::make_unique<MainWindow>(options());
@@ -406,6 +476,13 @@ private slots:
         QCOMPARE(doc()->base()->name, std::string("chair"));
         QCOMPARE(doc()->animal()->name, std::string("horse"));
         QVERIFY(w_->scene()->hasShape(render::BaseSlot) && w_->scene()->hasShape(render::AnimalSlot));
+        // The design result came back exactly, and is shown.
+        QVERIFY(doc()->result());
+        QVERIFY(doc()->result()->mesh.vertices == savedMesh.vertices);
+        QVERIFY(doc()->result()->mesh.faces == savedMesh.faces);
+        QCOMPARE(doc()->result()->history, savedHistory);
+        QVERIFY(w_->scene()->hasResult());
+        QVERIFY(w_->action(QStringLiteral("actionShowResult"))->isEnabled());
         QVERIFY(!w_->isWindowModified());
         QCOMPARE(doc()->undoStack()->count(), 0);
         QCOMPARE(w_->designDock()->spinBox(QStringLiteral("visual-salience"))->value(), 0.75);
