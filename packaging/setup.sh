@@ -7,6 +7,9 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config
+  # fuzzing (packaging/fuzz.sh): clang, and libFuzzer + the sanitizer runtimes, which
+  # Debian 12 ships in libclang-rt-14-dev (only a Recommends of clang, so listed here)
+  clang libclang-rt-14-dev
   # Qt 6 (GUI, tests, translations)
   qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-charts-dev qt6-svg-dev
   libqt6opengl6-dev libqt6sql6-sqlite libgl-dev

@@ -72,6 +72,10 @@ void TestMeshMalformed::corpus_data() {
     row("stl_tiny.stl", "InputError", "file is too small for a binary STL (10 bytes)");
     row("garbage.glb", "InputError", "cannot import GLB");
     row("garbage.gltf", "InputError", "cannot import glTF");
+    // Other formats with a glTF extension: assimp must not fall back to its other
+    // importers (an OFF or STL file named .gltf/.glb used to load; found by fuzz_gltf).
+    row("gltf_is_off.gltf", "InputError", "cannot import glTF: not a valid glTF 2.0 file");
+    row("glb_is_stl.glb", "InputError", "cannot import GLB: not a valid glTF 2.0 file");
     row("unknown_extension.xyz", "UsageError", "unsupported mesh file extension");
     row(".", "IoError", "is a directory, not a file");
     row("does_not_exist.off", "IoError", "file does not exist");
@@ -121,6 +125,7 @@ void TestMeshMalformed::corpusIsComplete() {
                                "ply_no_face_element.ply", "ply_unknown_type.ply", "ply_index_out_of_range.ply",
                                "ply_huge_count.ply", "ply_missing_end_header.ply", "stl_binary_wrong_size.stl",
                                "stl_ascii_truncated.stl", "stl_tiny.stl", "garbage.glb", "garbage.gltf",
+                               "gltf_is_off.gltf", "glb_is_stl.glb",
                                "unknown_extension.xyz"};
     for (const QString& f : files) QVERIFY2(known.contains(f), qPrintable(f));
 }

@@ -82,6 +82,8 @@ private slots:
         QTest::addColumn<QString>("json");
         QTest::addColumn<QString>("expected");
         QTest::newRow("not json") << "{\"role\": " << "invalid JSON";
+        // nlohmann throws out_of_range, not parse_error, for these (found by fuzz_shape_json).
+        QTest::newRow("number overflow") << R"({"role": "base", "x-big": 1e999})" << "invalid JSON";
         QTest::newRow("no role") << "{}" << "missing required key \"role\"";
         QTest::newRow("bad role") << R"({"role": "vehicle"})" << "role: invalid role 'vehicle'";
         QTest::newRow("unknown key") << R"({"role": "base", "colour": 1})" << "unknown key \"colour\"";
@@ -154,6 +156,15 @@ private slots:
             QVERIFY2(what.startsWith(QString::fromStdString(path)), qPrintable(what));
             QVERIFY2(what.contains(expected), qPrintable(what));
         }
+    }
+
+    void dmatWithAnEmptyDimensionIsBounded() {
+        // "cols 0": no values, but Eigen loops over the columns of a 0 x N matrix; this
+        // header used to hang (found by fuzz_dmat). A dimension larger than the file is refused.
+        QVERIFY_THROWS_EXCEPTION(InputError, parseDmat("12099999090 0\n", "a.dmat"));
+        QVERIFY_THROWS_EXCEPTION(InputError, parseDmat("0 0\n0 12099999090\n", "b.dmat"));
+        QCOMPARE(parseDmat("3 0\n", "c.dmat").cols(), Eigen::Index(3));
+        QCOMPARE(parseDmat("0 0\n", "d.dmat").size(), Eigen::Index(0));
     }
 
     void missingFileIsIoError() {

@@ -34,7 +34,7 @@ Configuration parseConfigurationJson(const std::string& text, const std::string&
     json j;
     try {
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
         throw InputError(name, std::string("invalid JSON (") + e.what() + ")");
     }
     auto fail = [&](const std::string& path, const std::string& problem) -> void {

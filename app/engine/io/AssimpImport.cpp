@@ -6,12 +6,16 @@
 #include "io/FormatCodecs.h"
 #include "io/MeshBuilder.h"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <cmath>
+#include <cstdint>
 #include <exception>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -28,6 +32,27 @@ std::string oneLine(std::string text) {
         if (c == '\n' || c == '\r' || c == '\t') c = ' ';
     while (!text.empty() && text.back() == ' ') text.pop_back();
     return text.empty() ? std::string("unknown error") : text;
+}
+
+/// True when one of assimp's glTF importers accepts the file. Without this check assimp,
+/// when its glTF reader declines a file, tries every other importer by content
+/// signature (3DS, ASE, X, MD5, ...), so a malformed .gltf reached some forty parsers
+/// never meant to be exposed (found by tests/fuzz/fuzz_gltf).
+bool gltfImporterAccepts(const Assimp::Importer& importer, const std::string& file, Assimp::IOSystem* io) {
+    for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+        const aiImporterDesc* desc = importer.GetImporterInfo(i);
+        if (!desc || !desc->mFileExtensions) continue;
+        std::istringstream extensions(desc->mFileExtensions);
+        bool gltf = false;
+        for (std::string e; extensions >> e;) gltf = gltf || e == "gltf" || e == "glb";
+        Assimp::BaseImporter* reader = importer.GetImporter(i);
+        if (gltf && reader && reader->CanRead(file, io, /*checkSig=*/false)) return true;
+    }
+    return false;
+}
+
+[[noreturn]] void throwNotGltf(const std::string& name, MeshFormat format) {
+    throwInput(name, std::string("cannot import ") + formatName(format) + ": not a valid glTF 2.0 file");
 }
 
 /// One assimp mesh as a TriangleMesh (triangles only), in the mesh's own frame.
@@ -98,6 +123,7 @@ TriangleMesh sceneOrThrow(Assimp::Importer& importer, const aiScene* scene, Mesh
 TriangleMesh readAssimpFile(const std::string& path, MeshFormat format, MeshImportReport& report) {
     try {
         Assimp::Importer importer;
+        if (!gltfImporterAccepts(importer, path, importer.GetIOHandler())) throwNotGltf(path, format);
         const aiScene* scene = importer.ReadFile(path, kFlags);
         return sceneOrThrow(importer, scene, format, path, report);
     } catch (const Error&) {
@@ -111,8 +137,12 @@ TriangleMesh readAssimpMemory(std::string_view bytes, MeshFormat format, const s
                               MeshImportReport& report) {
     try {
         Assimp::Importer importer;
-        const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kFlags,
-                                                           format == MeshFormat::Glb ? "glb" : "gltf");
+        const char* hint = format == MeshFormat::Glb ? "glb" : "gltf";
+        // The name ReadFileFromMemory gives the buffer, so that CanRead sees the same file.
+        Assimp::MemoryIOSystem memory(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), nullptr);
+        if (!gltfImporterAccepts(importer, std::string(AI_MEMORYIO_MAGIC_FILENAME) + "." + hint, &memory))
+            throwNotGltf(name, format);
+        const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kFlags, hint);
         return sceneOrThrow(importer, scene, format, name, report);
     } catch (const Error&) {
         throw;

@@ -48,7 +48,7 @@ PluginManifest parsePluginManifest(const std::string& text, const std::string& p
     json j;
     try {
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
         throw InputError(path, std::string("invalid JSON in plugin manifest (") + e.what() + ")");
     }
     if (!j.is_object()) throw InputError(path, "plugin manifest must be a JSON object");

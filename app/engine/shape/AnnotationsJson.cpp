@@ -170,7 +170,7 @@ ShapeAnnotations parseAnnotationsJson(const std::string& text, const std::string
     json root;
     try {
         root = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
         // nlohmann's message carries the byte position; keep it short and one line.
         std::string what = e.what();
         auto p = what.find("parse error");

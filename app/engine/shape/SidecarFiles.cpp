@@ -162,9 +162,12 @@ Eigen::MatrixXd parseDmat(const std::string& bytes, const std::string& name) {
     const bool binary = cols == 0 && rows == 0 && pos < bytes.size();
     if (binary) readHeader(pos, cols, rows);
     const std::size_t available = bytes.size() - pos;
-    // Reject impossible sizes before allocating.
+    // Reject impossible sizes before allocating. A dimension is bounded by the file size
+    // even when the other is 0: Eigen loops over the columns of a 0 x N matrix (a header
+    // "12099999090 0" hung in allFinite(); found by fuzz_dmat).
     const double needed = static_cast<double>(cols) * static_cast<double>(rows);
-    if (needed > static_cast<double>(available) / (binary ? 8.0 : 1.0))
+    const auto fileSize = static_cast<long>(bytes.size());
+    if (needed > static_cast<double>(available) / (binary ? 8.0 : 1.0) || cols > fileSize || rows > fileSize)
         throw InputError(name, "header announces " + std::to_string(rows) + "x" +
                                    std::to_string(cols) + " values but the file is too short");
     Eigen::MatrixXd m(rows, cols);

@@ -1,0 +1,6 @@
+// libFuzzer target: the own OBJ reader (app/engine/io/ObjFormat.cpp) via readMeshFromMemory.
+#include "FuzzMesh.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    return zm::fuzz::fuzzMesh(data, size, zm::MeshFormat::Obj);
+}

@@ -1,0 +1,6 @@
+// libFuzzer target: the own STL reader (app/engine/io/StlFormat.cpp) via readMeshFromMemory.
+#include "FuzzMesh.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    return zm::fuzz::fuzzMesh(data, size, zm::MeshFormat::Stl);
+}
