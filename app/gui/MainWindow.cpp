@@ -96,6 +96,18 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
         if (available) showResult->setChecked(true);
     });
     controller_->showResult();
+    // The monitor shows the document's result (after a run, an undo/redo, or opening a project).
+    auto showHistory = [this] {
+        if (design_->designJob()->isRunning()) return;
+        if (const doc::DesignResult* r = doc_->result())
+            monitor_->setHistory(r->history, tr("Refinement of %1 + %2: best energy per generation (%n generation(s))", nullptr,
+                                                r->generations)
+                                                 .arg(r->baseName, r->animalName));
+        else
+            monitor_->clear();
+    };
+    connect(doc_, &doc::ProjectDocument::resultChanged, this, showHistory);
+    showHistory();
     connect(design_, &DesignDock::designStarted, this, [this] {
         monitor_->clear(tr("Designing…"));
         raiseDock(QStringLiteral("monitor"));
@@ -103,10 +115,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
     connect(design_, &DesignDock::designProgress, this,
             [this](int, const QString& stage, const std::vector<double>& history) { monitor_->setHistory(history, stage); });
     connect(design_, &DesignDock::designFinished, this, [this](const doc::DesignJobResult& r) {
-        if (r.status == doc::DesignJobResult::Status::Ok)
-            monitor_->setHistory(r.result->history, tr("Refinement of %1 + %2: best energy per generation")
-                                                        .arg(r.result->baseName, r.result->animalName));
-        else if (r.status == doc::DesignJobResult::Status::Cancelled)
+        if (r.status == doc::DesignJobResult::Status::Ok) return;  // shown through resultChanged
+        if (r.status == doc::DesignJobResult::Status::Cancelled)
             monitor_->setHistory(monitor_->history(), tr("Cancelled."));
         else
             monitor_->setHistory(monitor_->history(), tr("Failed: %1").arg(r.error));

@@ -433,6 +433,7 @@ private slots:
         w_->action(QStringLiteral("actionUndo"))->trigger();
         QVERIFY(!doc()->result());
         QVERIFY(!w_->scene()->hasResult());
+        QVERIFY(w_->monitorDock()->history().empty());
         QVERIFY(!w_->action(QStringLiteral("actionShowResult"))->isEnabled());
         QVERIFY(w_->scene()->hasShape(render::BaseSlot));
         w_->action(QStringLiteral("actionRedo"))->trigger();
@@ -483,6 +484,7 @@ private slots:
         QCOMPARE(doc()->result()->history, savedHistory);
         QVERIFY(w_->scene()->hasResult());
         QVERIFY(w_->action(QStringLiteral("actionShowResult"))->isEnabled());
+        QVERIFY(w_->monitorDock()->history() == savedHistory);
         QVERIFY(!w_->isWindowModified());
         QCOMPARE(doc()->undoStack()->count(), 0);
         QCOMPARE(w_->designDock()->spinBox(QStringLiteral("visual-salience"))->value(), 0.75);
