@@ -47,3 +47,6 @@ if(ZM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Desktop files, docs and CPack (DEB, TGZ; NSIS and DragNDrop settings): issue 9.
+include(ZoomorphPackaging)

@@ -1,6 +1,8 @@
 # The public plugin SDK: header-only, plain C++20 + Eigen (no Qt, no VTK).
 add_library(zm_sdk INTERFACE)
 add_library(Zoomorph::SDK ALIAS zm_sdk)
+# Exported as Zoomorph::SDK (packaging/cmake/ZoomorphConfig.cmake.in).
+set_target_properties(zm_sdk PROPERTIES EXPORT_NAME SDK)
 target_include_directories(zm_sdk INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -32,4 +34,19 @@ function(zm_add_plugin name)
 endfunction()
 set(ZM_SDK_VERSION "1.0" CACHE INTERNAL "")
 
-install(DIRECTORY include/ DESTINATION include)
+install(DIRECTORY include/ DESTINATION include COMPONENT sdk)
+
+# The CMake package for outsiders: find_package(Zoomorph COMPONENTS SDK) gives the
+# imported target Zoomorph::SDK and zoomorph_add_plugin() (packaging/cmake/).
+include(CMakePackageConfigHelpers)
+set(ZM_CMAKE_PACKAGE_DIR lib/cmake/Zoomorph)
+install(TARGETS zm_sdk EXPORT ZoomorphTargets)
+install(EXPORT ZoomorphTargets NAMESPACE Zoomorph:: DESTINATION ${ZM_CMAKE_PACKAGE_DIR} COMPONENT sdk)
+configure_package_config_file(${ZM_SOURCE_ROOT}/packaging/cmake/ZoomorphConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ZoomorphConfig.cmake INSTALL_DESTINATION ${ZM_CMAKE_PACKAGE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ZoomorphConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ZoomorphConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/ZoomorphConfigVersion.cmake
+              ${ZM_SOURCE_ROOT}/packaging/cmake/ZoomorphPluginHelpers.cmake
+        DESTINATION ${ZM_CMAKE_PACKAGE_DIR} COMPONENT sdk)
