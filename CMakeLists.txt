@@ -42,11 +42,10 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 add_subdirectory(sdk)
 add_subdirectory(app)
 add_subdirectory(plugins)
+# Translations, desktop files, docs and CPack (DEB, TGZ; NSIS and DragNDrop settings): issue 9.
+include(ZoomorphPackaging)
 
 if(ZM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-
-# Desktop files, docs and CPack (DEB, TGZ; NSIS and DragNDrop settings): issue 9.
-include(ZoomorphPackaging)

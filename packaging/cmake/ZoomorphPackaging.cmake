@@ -1,5 +1,6 @@
-# Installation layout of the desktop files and CPack settings (issue 9). Included last
-# from the top-level CMakeLists.txt, after every target exists.
+# Translations, installation of the desktop files and docs, and the CPack settings (issue 9).
+# Included from the top-level CMakeLists.txt after the applications and plugins exist and
+# before tests/ (which uses the translations target).
 #
 # Installed layout (relative to the prefix; /usr in the .deb, any folder for the tarball):
 #   bin/zoomorph, bin/zoomorph-studio          executables
@@ -16,6 +17,11 @@
 # See docs/packaging.md.
 
 set(_zm_linux "${ZM_SOURCE_ROOT}/packaging/linux")
+
+# The workstation's translation catalogues (.ts -> .qm), installed with it.
+if(ZM_BUILD_GUI)
+  add_subdirectory("${ZM_SOURCE_ROOT}/translations" "${CMAKE_BINARY_DIR}/translations")
+endif()
 
 if(UNIX AND NOT APPLE AND TARGET zoomorph-studio)
   install(FILES "${_zm_linux}/org.zoomorph.Studio.desktop" DESTINATION share/applications)
