@@ -76,6 +76,8 @@ void TestMeshMalformed::corpus_data() {
     // importers (an OFF or STL file named .gltf/.glb used to load; found by fuzz_gltf).
     row("gltf_is_off.gltf", "InputError", "cannot import glTF: not a valid glTF 2.0 file");
     row("glb_is_stl.glb", "InputError", "cannot import GLB: not a valid glTF 2.0 file");
+    // A 4 GB first chunk in a 49-byte file: assimp would allocate it (found by fuzz_gltf).
+    row("glb_huge_chunk.glb", "InputError", "the header declares 49 bytes with a first chunk of 4294967280, but the file has 49 bytes");
     row("unknown_extension.xyz", "UsageError", "unsupported mesh file extension");
     row(".", "IoError", "is a directory, not a file");
     row("does_not_exist.off", "IoError", "file does not exist");
@@ -125,7 +127,7 @@ void TestMeshMalformed::corpusIsComplete() {
                                "ply_no_face_element.ply", "ply_unknown_type.ply", "ply_index_out_of_range.ply",
                                "ply_huge_count.ply", "ply_missing_end_header.ply", "stl_binary_wrong_size.stl",
                                "stl_ascii_truncated.stl", "stl_tiny.stl", "garbage.glb", "garbage.gltf",
-                               "gltf_is_off.gltf", "glb_is_stl.glb",
+                               "gltf_is_off.gltf", "glb_is_stl.glb", "glb_huge_chunk.glb",
                                "unknown_extension.xyz"};
     for (const QString& f : files) QVERIFY2(known.contains(f), qPrintable(f));
 }

@@ -15,6 +15,8 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -53,6 +55,23 @@ bool gltfImporterAccepts(const Assimp::Importer& importer, const std::string& fi
 
 [[noreturn]] void throwNotGltf(const std::string& name, MeshFormat format) {
     throwInput(name, std::string("cannot import ") + formatName(format) + ": not a valid glTF 2.0 file");
+}
+
+/// GLB: the header (magic, version, total length) and the length of the first chunk
+/// (glTF 2; the content length in glTF 1) must fit in the file. assimp allocates the
+/// declared chunk length before comparing it with the file: a 600-byte GLB declaring a
+/// 4 GB chunk made it allocate 4 GB (found by tests/fuzz/fuzz_gltf).
+void checkGlbHeader(std::string_view head, std::uint64_t fileSize, const std::string& name) {
+    auto u32 = [&](std::size_t at) {
+        std::uint32_t v = 0;
+        for (int b = 3; b >= 0; --b) v = (v << 8) | static_cast<unsigned char>(head[at + b]);
+        return static_cast<std::uint64_t>(v);
+    };
+    if (head.size() < 20 || head.substr(0, 4) != "glTF") throwNotGltf(name, MeshFormat::Glb);
+    const std::uint64_t total = u32(8), chunk = u32(12);
+    if (total > fileSize || chunk + 20 > total)
+        throwInput(name, "cannot import GLB: the header declares " + std::to_string(total) + " bytes with a first chunk of " +
+                             std::to_string(chunk) + ", but the file has " + std::to_string(fileSize) + " bytes");
 }
 
 /// One assimp mesh as a TriangleMesh (triangles only), in the mesh's own frame.
@@ -122,6 +141,14 @@ TriangleMesh sceneOrThrow(Assimp::Importer& importer, const aiScene* scene, Mesh
 
 TriangleMesh readAssimpFile(const std::string& path, MeshFormat format, MeshImportReport& report) {
     try {
+        if (format == MeshFormat::Glb) {
+            char head[20] = {};
+            std::ifstream in(path, std::ios::binary);
+            in.read(head, sizeof head);
+            std::error_code ec;
+            const auto size = std::filesystem::file_size(path, ec);
+            if (!ec) checkGlbHeader(std::string_view(head, static_cast<std::size_t>(in.gcount())), size, path);
+        }
         Assimp::Importer importer;
         if (!gltfImporterAccepts(importer, path, importer.GetIOHandler())) throwNotGltf(path, format);
         const aiScene* scene = importer.ReadFile(path, kFlags);
@@ -136,6 +163,7 @@ TriangleMesh readAssimpFile(const std::string& path, MeshFormat format, MeshImpo
 TriangleMesh readAssimpMemory(std::string_view bytes, MeshFormat format, const std::string& name,
                               MeshImportReport& report) {
     try {
+        if (format == MeshFormat::Glb) checkGlbHeader(bytes.substr(0, 20), bytes.size(), name);
         Assimp::Importer importer;
         const char* hint = format == MeshFormat::Glb ? "glb" : "gltf";
         // The name ReadFileFromMemory gives the buffer, so that CanRead sees the same file.
