@@ -30,7 +30,7 @@ int runDesign(const Args& args) {
     ArgParser p;
     declareDesignOptions(p);
     p.option("output").option("voxel").option("report").option("render").option("export-parts")
-        .option("remove-base-segment", true).option("start").flag("smooth");
+        .option("remove-base-segment", true).option("start").flag("smooth").flag("no-auto-remove");
     p.parse(args);
     if (!p.has("base") || !p.has("animal") || !p.has("output") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph design --base SHAPE --animal SHAPE -o RESULT.ply [--weights T=W,...] [--seed N] [--voxel SIZE] [--report R.json] [--render P.png] [--export-parts DIR] [--start PHI.json]");
@@ -89,6 +89,9 @@ int runDesign(const Args& args) {
     in.baseFaceLabels = faceLabels(deformedBase);
     in.animals = {deformedAnimal};
     in.removeBaseSegments = removals;
+    in.automaticRemovals = !p.has("no-auto-remove");
+    in.animalFaceSegments = {problem.animal().faceSegments};
+    in.correspondences = {opt.refined.correspondence};
     MergeOptions mergeOptions;
     if (p.has("voxel")) mergeOptions.voxelSize = p.number("voxel", 0, 1e-9, 1e9);
     MergeResult merged = mergeVolumetric(
@@ -101,6 +104,8 @@ int runDesign(const Args& args) {
     if (gInterrupted) throw CancelledError();
 
     writeMesh(output, merged.mesh);
+    for (const RemovalDecision& d : merged.stats.removals)
+        if (d.removed) std::cerr << "[merge] removed base segment " << d.baseSegment << " (replaced by animal segment " << d.animalSegment << ")\n";
     std::cerr << "wrote " << output << " (" << merged.mesh.faceCount() << " faces)\n";
     for (const std::string& problemText : printability.problems()) std::cerr << "warning: result " << problemText << "\n";
     if (p.has("render")) {
@@ -135,7 +140,16 @@ int runDesign(const Args& args) {
         else
             j["search"] = searchJson(opt.search, problem, options.weights, 10);
         j["refinement"] = {{"generations", opt.generations}, {"evaluations", opt.evaluations}, {"history", opt.history}};
-        j["removals"] = {{"baseSegments", removals}, {"restrictedAnimalVoxels", merged.stats.restrictedAnimalVoxels},
+        nlohmann::ordered_json automatic = nlohmann::ordered_json::array();
+        for (const RemovalDecision& d : merged.stats.removals)
+            automatic.push_back({{"baseSegment", d.baseSegment},
+                                 {"baseName", base.shape.annotations.segments.count(d.baseSegment) ? base.shape.annotations.segments.at(d.baseSegment).name : ""},
+                                 {"animalSegment", d.animalSegment}, {"removed", d.removed},
+                                 {"revealsGash", d.revealsGash}, {"gashVoxels", d.gashVoxels},
+                                 {"adjacentNotOverlapped", d.adjacentNotOverlapped}});
+        j["removals"] = {{"requested", removals}, {"automatic", automatic},
+                         {"removedBaseSegments", merged.stats.removedBaseSegments},
+                         {"restrictedAnimalVoxels", merged.stats.restrictedAnimalVoxels},
                          {"looseFragmentsRemoved", debris}};
         const auto& pr = printability;
         j["printability"] = {{"printable", pr.printable()}, {"closed", pr.topology.closed()},

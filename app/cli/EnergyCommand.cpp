@@ -32,7 +32,7 @@ int runEnergy(const Args& args) {
     const int proxy = static_cast<int>(p.number("proxy-faces", 4000, 0, 1e7));
     options.baseProxyFaces = options.animalProxyFaces = proxy;
     const EnergyWeights weights = p.has("weights") ? parseWeights(p.value("weights")) : EnergyWeights{};
-    std::vector<std::string> terms = paperEnergyTerms();
+    std::vector<std::string> terms = designEnergyTerms();
     if (p.has("terms")) {
         terms.clear();
         std::stringstream ss(p.value("terms"));

@@ -2,6 +2,7 @@
 // sources are compiled in; test_energy_evaluator loads the real .so files).
 #include "MockContext.h"
 
+#include "energy-attachment/AttachmentTerm.h"
 #include "energy-base-deformation/BaseDeformationTerm.h"
 #include "energy-gash/GashTerm.h"
 #include "energy-registration/RegistrationTerm.h"
@@ -74,6 +75,34 @@ private slots:
         // A restricted neighbour inside the base does not make a visible gash either.
         c.inside = {0, 0, 1, 1};
         QCOMPARE(t.evaluate(c, {}), 0.0);
+    }
+
+    void attachmentKeepsOnePiece() {
+        // A chain 0 — 1 — 2 — 3 — 4 — 5; vertex 2 is restricted, so the free vertices form
+        // {0, 1} and {3, 4, 5}. Only vertex 0 touches the base: {3, 4, 5} is detached,
+        // E_at = penalty · 3 / 6.
+        MockContext c;
+        plugins::AttachmentTerm t;
+        c.deformedVertices.assign(6, Eigen::Vector3d::Zero());
+        c.setEdges(6, {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}});
+        c.zones = {1, 1, -1, 1, 1, 1};
+        c.inside = {1, 0, 0, 0, 0, 0};
+        c.distance = {0, 1, 1, 1, 1, 1};
+        sdk::ParameterValues p;
+        p.set("penalty", 4.0);
+        QCOMPARE(t.evaluate(c, p), 4.0 * 3 / 6);
+        // Vertex 5 within the contact distance (0.005 × scene diagonal) attaches the rest.
+        c.distance[5] = 0.001 * c.sceneDiagonal();
+        QCOMPARE(t.evaluate(c, p), 0.0);
+        // 60 vertices, all but one restricted: under 10 % kept, the animal has vanished
+        // (although the one left touches the base).
+        std::vector<std::int8_t> z(60, -1);
+        z[0] = 1;
+        c.zones = z;
+        c.inside.assign(60, 1);
+        c.distance.assign(60, 0);
+        c.setEdges(60, {});
+        QCOMPARE(t.evaluate(c, p), 4.0);
     }
 };
 

@@ -13,6 +13,12 @@ std::vector<std::string> paperEnergyTerms() {
     return {"animal-deformation", "base-deformation", "registration", "visual-salience", "gash"};
 }
 
+std::vector<std::string> designEnergyTerms() {
+    std::vector<std::string> terms = paperEnergyTerms();
+    terms.push_back("attachment");
+    return terms;
+}
+
 double EnergyBreakdown::term(const std::string& id) const {
     for (const TermValue& t : terms)
         if (t.id == id && !t.disabled) return t.value;

@@ -36,12 +36,15 @@ struct EnergyBreakdown {
 
 /// The five terms of the paper, in the order of Eq. (2).
 std::vector<std::string> paperEnergyTerms();
+/// The terms a design uses by default: the paper's five and "attachment" (one-piece
+/// results; plugins/energy-attachment/AttachmentTerm.h).
+std::vector<std::string> designEnergyTerms();
 
 class EnergyEvaluator {
 public:
     /// termIds: which energy terms to use (default: the paper's five). Throws UsageError
     /// for an unknown term or deformer, InputError when the deformer cannot bind.
-    EnergyEvaluator(const DesignProblem& problem, PluginHost& host, std::vector<std::string> termIds = paperEnergyTerms());
+    EnergyEvaluator(const DesignProblem& problem, PluginHost& host, std::vector<std::string> termIds = designEnergyTerms());
     ~EnergyEvaluator();
 
     /// φ with the animal and base at rest (handles at the placed rest handles, scales 1).

@@ -2,6 +2,7 @@
 #include "merge/VolumetricMerge.h"
 
 #include "core/Error.h"
+#include "deform/SegmentAdjacency.h"
 #include "vdr/ZoneField.h"
 
 #include <openvdb/openvdb.h>
@@ -15,6 +16,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -52,7 +54,9 @@ FloatGrid::Ptr toLevelSet(const TriangleMesh& mesh, const openvdb::math::Transfo
 /// Turns the voxels for which `remove(worldPoint, value, ijk)` is true to the outside
 /// and rebuilds a proper narrow-band level set. Returns the number of voxels removed.
 template <typename Predicate>
-long long carve(FloatGrid::Ptr& grid, Predicate remove, const std::atomic<bool>* cancel) {
+long long carve(FloatGrid::Ptr& grid, Predicate remove, const std::atomic<bool>* cancel,
+                std::vector<openvdb::Coord>* removedOut = nullptr) {
+    std::mutex removedMutex;
     using LeafIter = FloatGrid::TreeType::LeafIter;
     std::vector<FloatGrid::TreeType::LeafNodeType*> leaves;
     grid->tree().getNodes(leaves);
@@ -68,6 +72,10 @@ long long carve(FloatGrid::Ptr& grid, Predicate remove, const std::atomic<bool>*
                 if (remove(Vec3(w.x(), w.y(), w.z()), it.getCoord())) {
                     it.setValue(std::max(outside, std::abs(value)));
                     ++removed;
+                    if (removedOut) {
+                        std::lock_guard<std::mutex> lock(removedMutex);
+                        removedOut->push_back(it.getCoord());
+                    }
                 }
             }
         }
@@ -81,6 +89,92 @@ long long carve(FloatGrid::Ptr& grid, Predicate remove, const std::atomic<bool>*
         grid->setGridClass(openvdb::GRID_LEVEL_SET);
     }
     return removed;
+}
+
+openvdb::Coord voxelOf(const openvdb::math::Transform& xform, const Vec3& p) {
+    return xform.worldToIndexNodeCentered(openvdb::Vec3d(p.x(), p.y(), p.z()));
+}
+
+/// Segment of the face a closest-face grid names at a voxel, or -1.
+int segmentAt(const Int32Grid& closest, const std::vector<int>& faceSegments, const openvdb::Coord& ijk) {
+    const int f = closest.tree().getValue(ijk);
+    return f >= 0 && f < static_cast<int>(faceSegments.size()) ? faceSegments[f] : -1;
+}
+
+/// The animal's cut surface: carved voxels with a kept interior voxel as a 6-neighbour.
+std::vector<openvdb::Coord> cutSurface(const FloatGrid& carved, const std::vector<openvdb::Coord>& removed) {
+    std::vector<openvdb::Coord> out;
+    auto acc = carved.getConstAccessor();
+    for (const openvdb::Coord& c : removed)
+        for (int axis = 0; axis < 3; ++axis)
+            for (int s : {-1, 1}) {
+                openvdb::Coord n = c;
+                n[axis] += s;
+                if (acc.getValue(n) < 0) {
+                    out.push_back(c);
+                    axis = 3;
+                    break;
+                }
+            }
+    return out;
+}
+
+/// Section 7.3's three conditions for every base segment paired by a correspondence.
+std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGrid& base, const Int32Grid& baseClosest,
+                                            const std::vector<FloatGrid::Ptr>& animals,
+                                            const std::vector<Int32Grid::Ptr>& animalClosest,
+                                            const std::vector<std::vector<openvdb::Coord>>& cuts, const ZoneField& zones) {
+    const DenseSegmentation dense = densify(in.baseFaceSegments);
+    std::map<int, std::set<int>> adjacent;  // base segment id → adjacent segment ids
+    for (const SegmentContact& k : segmentContacts(in.base, dense.faceSegment, dense.count())) {
+        adjacent[dense.ids[k.a]].insert(dense.ids[k.b]);
+        adjacent[dense.ids[k.b]].insert(dense.ids[k.a]);
+    }
+    const auto& xform = base.transform();
+    auto baseAcc = base.getConstAccessor();
+    std::vector<RemovalDecision> decisions;
+    for (std::size_t k = 0; k < animals.size() && k < in.correspondences.size(); ++k) {
+        const TriangleMesh& animal = in.animals[k];
+        const std::vector<int>& animalSegments = in.animalFaceSegments.at(k);
+        if (animalSegments.size() != animal.faces.size())
+            throw UsageError("", "merge: animal " + std::to_string(k) + " needs one segment per face for automatic removals");
+        auto animalAcc = animals[k]->getConstAccessor();
+        for (const auto& [a, b] : in.correspondences[k]) {
+            RemovalDecision d;
+            d.baseSegment = b, d.animal = static_cast<int>(k), d.animalSegment = a;
+            // (1) a gash revealed: cut-surface voxels of any animal inside b.
+            for (const auto& cut : cuts)
+                for (const openvdb::Coord& c : cut)
+                    if (baseAcc.getValue(c) < 0 && segmentAt(baseClosest, in.baseFaceSegments, c) == b) ++d.gashVoxels;
+            d.revealsGash = d.gashVoxels > 0;
+            // (3) a overlaps every segment adjacent to b.
+            std::set<int> overlapped;
+            for (std::size_t f = 0; f < animal.faces.size(); ++f) {
+                if (animalSegments[f] != a) continue;
+                for (int v : animal.faces[f]) {
+                    const openvdb::Coord c = voxelOf(xform, animal.vertices[v]);
+                    if (baseAcc.getValue(c) < 0 && zones.zone(animal.vertices[v]) >= 0)
+                        overlapped.insert(segmentAt(baseClosest, in.baseFaceSegments, c));
+                }
+            }
+            for (std::size_t f = 0; f < in.base.faces.size(); ++f) {
+                const int s = in.baseFaceSegments[f];
+                if (!adjacent[b].count(s) || overlapped.count(s)) continue;
+                for (int v : in.base.faces[f]) {
+                    const openvdb::Coord c = voxelOf(xform, in.base.vertices[v]);
+                    if (animalAcc.getValue(c) < 0 && segmentAt(*animalClosest[k], animalSegments, c) == a) {
+                        overlapped.insert(s);
+                        break;
+                    }
+                }
+            }
+            for (int s : adjacent[b])
+                if (!overlapped.count(s)) d.adjacentNotOverlapped.push_back(s);
+            d.removed = !d.revealsGash && d.adjacentNotOverlapped.empty();
+            decisions.push_back(d);
+        }
+    }
+    return decisions;
 }
 
 TriangleMesh toMesh(const FloatGrid& grid) {
@@ -142,26 +236,44 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
     report(0.05, "base to volume");
     Int32Grid::Ptr closest = Int32Grid::create(-1);
     FloatGrid::Ptr base = toLevelSet(in.base, *xform, closest.get());
-    if (!in.removeBaseSegments.empty()) {
-        report(0.15, "base removals");
-        const std::set<int> removed(in.removeBaseSegments.begin(), in.removeBaseSegments.end());
+
+    // The zone field of the (deformed) base decides what of the animal stays (Eq. 1).
+    report(0.15, "zones");
+    ZoneField zones(in.base, in.baseFaceLabels);
+    std::vector<FloatGrid::Ptr> animals;
+    std::vector<Int32Grid::Ptr> animalClosest;
+    std::vector<std::vector<openvdb::Coord>> cuts;
+    for (std::size_t a = 0; a < in.animals.size(); ++a) {
+        report(0.2 + 0.3 * a / in.animals.size(), "animal to volume");
+        animalClosest.push_back(Int32Grid::create(-1));
+        FloatGrid::Ptr animal = toLevelSet(in.animals[a], *xform, in.automaticRemovals ? animalClosest.back().get() : nullptr);
+        animal->tree().voxelizeActiveTiles();  // so the zone pass sees the deep interior too
+        std::vector<openvdb::Coord> removed;
+        result.stats.restrictedAnimalVoxels += carve(
+            animal, [&](const Vec3& p, const openvdb::Coord&) { return zones.zone(p) < 0; }, cancel,
+            in.automaticRemovals ? &removed : nullptr);
+        cuts.push_back(in.automaticRemovals ? cutSurface(*animal, removed) : std::vector<openvdb::Coord>{});
+        animals.push_back(animal);
+    }
+
+    std::set<int> removedSegments(in.removeBaseSegments.begin(), in.removeBaseSegments.end());
+    if (in.automaticRemovals) {
+        report(0.5, "removal decisions");
+        result.stats.removals = decideRemovals(in, *base, *closest, animals, animalClosest, cuts, zones);
+        for (const RemovalDecision& d : result.stats.removals)
+            if (d.removed) removedSegments.insert(d.baseSegment);
+    }
+    result.stats.removedBaseSegments.assign(removedSegments.begin(), removedSegments.end());
+    if (!removedSegments.empty()) {
+        report(0.55, "base removals");
         result.stats.removedBaseVoxels = carve(base, [&](const Vec3&, const openvdb::Coord& ijk) {
-            const int f = closest->tree().getValue(ijk);
-            return f >= 0 && f < static_cast<int>(in.baseFaceSegments.size()) && removed.count(in.baseFaceSegments[f]);
+            return removedSegments.count(segmentAt(*closest, in.baseFaceSegments, ijk)) > 0;
         }, cancel);
     }
 
-    // The zone field of the (deformed) base decides what of the animal stays (Eq. 1).
-    report(0.25, "zones");
-    ZoneField zones(in.base, in.baseFaceLabels);
     FloatGrid::Ptr merged = base->deepCopy();
     FloatGrid::Ptr animalsUnion;
-    for (std::size_t a = 0; a < in.animals.size(); ++a) {
-        report(0.3 + 0.3 * a / in.animals.size(), "animal to volume");
-        FloatGrid::Ptr animal = toLevelSet(in.animals[a], *xform);
-        animal->tree().voxelizeActiveTiles();  // so the zone pass sees the deep interior too
-        result.stats.restrictedAnimalVoxels +=
-            carve(animal, [&](const Vec3& p, const openvdb::Coord&) { return zones.zone(p) < 0; }, cancel);
+    for (FloatGrid::Ptr& animal : animals) {
         if (!animalsUnion) animalsUnion = animal->deepCopy();
         else openvdb::tools::csgUnion(*animalsUnion, *animal->deepCopy());
         openvdb::tools::csgUnion(*merged, *animal);

@@ -2,12 +2,21 @@
 // The removals and the volumetric merge of paper Section 7.3, with OpenVDB level sets.
 //
 //  1. Base and animal(s) become level sets at voxel size `voxelSize` (interior filled).
-//  2. Base removals: every interior base voxel whose closest base face belongs to a
-//     removed segment is turned outside, and the level set is rebuilt.
-//  3. Animal removals: Eq. (1) is evaluated at the centre of every animal voxel that is
+//  2. Animal removals: Eq. (1) is evaluated at the centre of every animal voxel that is
 //     inside (or within one voxel of) the animal, against the deformed base; restricted
 //     voxels are turned outside, and the level set is rebuilt. The cut is therefore
 //     accurate to a voxel, not just at mesh vertices.
+//  3. Automatic base removals (Section 7.3), when `automaticRemovals` is set: a base
+//     segment b is removed when all three conditions hold —
+//       (1) no gash is revealed: no voxel of the animal's cut surface (a carved voxel
+//           next to a kept interior animal voxel) lies inside b;
+//       (2) the correspondence pairs b with an animal segment a;
+//       (3) a overlaps every base segment adjacent to b: some vertex of a lies inside the
+//           base with its closest base face in that segment, or some vertex of that
+//           segment lies inside the animal with its closest animal face in a.
+//     Every decision and its reasons are reported (MergeStats::removals).
+//     Then base removals (automatic and the user's): every interior base voxel whose
+//     closest base face belongs to a removed segment is turned outside.
 //  4. Union (csgUnion), then `smoothingIterations` of mean-curvature flow limited to the
 //     seam: voxels within `seamWidthVoxels` of both the base and an animal surface.
 //  5. volumeToMesh (adaptivity 0), quads split, winding reversed to face outward.
@@ -29,7 +38,22 @@ struct MergeInputs {
     std::vector<int> baseFaceSegments;   ///< per base face (for removals)
     std::vector<VdrLabel> baseFaceLabels;///< per base face (Eq. 1)
     std::vector<TriangleMesh> animals;   ///< deformed animals, closed and outward
-    std::vector<int> removeBaseSegments; ///< segment ids of the base to remove
+    std::vector<int> removeBaseSegments; ///< segment ids of the base to remove (the user's)
+    /// Per animal: face segments and the correspondence (animal id, base id) — needed for
+    /// the automatic removals only.
+    std::vector<std::vector<int>> animalFaceSegments;
+    std::vector<std::vector<std::pair<int, int>>> correspondences;
+    bool automaticRemovals = false;
+};
+
+/// Why a base segment was or was not removed automatically (Section 7.3).
+struct RemovalDecision {
+    int baseSegment = -1;
+    int animal = -1, animalSegment = -1;  ///< the corresponding animal segment (condition 2)
+    bool revealsGash = false;              ///< condition 1 fails
+    long long gashVoxels = 0;
+    std::vector<int> adjacentNotOverlapped;  ///< condition 3 fails for these base segments
+    bool removed = false;
 };
 
 struct MergeOptions {
@@ -44,6 +68,8 @@ struct MergeStats {
     long long restrictedAnimalVoxels = 0;  ///< animal voxels removed by the VDR
     long long removedBaseVoxels = 0;
     long long seamVoxels = 0;
+    std::vector<RemovalDecision> removals;  ///< automatic-removal decisions
+    std::vector<int> removedBaseSegments;   ///< all removed base segments (user's and automatic)
     double seconds = 0;
 };
 

@@ -13,7 +13,7 @@ class EvaluatorPool {
 public:
     /// `threads` evaluators (≥ 1) over the same problem and plugin host.
     EvaluatorPool(const DesignProblem& problem, PluginHost& host, int threads,
-                  std::vector<std::string> terms = paperEnergyTerms());
+                  std::vector<std::string> terms = designEnergyTerms());
     int size() const { return static_cast<int>(evaluators_.size()); }
     EnergyEvaluator& operator[](int i) { return *evaluators_[i]; }
     void setDeformationNormalizer(double dm);

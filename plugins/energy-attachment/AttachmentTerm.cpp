@@ -1,0 +1,71 @@
+#include "AttachmentTerm.h"
+
+#include <vector>
+
+namespace zm::plugins {
+
+sdk::ParameterSchema AttachmentTerm::parameters() const {
+    sdk::ParameterSpec penalty;
+    penalty.name = "penalty";
+    penalty.label = "Penalty";
+    penalty.help = "Value of the term when the whole animal is detached or has vanished.";
+    penalty.defaultValue = 5.0;
+    penalty.minimum = 0.0;
+    penalty.maximum = 1000.0;
+    sdk::ParameterSpec contact;
+    contact.name = "contact-distance";
+    contact.label = "Contact distance";
+    contact.help = "A free animal part within this fraction of the scene diagonal of the base counts as attached.";
+    contact.defaultValue = 0.005;
+    contact.minimum = 0.0;
+    contact.maximum = 0.5;
+    sdk::ParameterSpec kept;
+    kept.name = "min-kept";
+    kept.label = "Minimum kept fraction";
+    kept.help = "Below this fraction of the animal's vertices in free zones, the animal counts as vanished.";
+    kept.defaultValue = 0.1;
+    kept.minimum = 0.0;
+    kept.maximum = 1.0;
+    return {penalty, contact, kept};
+}
+
+double AttachmentTerm::evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) {
+    const auto zones = context.animalVertexZones();
+    const auto inside = context.animalVertexInsideBase();
+    const auto distance = context.animalDistanceToBase();
+    const sdk::Adjacency adjacency = context.animalVertexNeighbours();
+    const double penalty = params.get("penalty", 5.0);
+    const double contact = params.get("contact-distance", 0.005) * context.sceneDiagonal();
+    const std::size_t n = zones.size;
+    if (n == 0) return 0;
+    std::vector<int> component(n, -1);
+    std::vector<int> stack;
+    std::size_t freeCount = 0, detached = 0;
+    for (std::size_t seed = 0; seed < n; ++seed) {
+        if (zones[seed] < 0 || component[seed] >= 0) continue;
+        // Flood fill one free component, noting whether it touches the base.
+        bool attached = false;
+        std::size_t size = 0;
+        stack.assign(1, static_cast<int>(seed));
+        component[seed] = static_cast<int>(seed);
+        while (!stack.empty()) {
+            const int v = stack.back();
+            stack.pop_back();
+            ++size;
+            attached = attached || inside[v] || distance[v] <= contact;
+            for (int k = adjacency.offsets[v]; k < adjacency.offsets[v + 1]; ++k) {
+                const int w = adjacency.indices[k];
+                if (zones[w] >= 0 && component[w] < 0) {
+                    component[w] = static_cast<int>(seed);
+                    stack.push_back(w);
+                }
+            }
+        }
+        freeCount += size;
+        if (!attached) detached += size;
+    }
+    if (static_cast<double>(freeCount) < params.get("min-kept", 0.1) * static_cast<double>(n)) return penalty;
+    return penalty * static_cast<double>(detached) / static_cast<double>(n);
+}
+
+}  // namespace zm::plugins

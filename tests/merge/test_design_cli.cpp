@@ -1,0 +1,125 @@
+// `zoomorph design`, `search` and `refine` end to end, as a user runs them (the real
+// executable): results closed, manifold and one piece; the report and the exported parts
+// reload; a searched configuration refines and resumes; bad input exits with a message.
+#include "io/MeshIO.h"
+#include "merge/Printability.h"
+#include "shape/ShapeIO.h"
+#include "../support/TestData.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace zm;
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QString err;
+};
+
+Run zoomorph(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(ZM_ZOOMORPH), args);
+    p.waitForFinished(600000);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, QString::fromUtf8(p.readAllStandardError())};
+}
+
+QJsonObject readJson(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+void checkPrintable(const QString& path) {
+    const TriangleMesh m = readMesh(path.toStdString());
+    const PrintabilityReport p = printabilityReport(m);
+    QVERIFY2(p.topology.closed(), qPrintable(path));
+    QVERIFY2(p.topology.manifold(), qPrintable(path));
+    QCOMPARE(p.topology.components, 1);
+    QVERIFY(p.volume > 0);
+}
+
+}  // namespace
+
+class TestDesignCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString at(const QString& name) const { return dir_.filePath(name); }
+
+private slots:
+    void designsADefaultLibraryPairAndExportsReload() {
+        const Run r = zoomorph({"design", "--base", "stool", "--animal", "dog", "-o", at("stool-dog.ply"), "--report",
+                                at("report.json"), "--export-parts", at("parts"), "--render", at("stool-dog.png"),
+                                "--generations", "15"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        checkPrintable(at("stool-dog.ply"));
+        QVERIFY(QFileInfo(at("stool-dog.png")).size() > 1000);
+        const QJsonObject report = readJson(at("report.json"));
+        QVERIFY(report["printability"].toObject()["printable"].toBool());
+        QVERIFY(report["search"].toObject()["nodes"].toInt() > 0);
+        QVERIFY(report["energy"].toObject()["afterRefinement"].toObject()["total"].toDouble() <=
+                report["energy"].toObject()["afterSearch"].toObject()["total"].toDouble() + 1e-9);
+        QVERIFY(report["removals"].toObject().contains("automatic"));
+        // The parts reload: the deformed base keeps its segmentation and labels.
+        const LoadedShape base = loadShape(at("parts/deformed-base.ply").toStdString());
+        QVERIFY(base.shape.segmented());
+        QVERIFY(!base.shape.annotations.segments.empty());
+        QVERIFY(readMesh(at("parts/deformed-animal.ply").toStdString()).faceCount() > 0);
+        QVERIFY(QFile::exists(at("parts/configuration.json")));
+    }
+
+    void searchRefineAndResume() {
+        Run r = zoomorph({"search", "--base", "stool", "--animal", "dog", "-o", at("phi.json"), "--report", at("search.json"),
+                          "--search-nodes", "80"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject search = readJson(at("search.json"))["search"].toObject();
+        QVERIFY(search["nodes"].toInt() <= 80);
+        QVERIFY(!search["best"].toArray().isEmpty());
+        r = zoomorph({"refine", "--base", "stool", "--animal", "dog", "--configuration", at("phi.json"), "-o",
+                      at("refined.json"), "--report", at("refine.json"), "--generations", "10"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject e = readJson(at("refine.json"))["energy"].toObject();
+        QVERIFY(e["refined"].toObject()["total"].toDouble() <= e["start"].toObject()["total"].toDouble() + 1e-9);
+        r = zoomorph({"refine", "--base", "stool", "--animal", "dog", "--configuration", at("refined.json"), "-o",
+                      at("stiff.json"), "--base-weight", "10"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = zoomorph({"design", "--base", "stool", "--animal", "dog", "--start", at("stiff.json"), "-o", at("resumed.ply"),
+                      "--generations", "5"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        checkPrintable(at("resumed.ply"));
+    }
+
+    void designsABenchmarkChairWithTheDefaultHorse() {
+        ZM_REQUIRE_SHARED_DATA();
+        const QString chair = QString::fromStdString(zmtest::sharedPath("benchmark/101.off"));
+        const Run r = zoomorph({"design", "--base", chair, "--animal", "horse", "-o", at("b101.ply"), "--generations", "10"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        checkPrintable(at("b101.ply"));
+    }
+
+    void badInputExitsWithAMessageAndWritesNothing() {
+        Run r = zoomorph({"design", "--base", at("missing.off"), "--animal", "dog", "-o", at("x.ply")});
+        QVERIFY(r.code == 1 || r.code == 3);
+        QVERIFY2(r.err.contains("missing.off"), qPrintable(r.err));
+        r = zoomorph({"design", "--base", "stool", "--animal", "dog", "-o", at("x.ply"), "--voxel", "1e-7", "--generations", "1"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("voxel"), qPrintable(r.err));
+        QFile bad(at("bad.json"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("{\"format\": \"zoomorph-configuration\", \"animalHandles\": [[0,0]]}");
+        bad.close();
+        r = zoomorph({"refine", "--base", "stool", "--animal", "dog", "--configuration", at("bad.json"), "-o", at("y.json")});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("bad.json"), qPrintable(r.err));
+        QVERIFY(!QFile::exists(at("x.ply")));
+        QVERIFY(!QFile::exists(at("y.json")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDesignCli)
+#include "test_design_cli.moc"
