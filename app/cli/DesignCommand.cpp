@@ -11,6 +11,7 @@
 #include "energy/EnergyEvaluator.h"
 #include "energy/FullResolution.h"
 #include "io/MeshIO.h"
+#include "merge/LoopSmoothing.h"
 #include "merge/Printability.h"
 #include "merge/VolumetricMerge.h"
 #include "optimize/DesignOptimizer.h"
@@ -30,14 +31,13 @@ int runDesign(const Args& args) {
     ArgParser p;
     declareDesignOptions(p);
     p.option("output").option("voxel").option("report").option("render").option("export-parts")
-        .option("remove-base-segment", true).option("start").flag("smooth").flag("no-auto-remove");
+        .option("remove-base-segment", true).option("start").flag("smooth").option("smooth-levels").flag("no-auto-remove");
     p.parse(args);
     if (!p.has("base") || !p.has("animal") || !p.has("output") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph design --base SHAPE --animal SHAPE -o RESULT.ply [--weights T=W,...] [--seed N] [--voxel SIZE] [--report R.json] [--render P.png] [--export-parts DIR] [--start PHI.json]");
     if (p.values("animal").size() > 1)
         throw UsageError("", "several animals on one base are not supported yet (give one --animal)");
-    if (p.has("smooth"))
-        throw UsageError("", "--smooth (OpenSubdiv Loop smoothing) is not available yet");
+    const int smoothLevels = p.has("smooth-levels") ? static_cast<int>(p.number("smooth-levels", 1, 1, 3)) : (p.has("smooth") ? 1 : 0);
     const std::string output = p.value("output");
     if (!formatFromPath(output) || output.ends_with(".gltf") || output.ends_with(".glb"))
         throw UsageError("", "cannot write '" + output + "' (use .ply .obj .stl .off)");
@@ -100,6 +100,10 @@ int runDesign(const Args& args) {
     // Voxel-scale debris from carving (under 0.5% of the main piece) is dropped and reported.
     const std::vector<int> debris = removeSmallComponents(merged.mesh, 0.005);
     for (int faces : debris) std::cerr << "note: removed a loose fragment of " << faces << " faces\n";
+    if (smoothLevels > 0) {
+        std::cerr << "[smooth] Loop subdivision, " << smoothLevels << " level(s)\n";
+        merged.mesh = loopSubdivide(merged.mesh, smoothLevels);
+    }
     const PrintabilityReport printability = printabilityReport(merged.mesh);
     if (gInterrupted) throw CancelledError();
 
@@ -162,6 +166,7 @@ int runDesign(const Args& args) {
                         {"mergeSeconds", merged.stats.seconds},
                         {"totalSeconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
         j["voxelSize"] = merged.stats.voxelSize;
+        j["smoothLevels"] = smoothLevels;
         writeJsonFile(p.value("report"), j);
     }
     return kExitOk;  // printability problems are warnings and in the report

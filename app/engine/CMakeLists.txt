@@ -25,7 +25,7 @@ zm_engine_module(vdr      DEPENDS zm_shape PRIVATE_DEPENDS embree TBB::tbb)
 zm_engine_module(proxy    DEPENDS zm_vdr PRIVATE_DEPENDS CGAL::CGAL)
 zm_engine_module(pluginhost DEPENDS zm_geometry zm_io zm_sdk PRIVATE_DEPENDS nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 zm_engine_module(optimize DEPENDS zm_energy)
-zm_engine_module(merge    DEPENDS zm_vdr zm_deform PRIVATE_DEPENDS OpenVDB::openvdb TBB::tbb)
+zm_engine_module(merge    DEPENDS zm_vdr zm_deform PRIVATE_DEPENDS OpenVDB::openvdb TBB::tbb zm::OpenSubdiv)
 zm_engine_module(energy   DEPENDS zm_deform zm_vdr zm_proxy zm_raster zm_pluginhost PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 
 add_library(zm_engine INTERFACE)

@@ -26,3 +26,13 @@ if(ZM_BUILD_GUI)
     RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
     InteractionStyle InteractionWidgets)
 endif()
+
+# OpenSubdiv (Loop smoothing of results). Debian's OpenSubdivConfig.cmake names static
+# libraries the package does not ship and fails, so find the shared CPU library directly.
+find_path(ZM_OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
+find_library(ZM_OPENSUBDIV_CPU_LIBRARY NAMES osdCPU REQUIRED)
+if(NOT TARGET zm::OpenSubdiv)
+  add_library(zm::OpenSubdiv UNKNOWN IMPORTED)
+  set_target_properties(zm::OpenSubdiv PROPERTIES IMPORTED_LOCATION ${ZM_OPENSUBDIV_CPU_LIBRARY}
+                        INTERFACE_INCLUDE_DIRECTORIES ${ZM_OPENSUBDIV_INCLUDE_DIR})
+endif()

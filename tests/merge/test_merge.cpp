@@ -2,6 +2,7 @@
 // built for each case: a column base (a "leg" under a "seat") and box animals placed to
 // make each of the three removal conditions hold or fail; the VDR cut; seam-only smoothing.
 #include "geometry/MeshTopology.h"
+#include "merge/LoopSmoothing.h"
 #include "merge/Printability.h"
 #include "merge/VolumetricMerge.h"
 #include "vdr/MeshQuery.h"
@@ -43,6 +44,7 @@ TriangleMesh columnBox(const Vec3& lo, const Vec3& hi, std::vector<double> level
     const int t = 4 * (n - 1);
     m.faces.push_back({t, t + 1, t + 2});
     m.faces.push_back({t, t + 2, t + 3});
+    for (Tri& f : m.faces) std::swap(f[1], f[2]);  // built inward above; outward now
     return m;
 }
 
@@ -204,6 +206,23 @@ private slots:
         qInfo("%d of %zu vertices moved by smoothing, %d of them outside the seam", moved, b.mesh.vertices.size(), movedOutsideSeam);
         QVERIFY(moved > 0);
         QCOMPARE(movedOutsideSeam, 0);
+    }
+
+    void loopSmoothingSubdividesAndStaysClosed() {
+        // A cube (8 vertices, 18 edges, 12 triangles): one Loop level gives V + E = 26
+        // vertices and 4F = 48 faces; it stays closed and manifold, and shrinks inside
+        // the cube (Loop does not interpolate) without collapsing.
+        const TriangleMesh cube = columnBox(Vec3(0, 0, 0), Vec3(1, 1, 1), {});
+        const TriangleMesh once = loopSubdivide(cube, 1);
+        QCOMPARE(once.vertexCount(), 26);
+        QCOMPARE(once.faceCount(), 48);
+        const PrintabilityReport p = printabilityReport(once);
+        QVERIFY(p.topology.watertight());
+        QVERIFY2(p.volume > 0.2 && p.volume < 1.0, qPrintable(QString::number(p.volume)));
+        const TriangleMesh twice = loopSubdivide(cube, 2);
+        QCOMPARE(twice.faceCount(), 192);
+        QVERIFY(printabilityReport(twice).volume < p.volume);  // converging towards the limit surface
+        QVERIFY_THROWS_EXCEPTION(UsageError, loopSubdivide(cube, 0));
     }
 
     void refusesImpossibleInputsBeforeAllocating() {

@@ -142,10 +142,12 @@ std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGr
         for (const auto& [a, b] : in.correspondences[k]) {
             RemovalDecision d;
             d.baseSegment = b, d.animal = static_cast<int>(k), d.animalSegment = a;
-            // (1) a gash revealed: cut-surface voxels of any animal inside b.
+            // (1) a gash revealed: cut-surface voxels of any animal that b hides (inside b
+            // or within a voxel of its surface, where the cut meets b).
+            const float hidden = static_cast<float>(1.5 * base.voxelSize()[0]);
             for (const auto& cut : cuts)
                 for (const openvdb::Coord& c : cut)
-                    if (baseAcc.getValue(c) < 0 && segmentAt(baseClosest, in.baseFaceSegments, c) == b) ++d.gashVoxels;
+                    if (baseAcc.getValue(c) < hidden && segmentAt(baseClosest, in.baseFaceSegments, c) == b) ++d.gashVoxels;
             d.revealsGash = d.gashVoxels > 0;
             // (3) a overlaps every segment adjacent to b.
             std::set<int> overlapped;

@@ -9,7 +9,8 @@
 //  3. Automatic base removals (Section 7.3), when `automaticRemovals` is set: a base
 //     segment b is removed when all three conditions hold —
 //       (1) no gash is revealed: no voxel of the animal's cut surface (a carved voxel
-//           next to a kept interior animal voxel) lies inside b;
+//           next to a kept interior animal voxel) lies inside b or within 1.5 voxels
+//           of its surface (b hides it);
 //       (2) the correspondence pairs b with an animal segment a;
 //       (3) a overlaps every base segment adjacent to b: some vertex of a lies inside the
 //           base with its closest base face in that segment, or some vertex of that
