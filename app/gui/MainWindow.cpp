@@ -16,6 +16,7 @@
 #include "document/RecentFiles.h"
 #include "document/ShapeCatalog.h"
 #include "document/ShapeImport.h"
+#include "io/MeshIO.h"
 #include "library/DefaultLibrary.h"
 #include "render/OpenGL.h"
 #include "render/ShapeScene.h"
@@ -222,6 +223,12 @@ void MainWindow::createMenus() {
     connect(addAction(file, QStringLiteral("actionImport"), tr("&Import Mesh…"), QKeySequence(tr("Ctrl+I")),
                       QStringLiteral("import")),
             &QAction::triggered, this, [this] { importMesh(); });
+    QAction* exportResult = addAction(file, QStringLiteral("actionExportResult"), tr("&Export Design Result…"),
+                                      QKeySequence(tr("Ctrl+Shift+X")));
+    exportResult->setEnabled(false);
+    exportResult->setStatusTip(tr("Write the merged object to a mesh file (PLY, OBJ, STL or OFF) for printing"));
+    connect(exportResult, &QAction::triggered, this, [this] { this->exportResult(); });
+    connect(doc_, &doc::ProjectDocument::resultChanged, exportResult, [this, exportResult] { exportResult->setEnabled(doc_->result()); });
     connect(addAction(file, QStringLiteral("actionScreenshot"), tr("Save Scree&nshot…"), QKeySequence(tr("Ctrl+Shift+P")),
                       QStringLiteral("screenshot")),
             &QAction::triggered, this, &MainWindow::saveScreenshotDialog);
@@ -473,6 +480,35 @@ bool MainWindow::saveProjectAs(const QString& requested) {
     autosave_->discard();
     doc::Log::info(tr("Saved project %1.").arg(path));
     statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+    return true;
+}
+
+bool MainWindow::exportResult(const QString& requested) {
+    const doc::DesignResult* r = doc_->result();
+    if (!r) {
+        showError(tr("Export design result"), tr("There is no design result yet: run the design first (Ctrl+R)."));
+        return false;
+    }
+    QString path = requested;
+    if (path.isEmpty()) {
+        path = QFileDialog::getSaveFileName(this, tr("Export the design result"),
+                                            tr("%1-%2.ply").arg(r->animalName, r->baseName),
+                                            tr("Meshes (*.ply *.obj *.stl *.off)"));
+        if (path.isEmpty()) return false;
+    }
+    const std::optional<MeshFormat> format = formatFromPath(path.toStdString());
+    if (!format || *format == MeshFormat::Gltf || *format == MeshFormat::Glb) {
+        showError(tr("Export design result"), tr("%1: cannot write this format (use .ply, .obj, .stl or .off)").arg(path));
+        return false;
+    }
+    try {
+        writeMesh(QFile::encodeName(path).toStdString(), r->mesh);
+    } catch (const std::exception& e) {
+        showError(tr("Export design result"), tr("The result could not be written.\n%1").arg(QString::fromUtf8(e.what())));
+        return false;
+    }
+    doc::Log::info(tr("Exported the design result (%1 faces) to %2.").arg(r->mesh.faceCount()).arg(path));
+    statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
     return true;
 }
 

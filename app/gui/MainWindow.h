@@ -82,6 +82,8 @@ public:
     bool saveProject();
     /// Empty path: ask with a file dialog.
     bool saveProjectAs(const QString& path = {});
+    /// Writes the design result's mesh (.ply .obj .stl .off). Empty path: ask.
+    bool exportResult(const QString& path = {});
     /// Imports a mesh into the library and the design. Empty path: ask.
     bool importMesh(const QString& path = {}, bool wait = false);
     /// A default-library name or a mesh file, as the base or the animal.

@@ -498,7 +498,9 @@ private slots:
         QVERIFY(finished.wait(300000));
         const EnergyResult result = finished.at(0).at(0).value<EnergyResult>();
         QVERIFY2(result.status == EnergyResult::Status::Ok, qPrintable(result.error));
-        QCOMPARE(result.breakdown.terms.size(), std::size_t(5));
+        // One value per energy-term plugin loaded: the paper's five at least.
+        QCOMPARE(result.breakdown.terms.size(), plugins->host().energyTermIds().size());
+        QVERIFY(result.breakdown.terms.size() >= 5);
         QVERIFY(progress.count() >= 2);
         for (const TermValue& t : result.breakdown.terms) {
             qInfo("%-22s %12g  x %g%s", t.id.c_str(), t.value, t.weight, t.disabled ? " (disabled)" : "");

@@ -26,6 +26,7 @@
 #include "render/ShapeScene.h"
 #include "render/Viewport.h"
 #include "render/VtkOpenGLWidget.h"
+#include "io/MeshIO.h"
 #include "shape/ShapeIO.h"
 
 #include <QAction>
@@ -347,16 +348,23 @@ private slots:
             QSKIP("the energy-term plugins are not built");
         QVERIFY2(result.status == doc::EnergyResult::Status::Ok, qPrintable(result.error));
         QTableWidget* table = design->resultsTable();
-        QCOMPARE(table->rowCount(), 6);  // five terms + total
+        // One row per energy-term plugin loaded (the paper's five at least) + the total.
+        const int terms = static_cast<int>(result.breakdown.terms.size());
+        QVERIFY(terms >= 5);
+        QCOMPARE(table->rowCount(), terms + 1);
+        int gashRow = -1;
+        for (int r = 0; r < terms; ++r)
+            if (result.breakdown.terms[static_cast<std::size_t>(r)].id == "gash") gashRow = r;
+        QVERIFY(gashRow >= 0);
         // The view shows the evaluated placement; editing a base label makes it stale.
         QVERIFY(w_->scene()->hasPlacement());
         QVERIFY(w_->action(QStringLiteral("actionShowPlacement"))->isEnabled());
         QVERIFY(!result.animalZones.empty());
-        const QString total = table->item(5, 3)->text();
+        const QString total = table->item(terms, 3)->text();
         qInfo("total %s after %.2f s", qPrintable(total), result.seconds);
         // Changing a weight re-weights the cached values at once.
         design->spinBox(QStringLiteral("gash"))->setValue(5.0);
-        QCOMPARE(table->item(4, 2)->text(), QStringLiteral("5"));
+        QCOMPARE(table->item(gashRow, 2)->text(), QStringLiteral("5"));
         w_->action(QStringLiteral("actionUndo"))->trigger();  // back to 1.5
         w_->action(QStringLiteral("actionUndo"))->trigger();  // back to 1
         QCOMPARE(doc()->weight(QStringLiteral("gash")), 1.0);
@@ -380,6 +388,7 @@ private slots:
         QVERIFY(design->runDesignButton()->isEnabled());
         QVERIFY(!doc()->result());
         QVERIFY(!w_->action(QStringLiteral("actionShowResult"))->isEnabled());
+        QVERIFY(!w_->scene()->hasPlacement());  // the evaluation's placement was cleared by a label edit
         const QImage before = w_->viewport()->grabImage();
         // Cancel first: nothing changes, and the button is back.
         QSignalSpy finished(design, &DesignDock::designFinished);
@@ -439,6 +448,15 @@ private slots:
         w_->action(QStringLiteral("actionRedo"))->trigger();
         QVERIFY(doc()->result());
         QVERIFY(w_->scene()->hasResult());
+        // Export the merged object for printing; a format that cannot be written is refused.
+        const QString ply = tmp_.filePath(QStringLiteral("horse-chair.ply"));
+        QVERIFY(w_->action(QStringLiteral("actionExportResult"))->isEnabled());
+        QVERIFY(w_->exportResult(ply));
+        const TriangleMesh exported = readMesh(ply.toStdString());
+        QCOMPARE(exported.faceCount(), doc()->result()->mesh.faceCount());
+        QVERIFY(!w_->exportResult(tmp_.filePath(QStringLiteral("horse-chair.glb"))));
+        QCOMPARE(errorBoxes(w_.get()).size(), 1);
+        closeErrorBoxes(w_.get());
         // Ctrl+Shift+R shows the base and the animal again, and back.
         w_->action(QStringLiteral("actionShowResult"))->trigger();
         QVERIFY(!w_->scene()->resultVisible());
