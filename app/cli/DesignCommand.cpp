@@ -35,8 +35,8 @@ int runDesign(const Args& args) {
     p.parse(args);
     if (!p.has("base") || !p.has("animal") || !p.has("output") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph design --base SHAPE --animal SHAPE -o RESULT.ply [--weights T=W,...] [--seed N] [--voxel SIZE] [--report R.json] [--render P.png] [--export-parts DIR] [--start PHI.json]");
-    if (p.values("animal").size() > 1)
-        throw UsageError("", "several animals on one base are not supported yet (give one --animal)");
+    if (p.values("animal").size() > 1 && p.has("start"))
+        throw UsageError("", "--start refines one animal; give a single --animal with it");
     const int smoothLevels = p.has("smooth-levels") ? static_cast<int>(p.number("smooth-levels", 1, 1, 3)) : (p.has("smooth") ? 1 : 0);
     const std::string output = p.value("output");
     if (!formatFromPath(output) || output.ends_with(".gltf") || output.ends_with(".glb"))
@@ -53,7 +53,7 @@ int runDesign(const Args& args) {
 
     installInterruptHandler();
     const auto t0 = std::chrono::steady_clock::now();
-    DesignSetup setup = prepareDesign(p);
+    DesignSetup setup = prepareDesign(p, true);
     const LoadedShape& base = setup.base;
     const LoadedShape& animal = setup.animal;
     PluginHost& host = *setup.host;
@@ -92,6 +92,29 @@ int runDesign(const Args& args) {
     in.automaticRemovals = !p.has("no-auto-remove");
     in.animalFaceSegments = {problem.animal().faceSegments};
     in.correspondences = {opt.refined.correspondence};
+
+    // Several animals (Fig. 19a): each further animal is designed against the base as the
+    // earlier ones left it (base scales frozen), avoiding base segments already paired.
+    nlohmann::ordered_json moreAnimalsJson = nlohmann::ordered_json::array();
+    std::vector<int> taken;
+    for (const auto& [a, b] : opt.refined.correspondence) taken.push_back(b);
+    for (const LoadedShape& extra : setup.moreAnimals) {
+        std::cerr << "[design] next animal: " << extra.shape.name << "\n";
+        DesignProblem next(deformedBase, extra.shape, setup.problemOptions);
+        OptimizerOptions o = options;
+        o.freezeBaseScales = true;
+        o.excludedBaseSegments = taken;
+        DesignOptimizer nextOptimizer(next, host, o);
+        const OptimizerResult r = nextOptimizer.run(printOptimizerProgress, &gInterrupted);
+        std::cerr << "\n[refine] " << extra.shape.name << ": E " << r.searchedEnergy.total << " -> " << r.refinedEnergy.total << "\n";
+        in.animals.push_back(deformedFullAnimal(next, host, r.refined));
+        in.animalFaceSegments.push_back(next.animal().faceSegments);
+        in.correspondences.push_back(r.refined.correspondence);
+        for (const auto& [a, b] : r.refined.correspondence) taken.push_back(b);
+        moreAnimalsJson.push_back({{"animal", extra.meshPath}, {"configuration", nlohmann::ordered_json::parse(configurationToJson(r.refined))},
+                                   {"energy", {{"afterSearch", energyJson(r.searchedEnergy)}, {"afterRefinement", energyJson(r.refinedEnergy)}}},
+                                   {"correspondence", correspondenceJson(r.refined.correspondence, next)}});
+    }
     MergeOptions mergeOptions;
     if (p.has("voxel")) mergeOptions.voxelSize = p.number("voxel", 0, 1e-9, 1e9);
     MergeResult merged = mergeVolumetric(
@@ -128,6 +151,13 @@ int runDesign(const Args& args) {
         a.mesh = deformedAnimal;
         a.annotations.lbs.reset();  // the rig belongs to the rest pose
         saveShape(a, dir, "deformed-animal", "ply");
+        for (std::size_t k = 1; k < in.animals.size(); ++k) {
+            Shape more = setup.moreAnimals[k - 1].shape;
+            more.mesh = in.animals[k];
+            more.annotations.lbs.reset();
+            more.annotations.ffd.reset();
+            saveShape(more, dir, "deformed-animal-" + std::to_string(k + 1), "ply");
+        }
         writeConfiguration((std::filesystem::path(dir) / "configuration.json").string(), opt.refined);
     }
     if (p.has("report")) {
@@ -139,6 +169,7 @@ int runDesign(const Args& args) {
         j["configuration"] = nlohmann::ordered_json::parse(configurationToJson(opt.refined));
         j["energy"] = {{"afterSearch", energyJson(opt.searchedEnergy)}, {"afterRefinement", energyJson(opt.refinedEnergy)}};
         j["correspondence"] = correspondenceJson(opt.refined.correspondence, problem);
+        if (!moreAnimalsJson.empty()) j["moreAnimals"] = moreAnimalsJson;
         if (p.has("start"))
             j["search"] = {{"method", "none: refined from " + p.value("start")}};
         else

@@ -49,10 +49,10 @@ OptimizerOptions optimizerOptionsFrom(const ArgParser& p) {
     return o;
 }
 
-DesignSetup prepareDesign(const ArgParser& p) {
+DesignSetup prepareDesign(const ArgParser& p, bool allowSeveralAnimals) {
     if (!p.has("base") || !p.has("animal")) throw UsageError("", "--base SHAPE and --animal SHAPE are required");
-    if (p.values("animal").size() > 1)
-        throw UsageError("", "several animals on one base are not supported yet (give one --animal)");
+    if (p.values("animal").size() > 1 && !allowSeveralAnimals)
+        throw UsageError("", "this command takes one --animal (zoomorph design accepts several)");
     ProblemOptions problemOptions;
     problemOptions.baseProxyFaces = problemOptions.animalProxyFaces = static_cast<int>(p.number("proxy-faces", 3000, 0, 1e7));
     // Reproducible optimisation: every evaluation independent of the previous one.
@@ -60,6 +60,8 @@ DesignSetup prepareDesign(const ArgParser& p) {
     DesignSetup s;
     s.base = resolveShapeArgument(p.value("base"), {p.value("base-seg"), ""});
     s.animal = resolveShapeArgument(p.values("animal")[0], {p.value("animal-seg"), ""});
+    for (std::size_t k = 1; k < p.values("animal").size(); ++k) s.moreAnimals.push_back(resolveShapeArgument(p.values("animal")[k]));
+    s.problemOptions = problemOptions;
     s.host = std::make_unique<PluginHost>();
     loadPlugins(*s.host, p.values("plugin-path"));
     std::cerr << "[prepare] " << s.base.shape.name << " + " << s.animal.shape.name << "\n";

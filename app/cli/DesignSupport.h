@@ -24,11 +24,14 @@ OptimizerOptions optimizerOptionsFrom(const ArgParser& p);
 
 struct DesignSetup {
     LoadedShape base, animal;
+    std::vector<LoadedShape> moreAnimals;  ///< the second and later --animal (design only)
+    ProblemOptions problemOptions;
     std::unique_ptr<PluginHost> host;
     std::unique_ptr<DesignProblem> problem;
 };
 /// Loads both shapes and the plugins and prepares the problem; throws with the file named.
-DesignSetup prepareDesign(const ArgParser& p);
+/// Several --animal values are accepted only with allowSeveralAnimals.
+DesignSetup prepareDesign(const ArgParser& p, bool allowSeveralAnimals = false);
 
 /// Set by Ctrl-C after installInterruptHandler(); long work polls it.
 extern std::atomic<bool> gInterrupted;

@@ -94,6 +94,23 @@ private slots:
         checkPrintable(at("resumed.ply"));
     }
 
+    void designsSeveralAnimalsOnOneBase() {  // Fig. 19a
+        const Run r = zoomorph({"design", "--base", "table", "--animal", "dog", "--animal", "cow", "-o", at("two.ply"),
+                                "--report", at("two.json"), "--export-parts", at("two-parts"), "--generations", "5",
+                                "--search-nodes", "60"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject report = readJson(at("two.json"));
+        QCOMPARE(report["moreAnimals"].toArray().size(), 1);
+        // The second animal is not paired with a base segment the first one took.
+        QSet<int> first;
+        for (const auto& v : report["correspondence"].toArray()) first.insert(v.toObject()["base"].toInt());
+        for (const auto& v : report["moreAnimals"].toArray()[0].toObject()["correspondence"].toArray())
+            QVERIFY(!first.contains(v.toObject()["base"].toInt()));
+        const TriangleMesh m = readMesh(at("two.ply").toStdString());
+        QVERIFY(printabilityReport(m).topology.watertight());
+        QVERIFY(readMesh(at("two-parts/deformed-animal-2.ply").toStdString()).faceCount() > 0);
+    }
+
     void designsABenchmarkChairWithTheDefaultHorse() {
         ZM_REQUIRE_SHARED_DATA();
         const QString chair = QString::fromStdString(zmtest::sharedPath("benchmark/101.off"));

@@ -5,6 +5,7 @@
 #include "library/DefaultLibrary.h"
 #include "optimize/CorrespondenceSearch.h"
 #include "optimize/DesignOptimizer.h"
+#include "shape/Annotations.h"
 
 #include <QtTest>
 
@@ -104,6 +105,27 @@ private slots:
               onItself, elsewhere, best.total({}), best.pairs.size(), r.nodes.size(), r.pruned);
         QVERIFY(onItself < elsewhere);
         QVERIFY(std::abs(best.phi.animalScale - 1.0) < 0.05);
+    }
+
+    void aNonAnimalShapeWithAnFfdLatticeCanBeTheAnimal() {  // Fig. 19b
+        // A vase (a man-made, segmented shape) deformed by a 3×3×3 FFD lattice merges with
+        // a stool: the search and the refinement work on the lattice points.
+        Shape vase = makeDefaultShape("vase");
+        vase.annotations.role = ShapeRole::Animal;
+        vase.annotations.ffd = FfdDeformerSpec{3, 3, 3};
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        DesignProblem problem(makeDefaultShape("stool"), vase, po);
+        QCOMPARE(problem.deformerId(), std::string("ffd"));
+        OptimizerOptions o;
+        o.searchNodeBudget = 60;
+        o.maxGenerations = 8;
+        DesignOptimizer optimizer(problem, host_, o);
+        const OptimizerResult r = optimizer.run();
+        QCOMPARE(r.refined.animalHandles.size(), std::size_t(27));
+        QVERIFY(r.searchedEnergy.valid());
+        QVERIFY(r.refinedEnergy.total <= r.searchedEnergy.total + 1e-12);
+        QVERIFY(r.search.nodes.size() > 1);
     }
 
     void prunedNodesAreNeverExpandedAndWeightsReselect() {

@@ -121,8 +121,13 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
             if (m < 0 || m == b.id) return 0;
             return b.centroid[baseSymmetry_.normalAxis] > baseSymmetry_.planeOffset ? 1 : -1;
         };
+        auto excluded = [&](int b) {
+            return std::find(options_.excludedBaseSegments.begin(), options_.excludedBaseSegments.end(), b) !=
+                   options_.excludedBaseSegments.end();
+        };
         for (const SegmentPoints& a : animalSegments_)
             for (const SegmentPoints& b : baseSegments_) {
+                if (excluded(b.id) || (baseSymmetry_.mirrorOf(b.id) >= 0 && excluded(baseSymmetry_.mirrorOf(b.id)))) continue;
                 if (!symmetric) {
                     groups.push_back({{a.id, b.id}});
                     continue;

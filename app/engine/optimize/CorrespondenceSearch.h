@@ -73,6 +73,7 @@ struct CorrespondenceSearchOptions {
     double minGlobalScale = 0.5;     ///< limits of the animal's scale σ in φ(c)
     double maxGlobalScale = 2.0;
     EnergyWeights weights;
+    std::vector<int> excludedBaseSegments;  ///< never paired (taken by another animal)
     AlignmentOptions alignment{12, 200, 1.0, 0.5, 2.0};  ///< nearly similarity maps: see SegmentAlignment.h
 };
 

@@ -72,6 +72,7 @@ CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::func
     o.timeBudgetSeconds = options_.searchSeconds;
     o.maxDepth = options_.searchMaxDepth;
     o.weights = options_.weights;
+    o.excludedBaseSegments = options_.excludedBaseSegments;
     o.minGlobalScale = options_.minAnimalScale;
     o.maxGlobalScale = options_.maxAnimalScale;
     CorrespondenceSearch search(problem_, pool_, o);
@@ -93,7 +94,7 @@ Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResul
     for (int h = 0; h < static_cast<int>(pinned.size()); ++h)
         if (!pinned[h]) free.push_back(h);
     const int nHandles = static_cast<int>(free.size()) * 3;
-    const int nScales = static_cast<int>(start.baseScales.size());
+    const int nScales = options_.freezeBaseScales ? 0 : static_cast<int>(start.baseScales.size());
     // x = [handle offsets / diagonal, log base scales, log animal-scale change]; x = 0 is
     // the start. A change of the animal's scale carries the handles with it (about the
     // animal's centre), so it costs no deformation by itself.

@@ -38,6 +38,11 @@ struct OptimizerOptions {
     /// search and the refinement: without a bound the energy favours an animal shrunk
     /// into a corner of the base, which hides gashes but is no zoomorphic design.
     double minAnimalScale = 0.8, maxAnimalScale = 1.25;
+    /// Several animals (Fig. 19a): the second and later animals keep the base as the
+    /// first one left it (no base scales in their refinement) and are not paired with
+    /// base segments an earlier animal already took.
+    bool freezeBaseScales = false;
+    std::vector<int> excludedBaseSegments;
 };
 
 struct OptimizerProgress {
