@@ -2,7 +2,9 @@
 # The developer workflow in one place. The README's two commands are:
 #   bash packaging/dev.sh demo   — set up, build, run the main job on the default library
 #   bash packaging/dev.sh test   — set up, build, run the whole test suite
-# Other verbs: setup, build. Environment: ZM_BUILD_DIR (default ./build),
+# Other verbs: setup, build; sanitize (ASan+UBSan build of the parsing layers and their
+# tests, packaging/sanitize.sh); fuzz [run|regress|build] [target...] (libFuzzer targets,
+# packaging/fuzz.sh); reliability (both, as CI runs them). Environment: ZM_BUILD_DIR (default ./build),
 # ZM_JOBS (default: number of cores), ZM_CMAKE_ARGS (extra configure arguments).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -43,5 +45,13 @@ case "${1:-}" in
   build) setup && build ;;
   test)  setup && build && run_tests ;;
   demo)  setup && build && demo ;;
-  *) echo "usage: bash packaging/dev.sh setup|build|test|demo" >&2; exit 2 ;;
+  # CI, after test: the .deb and .tar.gz from $BUILD, installed into a scratch root and
+  # checked (packaging/package-test.sh, docs/packaging.md)
+  package-test) setup && build && bash "$ROOT/packaging/package-test.sh" "$BUILD" ;;
+  sanitize) setup && bash "$ROOT/packaging/sanitize.sh" ;;
+  fuzz)  shift; setup && bash "$ROOT/packaging/fuzz.sh" "$@" ;;
+  reliability)  # CI: sanitizer tests, then every fuzz target for ZM_FUZZ_SECONDS (default 30)
+    setup && bash "$ROOT/packaging/sanitize.sh" &&
+      ZM_FUZZ_SECONDS="${ZM_FUZZ_SECONDS:-30}" bash "$ROOT/packaging/fuzz.sh" run ;;
+  *) echo "usage: bash packaging/dev.sh setup|build|test|demo|sanitize|fuzz|reliability" >&2; exit 2 ;;
 esac
