@@ -19,6 +19,9 @@ PACKAGES=(
   zlib1g-dev libsqlite3-dev
   # GUI tests without a display
   xvfb xauth libgl1-mesa-dri mesa-utils
+  # packages (packaging/package-test.sh): dpkg-shlibdeps for the .deb's Depends, and
+  # `file`, which CPack's DEB generator uses to find the ELF files
+  dpkg-dev file
 )
 
 missing=()
