@@ -243,7 +243,9 @@ void PaintFacesCommand::undo() {
 SetResultCommand::SetResultCommand(ProjectDocument* doc, std::shared_ptr<const DesignResult> result)
     : doc_(doc), old_(doc->resultPointer()), new_(std::move(result)) {
     if (new_)
-        setText(tr("Design %1 + %2").arg(new_->baseName, new_->animalName));
+        setText(new_->origin == QLatin1String("refine")    ? tr("Refine %1 + %2 from a search node").arg(new_->baseName, new_->animalName)
+                : new_->origin == QLatin1String("control") ? tr("Merge the controlled base shape of %1 + %2").arg(new_->baseName, new_->animalName)
+                                                           : tr("Design %1 + %2").arg(new_->baseName, new_->animalName));
     else
         setText(tr("Remove the design result"));
 }

@@ -32,6 +32,35 @@ QStringList problemLines(const PluginHost& host) {
     return out;
 }
 
+QString segmentName(const Shape& shape, int id) {
+    const auto it = shape.annotations.segments.find(id);
+    if (it != shape.annotations.segments.end() && !it->second.name.empty()) return QString::fromStdString(it->second.name);
+    return QString::number(id);
+}
+
+QStringList removalLines(const DesignProblem& problem, const MergeStats& stats, const std::vector<int>& userRemoved) {
+    QStringList out;
+    for (int b : userRemoved) out << tr("base segment %1: removed by the user").arg(segmentName(problem.base(), b));
+    for (const RemovalDecision& d : stats.removals) {
+        const QString name = segmentName(problem.base(), d.baseSegment);
+        if (d.removed) {
+            out << tr("base segment %1: removed automatically (covered by animal segment %2, no gash, neighbours overlapped)")
+                       .arg(name, segmentName(problem.animal(), d.animalSegment));
+            continue;
+        }
+        QStringList why;
+        if (d.animalSegment < 0) why << tr("no corresponding animal segment");
+        if (d.revealsGash) why << tr("removing it would reveal a gash (%1 voxels)").arg(d.gashVoxels);
+        if (!d.adjacentNotOverlapped.empty()) {
+            QStringList adj;
+            for (int a : d.adjacentNotOverlapped) adj << segmentName(problem.base(), a);
+            why << tr("adjacent segments not overlapped: %1").arg(adj.join(QStringLiteral(", ")));
+        }
+        out << tr("base segment %1: kept (%2)").arg(name, why.isEmpty() ? tr("conditions not met") : why.join(QStringLiteral("; ")));
+    }
+    return out;
+}
+
 // Stage ranges of the progress bar (percent).
 constexpr int kPrepare = 2, kSearch = 10, kRefine = 30, kDeform = 75, kMerge = 80, kDone = 100;
 
@@ -48,42 +77,91 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
     };
     std::lock_guard lock(plugins->mutex());
     try {
-        stage(kPrepare, tr("Preparing the design problem (placement, proxies, deformation model)…"));
-        ProblemOptions problemOptions;
-        problemOptions.baseProxyFaces = problemOptions.animalProxyFaces = request.proxyFaces;
-        problemOptions.deformerParameters["warm-start"] = 0;  // reproducible evaluations
-        DesignProblem problem(request.base, request.animal, problemOptions);
+        std::shared_ptr<const DesignProblem> problem;
+        std::shared_ptr<const CorrespondenceSearchResult> search;
+        Configuration refined;
+        double searchedEnergy = 0, refinedEnergy = 0;
+        int generations = 0, evaluations = 0, startNode = -1;
+        std::vector<double> history;
+        QString origin;
         OptimizerOptions options;
         options.seed = request.seed;
         options.threads = request.threads;
         options.maxGenerations = request.generations;
         options.weights = request.weights;
-        stage(kSearch, tr("Searching correspondences and placements…"));
-        DesignOptimizer optimizer(problem, plugins->host(), options);
-        const OptimizerResult opt = optimizer.run(
-            [&](const OptimizerProgress& p) {
-                if (p.stage == "refine") {
-                    {
-                        std::lock_guard h(shared->mutex);
-                        shared->history.push_back(p.bestEnergy);
-                    }
-                    const int steps = std::max(1, p.steps);
-                    stage(kRefine + (kDeform - kRefine) * p.step / steps,
-                          tr("Refining: generation %1 of at most %2, E = %3")
-                              .arg(p.step)
-                              .arg(p.steps)
-                              .arg(QString::number(p.bestEnergy, 'g', 5)));
-                } else {
-                    const int steps = std::max(1, p.steps);
-                    stage(kSearch + (kRefine - kSearch) * std::min(p.step, steps) / steps,
-                          tr("Searching: %1 of %2 candidates").arg(p.step).arg(p.steps));
+        auto onProgress = [&](const OptimizerProgress& p) {
+            if (p.stage == "refine") {
+                {
+                    std::lock_guard h(shared->mutex);
+                    shared->history.push_back(p.bestEnergy);
                 }
-            },
-            cancel);
+                const int steps = std::max(1, p.steps);
+                stage(kRefine + (kDeform - kRefine) * p.step / steps,
+                      tr("Refining: generation %1 of at most %2, E = %3")
+                          .arg(p.step)
+                          .arg(p.steps)
+                          .arg(QString::number(p.bestEnergy, 'g', 5)));
+            } else {
+                const int steps = std::max(1, p.steps);
+                stage(kSearch + (kRefine - kSearch) * std::min(p.step, steps) / steps,
+                      tr("Searching: %1 of %2 candidates").arg(p.step).arg(p.steps));
+            }
+        };
+        if (request.session) {
+            // Continue from an earlier run: same problem, same cached search.
+            problem = request.session->problem;
+            search = request.session->search;
+            if (!problem || !search) throw UsageError("the design session has no problem or search");
+            const double dm = search->deformationNormalizer;
+            if (request.mergeOnly) {
+                origin = QStringLiteral("control");
+                stage(kRefine, tr("Evaluating the controlled configuration…"));
+                refined = *request.mergeOnly;
+                startNode = request.session->startNode;
+                EnergyEvaluator evaluator(*problem, plugins->host());
+                if (dm > 0) evaluator.setDeformationNormalizer(dm);
+                searchedEnergy = evaluator.evaluate(request.session->configuration, request.weights).total;
+                refinedEnergy = evaluator.evaluate(refined, request.weights).total;
+                evaluations = 2;
+            } else {
+                origin = QStringLiteral("refine");
+                startNode = request.startNode;
+                if (startNode < 0 || startNode >= static_cast<int>(search->nodes.size()))
+                    throw UsageError("no such node of the cached search");
+                const Configuration& start = search->nodes[startNode].phi;
+                stage(kRefine, tr("Refining from search node %1…").arg(startNode));
+                DesignOptimizer optimizer(*problem, plugins->host(), options);
+                if (dm > 0) optimizer.pool().setDeformationNormalizer(dm);
+                OptimizerResult opt;
+                searchedEnergy = optimizer.pool()[0].evaluate(start, request.weights).total;
+                refined = optimizer.refine(start, opt, onProgress, cancel);
+                refinedEnergy = optimizer.pool()[0].evaluate(refined, request.weights).total;
+                generations = opt.generations;
+                evaluations = opt.evaluations;
+                history = opt.history;
+            }
+        } else {
+            stage(kPrepare, tr("Preparing the design problem (placement, proxies, deformation model)…"));
+            ProblemOptions problemOptions;
+            problemOptions.baseProxyFaces = problemOptions.animalProxyFaces = request.proxyFaces;
+            problemOptions.deformerParameters["warm-start"] = 0;  // reproducible evaluations
+            problem = std::make_shared<const DesignProblem>(request.base, request.animal, problemOptions);
+            stage(kSearch, tr("Searching correspondences and placements…"));
+            DesignOptimizer optimizer(*problem, plugins->host(), options);
+            OptimizerResult opt = optimizer.run(onProgress, cancel);
+            refined = opt.refined;
+            searchedEnergy = opt.searchedEnergy.total;
+            refinedEnergy = opt.refinedEnergy.total;
+            generations = opt.generations;
+            evaluations = opt.evaluations;
+            history = opt.history;
+            startNode = opt.search.best;
+            search = std::make_shared<const CorrespondenceSearchResult>(std::move(opt.search));
+        }
 
         stage(kDeform, tr("Deforming the full-resolution shapes…"));
-        const TriangleMesh animal = deformedFullAnimal(problem, plugins->host(), opt.refined);
-        const Shape base = deformedFullBase(problem, opt.refined);
+        const TriangleMesh animal = deformedFullAnimal(*problem, plugins->host(), refined);
+        const Shape base = deformedFullBase(*problem, refined);
 
         stage(kMerge, tr("Merging (removals, volumetric union, seam smoothing)…"));
         MergeInputs in;
@@ -91,6 +169,15 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
         in.baseFaceSegments = base.faceSegments;
         in.baseFaceLabels = faceLabels(base);
         in.animals = {animal};
+        in.removeBaseSegments = request.removeBaseSegments;
+        in.automaticRemovals = request.automaticRemovals;
+        if (request.automaticRemovals) {
+            in.animalFaceSegments = {problem->animal().faceSegments};
+            std::vector<std::pair<int, int>> pairs = refined.correspondence;
+            if (pairs.empty() && startNode >= 0 && startNode < static_cast<int>(search->nodes.size()))
+                pairs = search->nodes[startNode].pairs;
+            in.correspondences = {pairs};
+        }
         MergeOptions mergeOptions;
         mergeOptions.voxelSize = request.voxelSize;
         MergeResult merged = mergeVolumetric(
@@ -106,18 +193,27 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
         auto result = std::make_shared<DesignResult>();
         result->baseId = request.baseId;
         result->animalId = request.animalId;
-        result->baseName = QString::fromStdString(request.base.name);
-        result->animalName = QString::fromStdString(request.animal.name);
+        result->baseName = QString::fromStdString(problem->base().name);
+        result->animalName = QString::fromStdString(request.session ? problem->animal().name : request.animal.name);
         result->mesh = std::move(merged.mesh);
-        result->searchedEnergy = opt.searchedEnergy.total;
-        result->refinedEnergy = opt.refinedEnergy.total;
-        result->generations = opt.generations;
-        result->evaluations = opt.evaluations;
-        result->history = opt.history;
-        result->configuration = QString::fromStdString(configurationToJson(opt.refined));
+        result->searchedEnergy = searchedEnergy;
+        result->refinedEnergy = refinedEnergy;
+        result->generations = generations;
+        result->evaluations = evaluations;
+        result->history = history;
+        result->configuration = QString::fromStdString(configurationToJson(refined));
         result->seed = request.seed;
         result->voxelSize = merged.stats.voxelSize;
+        result->origin = origin;
         for (const std::string& p : printability.problems()) result->problems << QString::fromStdString(p);
+        result->removals = removalLines(*problem, merged.stats, request.removeBaseSegments);
+        auto session = std::make_shared<DesignSession>();
+        session->problem = problem;
+        session->search = search;
+        session->configuration = refined;
+        session->startNode = startNode;
+        session->weights = request.weights;
+        result->session = session;
         result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         out.result = result;
         out.status = DesignJobResult::Status::Ok;

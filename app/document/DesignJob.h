@@ -11,6 +11,7 @@
 // `finished(Cancelled)` at once and the worker's late result is dropped. Every engine or
 // plugin failure becomes `finished(Failed)` with its message.
 #include "document/DesignResult.h"
+#include "document/DesignSession.h"
 #include "document/EnergyJob.h"
 
 #include <QFutureWatcher>
@@ -20,6 +21,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 namespace zm::doc {
@@ -33,6 +35,14 @@ struct DesignRequest {
     std::uint64_t seed = 1;
     int threads = 2;
     double voxelSize = 0;         ///< merge voxel size; 0 = bounding-box diagonal / 256
+    /// Continue from an earlier run's problem and cached search (no new search; base and
+    /// animal are then ignored): refine from search node `startNode`, or — with
+    /// `mergeOnly` — merge that configuration as it is (base-shape control).
+    std::shared_ptr<DesignSession> session;
+    int startNode = -1;
+    std::optional<Configuration> mergeOnly;
+    std::vector<int> removeBaseSegments;  ///< base segments the user removes (MergeInputs)
+    bool automaticRemovals = false;       ///< the three conditions of Sec. 7.3
 };
 
 struct DesignJobResult {

@@ -9,9 +9,12 @@
 #include <QStringList>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace zm::doc {
+
+struct DesignSession;
 
 struct DesignResult {
     QString baseId, animalId;        ///< the project shapes it was designed from
@@ -26,6 +29,11 @@ struct DesignResult {
     double voxelSize = 0;
     double seconds = 0;              ///< wall time of the whole run
     QStringList problems;            ///< printability problems of the mesh (empty: printable)
+    QString origin;                  ///< how it was made: empty (Run design), "refine", "control"
+    QStringList removals;            ///< one line per base removal decision of the merge
+    /// The problem, cached search and configuration behind it (not in the project file:
+    /// null after reopening). Used by re-selection, "Refine from this" and base control.
+    std::shared_ptr<DesignSession> session;
 };
 
 }  // namespace zm::doc

@@ -12,7 +12,7 @@ QString tr(const char* text) { return QCoreApplication::translate("zm::doc::Desi
 
 QList<DesignTerm> designTerms() {
     QList<DesignTerm> terms;
-    for (const std::string& id : paperEnergyTerms()) {
+    for (const std::string& id : designEnergyTerms()) {
         const QString q = QString::fromStdString(id);
         DesignTerm t{q, q, {}};
         if (q == QLatin1String("animal-deformation")) {
@@ -30,6 +30,9 @@ QList<DesignTerm> designTerms() {
         } else if (q == QLatin1String("gash")) {
             t.label = tr("Gash");
             t.description = tr("Penalty for cuts through the animal where base parts leave it (E_gash, Eq. 7)");
+        } else if (q == QLatin1String("attachment")) {
+            t.label = tr("Attachment");
+            t.description = tr("Keeps the animal attached to the base so the merged object is one piece");
         }
         terms.append(t);
     }

@@ -12,7 +12,8 @@ struct DesignTerm {
     QString description;  ///< translated one-liner for tooltips
 };
 
-/// The paper's five terms (engine paperEnergyTerms(), same order).
+/// The terms a design uses (engine designEnergyTerms(), same order): the paper's five
+/// and "attachment".
 QList<DesignTerm> designTerms();
 /// Label for a term id; the id itself for unknown terms.
 QString termLabel(const QString& id);

@@ -4,6 +4,7 @@
 #include "document/Log.h"
 #include "document/ProjectDocument.h"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -11,16 +12,21 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSet>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "pluginhost/PluginHost.h"
+
 #include <algorithm>
+#include <mutex>
 #include <cmath>
 
 namespace zm::gui {
@@ -37,7 +43,8 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     : QDockWidget(tr("Design"), parent),
       doc_(document),
       job_(new doc::EnergyJob(plugins, this)),
-      designJob_(new doc::DesignJob(plugins, this)) {
+      designJob_(new doc::DesignJob(plugins, this)),
+      plugins_(plugins) {
     setObjectName(QStringLiteral("designDock"));
     auto* scroll = new QScrollArea(this);
     scroll->setWidgetResizable(true);
@@ -162,6 +169,68 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     designStatus_->setWordWrap(true);
     rv->addWidget(designStatus_);
     v->insertWidget(1, run);  // right below the weights: the main action
+
+    // ---- Section 8: re-selection from the cached search
+    auto* reselect = new QGroupBox(tr("Re-selection from the cached search (Sec. 8)"), w);
+    reselect->setObjectName(QStringLiteral("reselectGroup"));
+    auto* rsv = new QVBoxLayout(reselect);
+    reselect_ = new QLabel(reselect);
+    reselect_->setObjectName(QStringLiteral("reselectLabel"));
+    reselect_->setWordWrap(true);
+    reselect_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    rsv->addWidget(reselect_);
+    refineFrom_ = new QPushButton(QIcon(QStringLiteral(":/icons/design.svg")), tr("Refine from this"), reselect);
+    refineFrom_->setObjectName(QStringLiteral("refineFromButton"));
+    refineFrom_->setToolTip(tr("Refine the selected correspondence with the current weights and merge it (Ctrl+Shift+F)"));
+    refineFrom_->setEnabled(false);
+    rsv->addWidget(refineFrom_);
+    v->insertWidget(2, reselect);
+
+    // ---- Section 8: base-shape control
+    auto* control = new QGroupBox(tr("Base-shape control (Sec. 8)"), w);
+    control->setObjectName(QStringLiteral("baseControlGroup"));
+    auto* cv = new QVBoxLayout(control);
+    auto* crow = new QHBoxLayout;
+    auto* clabel = new QLabel(tr("Base stiffness (w_df^b)"), control);
+    const QString stiffnessTip = tr("After a design: how strongly the base keeps its proportions. Moving it re-fits only "
+                                    "the base's part scales, the animal following, and shows the result live");
+    clabel->setToolTip(stiffnessTip);
+    baseStiffness_ = new QSlider(Qt::Horizontal, control);
+    baseStiffness_->setObjectName(QStringLiteral("baseStiffnessSlider"));
+    baseStiffness_->setRange(0, static_cast<int>(doc::kMaxWeight * kSliderSteps));
+    baseStiffness_->setPageStep(kSliderSteps / 2);
+    baseStiffness_->setToolTip(stiffnessTip);
+    baseStiffness_->setEnabled(false);
+    crow->addWidget(clabel);
+    crow->addWidget(baseStiffness_, 1);
+    cv->addLayout(crow);
+    controlStatus_ = new QLabel(control);
+    controlStatus_->setObjectName(QStringLiteral("controlStatus"));
+    controlStatus_->setWordWrap(true);
+    cv->addWidget(controlStatus_);
+    mergeControl_ = new QPushButton(QIcon(QStringLiteral(":/icons/design.svg")), tr("Merge this shape"), control);
+    mergeControl_->setObjectName(QStringLiteral("mergeControlButton"));
+    mergeControl_->setToolTip(tr("Merge the animal into the controlled base shape as a new result (Ctrl+Shift+M)"));
+    mergeControl_->setEnabled(false);
+    cv->addWidget(mergeControl_);
+    v->insertWidget(3, control);
+
+    // ---- Section 7.3: removals for the next merge
+    auto* removals = new QGroupBox(tr("Base segment removals (Sec. 7.3)"), w);
+    removals->setObjectName(QStringLiteral("removalsGroup"));
+    auto* rmv = new QVBoxLayout(removals);
+    automaticRemovals_ = new QCheckBox(tr("Remove covered base segments automatically"), removals);
+    automaticRemovals_->setObjectName(QStringLiteral("automaticRemovals"));
+    automaticRemovals_->setToolTip(tr("Remove a base segment when the animal segment on it covers it, no gash is revealed and "
+                                      "its neighbours are overlapped; every decision is written to the Log"));
+    rmv->addWidget(automaticRemovals_);
+    rmv->addWidget(new QLabel(tr("Always remove these base segments:"), removals));
+    removeSegments_ = new QListWidget(removals);
+    removeSegments_->setObjectName(QStringLiteral("removeSegmentsList"));
+    removeSegments_->setMaximumHeight(120);
+    removeSegments_->setToolTip(tr("Checked segments of the base are cut away by the next merge"));
+    rmv->addWidget(removeSegments_);
+    v->insertWidget(4, removals);
     v->addStretch(1);
     scroll->setWidget(w);
     setWidget(scroll);
@@ -182,6 +251,21 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     });
     connect(designJob_, &doc::DesignJob::finished, this, &DesignDock::onDesignFinished);
     connect(doc_, &doc::ProjectDocument::resultChanged, this, &DesignDock::showDesignResult);
+    connect(doc_, &doc::ProjectDocument::resultChanged, this, [this] {
+        resetControl();
+        updateReselection();
+    });
+    connect(refineFrom_, &QPushButton::clicked, this, &DesignDock::refineFromSelection);
+    connect(mergeControl_, &QPushButton::clicked, this, &DesignDock::mergeControlled);
+    connect(baseStiffness_, &QSlider::valueChanged, this,
+            [this](int value) { setBaseStiffness(value / double(kSliderSteps)); });
+    connect(doc_, &doc::ProjectDocument::baseChanged, this, &DesignDock::updateRemovalList);
+    connect(doc_, &doc::ProjectDocument::shapeEdited, this, [this](const QString& id) {
+        if (id == doc_->baseId()) updateRemovalList();
+    });
+    connect(doc_, &doc::ProjectDocument::segmentationEdited, this, [this](const QString& id) {
+        if (id == doc_->baseId()) updateRemovalList();
+    });
     connect(doc_, &doc::ProjectDocument::weightChanged, this, &DesignDock::onWeightChanged);
     connect(doc_, &doc::ProjectDocument::baseChanged, this, &DesignDock::updateAvailability);
     connect(doc_, &doc::ProjectDocument::animalChanged, this, &DesignDock::updateAvailability);
@@ -189,9 +273,15 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
         last_.reset();
         results_->setRowCount(0);
         for (auto it = sliders_.cbegin(); it != sliders_.cend(); ++it) onWeightChanged(it.key(), doc_->weight(it.key()));
+        updateRemovalList();
+        resetControl();
+        updateReselection();
     });
     for (auto it = sliders_.cbegin(); it != sliders_.cend(); ++it) onWeightChanged(it.key(), doc_->weight(it.key()));
     updateAvailability();
+    updateRemovalList();
+    resetControl();
+    updateReselection();
 }
 
 void DesignDock::onWeightChanged(const QString& term, double value) {
@@ -204,6 +294,167 @@ void DesignDock::onWeightChanged(const QString& term, double value) {
         s->setValue(value);
     }
     if (last_) showResult();  // re-weight the cached term values at once
+    updateReselection();      // and re-select from the cached search
+}
+
+doc::DesignSession* DesignDock::session() const {
+    const doc::DesignResult* r = doc_->result();
+    return r && r->session && r->session->problem && r->session->search ? r->session.get() : nullptr;
+}
+
+EnergyWeights DesignDock::currentWeights() const {
+    EnergyWeights out;
+    const QMap<QString, double> w = doc_->weights();
+    for (auto it = w.cbegin(); it != w.cend(); ++it) out[it.key().toStdString()] = it.value();
+    return out;
+}
+
+void DesignDock::updateReselection() {
+    doc::DesignSession* s = session();
+    selectedNode_ = -1;
+    if (!s) {
+        reselect_->setText(doc_->result()
+                               ? tr("The cached search is not stored in project files: run the design again to re-select "
+                                    "with new weights.")
+                               : tr("After a design, moving a weight shows here which correspondence the new weights "
+                                    "select, without searching again."));
+        refineFrom_->setEnabled(false);
+        return;
+    }
+    const EnergyWeights w = currentWeights();
+    selectedNode_ = s->selectedNode(w);
+    if (selectedNode_ < 0) {
+        reselect_->setText(tr("No feasible node of the cached search under these weights."));
+        refineFrom_->setEnabled(false);
+        return;
+    }
+    const CorrespondenceNode& n = s->search->nodes[selectedNode_];
+    QString text = tr("Node %1 of %2 — correspondence: %3, E = %4")
+                       .arg(selectedNode_)
+                       .arg(s->search->nodes.size())
+                       .arg(s->correspondenceText(selectedNode_), number(n.total(w)));
+    text += QLatin1Char(' ') + (selectedNode_ == s->startNode ? tr("(the node the current result was refined from)")
+                                                             : tr("(differs from the current result's node %1)").arg(s->startNode));
+    reselect_->setText(text);
+    refineFrom_->setEnabled(!designJob_->isRunning());
+}
+
+void DesignDock::resetControl() {
+    const bool had = control_.has_value();
+    control_.reset();
+    {
+        const QSignalBlocker b(baseStiffness_);
+        baseStiffness_->setValue(static_cast<int>(std::lround(doc_->weight(QStringLiteral("base-deformation")) * kSliderSteps)));
+    }
+    const bool available = session() != nullptr && !designJob_->isRunning();
+    baseStiffness_->setEnabled(available);
+    mergeControl_->setEnabled(false);
+    controlStatus_->setText(available ? tr("Move the slider to re-fit the base's proportions live.")
+                                      : tr("Available after a design (not after reopening a project)."));
+    if (had) emit controlPreviewChanged(nullptr);
+}
+
+bool DesignDock::setBaseStiffness(double value) {
+    doc::DesignSession* s = session();
+    if (!s || designJob_->isRunning()) return false;
+    {
+        const QSignalBlocker b(baseStiffness_);
+        baseStiffness_->setValue(static_cast<int>(std::lround(value * kSliderSteps)));
+    }
+    std::unique_lock lock(plugins_->mutex(), std::try_to_lock);
+    if (!lock.owns_lock()) {
+        controlStatus_->setText(tr("Busy: another computation uses the plugins; try again when it has finished."));
+        return false;
+    }
+    try {
+        control_ = s->control(plugins_->host(), value, currentWeights());
+    } catch (const std::exception& e) {
+        control_.reset();
+        controlStatus_->setText(tr("Base-shape control failed: %1").arg(QString::fromUtf8(e.what())));
+        doc::Log::error(controlStatus_->text());
+        mergeControl_->setEnabled(false);
+        return false;
+    }
+    double lo = 1, hi = 1;
+    for (double x : control_->phi.baseScales) lo = std::min(lo, x), hi = std::max(hi, x);
+    controlStatus_->setText(tr("w_df^b = %1: deformation energy %2 after %3 steps (%4 ms); base part scales %5 – %6.")
+                                .arg(number(value), number(control_->energy.total))
+                                .arg(control_->iterations)
+                                .arg(control_->seconds * 1000, 0, 'f', 0)
+                                .arg(lo, 0, 'f', 3)
+                                .arg(hi, 0, 'f', 3));
+    mergeControl_->setEnabled(true);
+    emit controlPreviewChanged(&control_->preview);
+    return true;
+}
+
+void DesignDock::updateRemovalList() {
+    QSet<int> checked;
+    for (int i = 0; i < removeSegments_->count(); ++i)
+        if (removeSegments_->item(i)->checkState() == Qt::Checked) checked.insert(removeSegments_->item(i)->data(Qt::UserRole).toInt());
+    removeSegments_->clear();
+    const zm::Shape* base = doc_->base();
+    if (!base) return;
+    for (int id : base->segmentIds()) {
+        const auto it = base->annotations.segments.find(id);
+        const QString name = it != base->annotations.segments.end() && !it->second.name.empty()
+                                 ? QString::fromStdString(it->second.name)
+                                 : tr("segment %1").arg(id);
+        auto* item = new QListWidgetItem(name, removeSegments_);
+        item->setData(Qt::UserRole, id);
+        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+        item->setCheckState(checked.contains(id) ? Qt::Checked : Qt::Unchecked);
+    }
+}
+
+void DesignDock::applyRemovalOptions(doc::DesignRequest& request) const {
+    request.automaticRemovals = automaticRemovals_->isChecked();
+    request.removeBaseSegments.clear();
+    for (int i = 0; i < removeSegments_->count(); ++i)
+        if (removeSegments_->item(i)->checkState() == Qt::Checked)
+            request.removeBaseSegments.push_back(removeSegments_->item(i)->data(Qt::UserRole).toInt());
+}
+
+bool DesignDock::startSessionJob(doc::DesignRequest request, const QString& what) {
+    const doc::DesignResult* r = doc_->result();
+    if (!r || !session() || designJob_->isRunning()) return false;
+    request.session = r->session;
+    request.baseId = r->baseId;
+    request.animalId = r->animalId;
+    request.weights = currentWeights();
+    request.generations = generations_->value();
+    request.seed = static_cast<std::uint64_t>(seed_->value());
+    applyRemovalOptions(request);
+    if (!designJob_->start(std::move(request))) return false;
+    runDesign_->setEnabled(false);
+    refineFrom_->setEnabled(false);
+    mergeControl_->setEnabled(false);
+    baseStiffness_->setEnabled(false);
+    cancelDesign_->setEnabled(true);
+    designProgress_->setValue(0);
+    designStatus_->setText(what);
+    doc::Log::info(what);
+    emit designStarted();
+    return true;
+}
+
+bool DesignDock::refineFromSelection() {
+    if (!session() || selectedNode_ < 0) return false;
+    doc::DesignRequest request;
+    request.startNode = selectedNode_;
+    return startSessionJob(std::move(request), tr("Refining %1 + %2 from search node %3 (%4)…")
+                                                   .arg(doc_->result()->baseName, doc_->result()->animalName)
+                                                   .arg(selectedNode_)
+                                                   .arg(session()->correspondenceText(selectedNode_)));
+}
+
+bool DesignDock::mergeControlled() {
+    if (!session() || !control_) return false;
+    doc::DesignRequest request;
+    request.mergeOnly = control_->phi;
+    return startSessionJob(std::move(request), tr("Merging %1 + %2 with the controlled base shape (w_df^b = %3)…")
+                                                   .arg(doc_->result()->baseName, doc_->result()->animalName)
+                                                   .arg(number(baseStiffness_->value() / double(kSliderSteps))));
 }
 
 void DesignDock::updateAvailability() {
@@ -268,8 +519,12 @@ bool DesignDock::runDesign() {
     request.proxyFaces = proxyFaces_->value();
     request.generations = generations_->value();
     request.seed = static_cast<std::uint64_t>(seed_->value());
+    applyRemovalOptions(request);
     if (!designJob_->start(std::move(request))) return false;
     runDesign_->setEnabled(false);
+    refineFrom_->setEnabled(false);
+    mergeControl_->setEnabled(false);
+    baseStiffness_->setEnabled(false);
     cancelDesign_->setEnabled(true);
     designProgress_->setValue(0);
     designStatus_->setText(tr("Designing %1 + %2…")
@@ -307,9 +562,16 @@ void DesignDock::onDesignFinished(const doc::DesignJobResult& result) {
                                .arg(r.generations)
                                .arg(r.mesh.faceCount()));
             for (const QString& p : r.problems) doc::Log::warning(tr("Result: %1").arg(p));
+            for (const QString& line : r.removals) doc::Log::info(tr("Merge: %1").arg(line));
             doc_->setResult(result.result);  // one undoable step; shows it
             break;
         }
+    }
+    if (result.status != doc::DesignJobResult::Status::Ok) {
+        // Nothing changed: the controls of the current result are available again.
+        baseStiffness_->setEnabled(session() != nullptr);
+        mergeControl_->setEnabled(control_.has_value());
+        updateReselection();
     }
     emit designFinished(result);
 }

@@ -6,6 +6,16 @@
 // "Run design" runs the whole pipeline (search, refinement, full deformation, merge) on a
 // worker (doc::DesignJob) with progress and cancel; its result becomes one undoable
 // "Design base + animal" step of the document.
+//
+// User control after a design (Section 8), from the result's DesignSession:
+//  * moving a weight re-selects at once, from the cached search energies, the node the new
+//    weights prefer ("correspondence: torso→back, E = …"); "Refine from this" runs the
+//    refinement from that node and merges (a new undoable result);
+//  * "Base stiffness (w_df^b)" runs base-shape control live (gradient descent on the base
+//    scales, the animal following) and shows the deformed proxies in the view; "Merge
+//    this shape" merges the controlled configuration into a new undoable result;
+//  * removal toggles: base segments to remove and the automatic removals of Sec. 7.3 for
+//    the next merge; the merge's decisions go to the Log.
 #include "document/DesignJob.h"
 #include "document/EnergyJob.h"
 
@@ -15,7 +25,9 @@
 #include <memory>
 #include <optional>
 
+class QCheckBox;
 class QDoubleSpinBox;
+class QListWidget;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -46,6 +58,24 @@ public:
     QSpinBox* generationsBox() const { return generations_; }
     QSpinBox* seedBox() const { return seed_; }
     QLabel* designStatus() const { return designStatus_; }
+    QLabel* reselectLabel() const { return reselect_; }
+    QPushButton* refineFromButton() const { return refineFrom_; }
+    QSlider* baseStiffnessSlider() const { return baseStiffness_; }
+    QLabel* controlStatus() const { return controlStatus_; }
+    QPushButton* mergeControlButton() const { return mergeControl_; }
+    QCheckBox* automaticRemovalsBox() const { return automaticRemovals_; }
+    QListWidget* removeSegmentsList() const { return removeSegments_; }
+    /// The search node the current weights select from the result's cached search (-1:
+    /// no session or no feasible node).
+    int selectedNode() const { return selectedNode_; }
+    /// The last base-control outcome (null before the first update of this result).
+    const doc::DesignSession::ControlOutcome* controlOutcome() const { return control_ ? &*control_ : nullptr; }
+    /// Re-runs the refinement from the selected node and merges; false when impossible.
+    bool refineFromSelection();
+    /// Base-shape control for w_df^b = value (also moves the slider); false without a session.
+    bool setBaseStiffness(double value);
+    /// Merges the controlled configuration; false when there is none.
+    bool mergeControlled();
     /// The last successful evaluation, if any.
     const std::optional<doc::EnergyResult>& lastResult() const { return last_; }
 
@@ -69,6 +99,8 @@ signals:
     /// Progress of the running design (percent, stage) and its energy history so far.
     void designProgress(int percent, const QString& stage, const std::vector<double>& history);
     void designFinished(const zm::doc::DesignJobResult& result);
+    /// The base-control preview to show in the view (null: show the document's result again).
+    void controlPreviewChanged(const zm::TriangleMesh* mesh);
     /// Something the window should show the user (failure): title, text.
     void problem(const QString& title, const QString& text);
 
@@ -79,6 +111,13 @@ private:
     void showDesignResult();
     void showResult();
     void updateAvailability();
+    void updateReselection();
+    void resetControl();
+    void updateRemovalList();
+    void applyRemovalOptions(doc::DesignRequest& request) const;
+    bool startSessionJob(doc::DesignRequest request, const QString& what);
+    doc::DesignSession* session() const;
+    EnergyWeights currentWeights() const;
 
     doc::ProjectDocument* doc_;
     doc::EnergyJob* job_;
@@ -99,6 +138,16 @@ private:
     QSpinBox* generations_;
     QSpinBox* seed_;
     std::optional<doc::EnergyResult> last_;
+    std::shared_ptr<doc::PluginService> plugins_;
+    QLabel* reselect_;
+    QPushButton* refineFrom_;
+    int selectedNode_ = -1;
+    QSlider* baseStiffness_;
+    QLabel* controlStatus_;
+    QPushButton* mergeControl_;
+    std::optional<doc::DesignSession::ControlOutcome> control_;
+    QCheckBox* automaticRemovals_;
+    QListWidget* removeSegments_;
     QString evaluatedPair_;
 };
 

@@ -97,6 +97,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
         if (available) showResult->setChecked(true);
     });
     controller_->showResult();
+    connect(design_, &DesignDock::controlPreviewChanged, controller_, &SceneController::showControlPreview);
     // The monitor shows the document's result (after a run, an undo/redo, or opening a project).
     auto showHistory = [this] {
         if (design_->designJob()->isRunning()) return;
@@ -331,6 +332,20 @@ void MainWindow::createMenus() {
     connect(runDesign, &QAction::triggered, this, [this] {
         raiseDock(QStringLiteral("design"));
         design_->runDesign();
+    });
+    QAction* refineFrom = addAction(design, QStringLiteral("actionRefineFromSelection"), tr("Re&fine from Selected Node"),
+                                    QKeySequence(tr("Ctrl+Shift+F")));
+    refineFrom->setStatusTip(tr("Refine the correspondence the current weights select in the cached search, and merge it"));
+    connect(refineFrom, &QAction::triggered, this, [this] {
+        raiseDock(QStringLiteral("design"));
+        design_->refineFromSelection();
+    });
+    QAction* mergeControl = addAction(design, QStringLiteral("actionMergeControlled"), tr("&Merge Controlled Base Shape"),
+                                      QKeySequence(tr("Ctrl+Shift+M")));
+    mergeControl->setStatusTip(tr("Merge the animal into the base shape set with the base-stiffness slider"));
+    connect(mergeControl, &QAction::triggered, this, [this] {
+        raiseDock(QStringLiteral("design"));
+        design_->mergeControlled();
     });
     QAction* showResult = addAction(design, QStringLiteral("actionShowResult"), tr("Show Design &Result"),
                                     QKeySequence(tr("Ctrl+Shift+R")));

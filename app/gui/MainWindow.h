@@ -65,6 +65,7 @@ public:
     doc::RecentFiles* recentFiles() const { return recent_; }
     render::Viewport* viewport() const { return viewport_; }
     render::ShapeScene* scene() const { return scene_.get(); }
+    SceneController* sceneController() const { return controller_; }
     LibraryDock* libraryDock() const { return library_; }
     LabelsDock* labelsDock() const { return labels_; }
     DesignDock* designDock() const { return design_; }

@@ -61,7 +61,19 @@ void SceneController::showEvaluation(const doc::EnergyResult& result) {
     emit placementChanged(true);
 }
 
+void SceneController::showControlPreview(const zm::TriangleMesh* mesh) {
+    if (!mesh) {
+        if (preview_) showResult();
+        return;
+    }
+    preview_ = true;
+    scene_->setResult(mesh);
+    scene_->setResultVisible(true);
+    emit resultChanged(true);
+}
+
 void SceneController::showResult() {
+    preview_ = false;
     const doc::DesignResult* r = doc_->result();
     const bool had = scene_->hasResult();
     scene_->setResult(r ? &r->mesh : nullptr);

@@ -11,6 +11,9 @@ namespace zm::doc {
 class ProjectDocument;
 struct EnergyResult;
 }  // namespace zm::doc
+namespace zm {
+struct TriangleMesh;
+}
 namespace zm::render {
 class ShapeScene;
 class Viewport;
@@ -35,6 +38,10 @@ public:
     void clearEvaluation();
     /// Shows the document's design result (or removes it from the view).
     void showResult();
+    /// Shows a base-shape control preview (deformed base + animal proxies, base frame) in
+    /// the result's place, without moving the camera; nullptr: the document's result again.
+    void showControlPreview(const zm::TriangleMesh* mesh);
+    bool previewShown() const { return preview_; }
 
 signals:
     void placementChanged(bool available);
@@ -51,6 +58,7 @@ private:
     LabelsDock* labels_;
     bool stroke_ = false;
     bool macroOpen_ = false;
+    bool preview_ = false;
 };
 
 }  // namespace zm::gui

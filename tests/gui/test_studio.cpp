@@ -12,10 +12,12 @@
 #include "gui/LogDock.h"
 #include "gui/MainWindow.h"
 #include "gui/MonitorDock.h"
+#include "gui/SceneController.h"
 #include "gui/SegmentTableModel.h"
 
 #include "document/Autosave.h"
 #include "document/DesignJob.h"
+#include "document/DesignSession.h"
 #include "document/DesignTerms.h"
 #include "document/ProjectDocument.h"
 #include "document/ProjectFile.h"
@@ -34,7 +36,10 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QCheckBox>
+#include <QElapsedTimer>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QListView>
 #include <QMessageBox>
 #include <QProcess>
@@ -464,6 +469,145 @@ private slots:
         QVERIFY(w_->scene()->resultVisible());
     }
 
+    /// Section 8 on the result of the previous test: re-selection from the cached search,
+    /// base-shape control live, merging the controlled shape, refining from the selected
+    /// node with removal toggles; each result one undo step.
+    void reselectControlAndRefineAfterDesign() {
+        DesignDock* design = w_->designDock();
+        const doc::DesignResult* first = doc()->result();
+        QVERIFY(first && first->session && first->session->search);
+        const doc::DesignSession& session = *first->session;
+        const CorrespondenceSearchResult& search = *session.search;
+        QVERIFY(!search.nodes.empty());
+        auto weights = [this] {
+            EnergyWeights w;
+            const QMap<QString, double> m = doc()->weights();
+            for (auto it = m.cbegin(); it != m.cend(); ++it) w[it.key().toStdString()] = it.value();
+            return w;
+        };
+        // The test's own argmin over the cached per-term energies.
+        auto argmin = [&search](const EnergyWeights& w) {
+            int best = -1;
+            double e = std::numeric_limits<double>::infinity();
+            for (int i = 0; i < static_cast<int>(search.nodes.size()); ++i) {
+                double t = 0;
+                for (const TermValue& v : search.nodes[i].terms) {
+                    if (v.disabled) continue;
+                    const auto it = w.find(v.id);
+                    const double wt = it == w.end() ? 1.0 : it->second;
+                    if (wt != 0) t += wt * v.value;
+                }
+                if (std::isfinite(t) && t < e) e = t, best = i;
+            }
+            return best;
+        };
+        // The design's weights select the node the result was refined from.
+        QVERIFY(design->slider(QStringLiteral("attachment")));  // the sixth term has its slider
+        QCOMPARE(design->selectedNode(), session.startNode);
+        QCOMPARE(design->selectedNode(), argmin(weights()));
+        QVERIFY(design->reselectLabel()->text().contains(QStringLiteral("correspondence:")));
+        QVERIFY(design->reselectLabel()->text().contains(QStringLiteral("E = ")));
+        QVERIFY(design->refineFromButton()->isEnabled());
+        // Moving a weight slider re-selects at once (no job), for every weight setting tried.
+        const int steps = doc()->undoStack()->index();
+        QSet<int> seen;
+        for (const doc::DesignTerm& t : doc::designTerms()) {
+            for (int value : {0, 1000}) {
+                QElapsedTimer timer;
+                timer.start();
+                design->slider(t.id)->setValue(value);
+                QVERIFY(timer.elapsed() < 500);
+                QVERIFY(!design->designJob()->isRunning());
+                QCOMPARE(design->selectedNode(), argmin(weights()));
+                seen.insert(design->selectedNode());
+                w_->action(QStringLiteral("actionUndo"))->trigger();
+            }
+        }
+        qInfo("re-selection: %d distinct nodes over %d weight settings, %zu nodes cached", int(seen.size()),
+              int(2 * doc::designTerms().size()), search.nodes.size());
+        QCOMPARE(doc()->undoStack()->index(), steps);
+        QCOMPARE(design->selectedNode(), session.startNode);
+
+        // Base-shape control: the slider re-fits the base scales live and shows the proxies.
+        QVERIFY(design->baseStiffnessSlider()->isEnabled());
+        QVERIFY(!design->mergeControlButton()->isEnabled());
+        design->baseStiffnessSlider()->setValue(0);
+        QVERIFY(design->controlOutcome());
+        const doc::DesignSession::ControlOutcome soft = *design->controlOutcome();
+        qInfo("base control w=0: %d steps in %.1f ms", soft.iterations, soft.seconds * 1000);
+        QVERIFY(soft.seconds < 2.0);
+        QVERIFY(soft.preview.faceCount() > 1000);
+        QVERIFY(w_->sceneController()->previewShown());
+        QVERIFY(w_->scene()->hasResult() && w_->scene()->resultVisible());
+        const QImage softImage = w_->viewport()->grabImage();
+        design->baseStiffnessSlider()->setValue(1000);
+        const doc::DesignSession::ControlOutcome stiff = *design->controlOutcome();
+        qInfo("base control w=10: %d steps in %.1f ms", stiff.iterations, stiff.seconds * 1000);
+        auto spread = [](const Configuration& c) {
+            double s = 0;
+            for (double x : c.baseScales) s = std::max(s, std::abs(std::log(x)));
+            return s;
+        };
+        qInfo("base scale spread: %.4f soft, %.4f stiff", spread(soft.phi), spread(stiff.phi));
+        QVERIFY(spread(stiff.phi) <= spread(soft.phi) + 1e-9);
+        QVERIFY(stiff.phi.baseScales != soft.phi.baseScales);
+        QVERIFY(stiff.preview.vertices != soft.preview.vertices);
+        QVERIFY(w_->viewport()->grabImage() != softImage);
+        QVERIFY(design->mergeControlButton()->isEnabled());
+        QCOMPARE(doc()->undoStack()->index(), steps);  // a preview changes nothing yet
+        // Merging the controlled configuration: a new result, one step.
+        QSignalSpy finished(design, &DesignDock::designFinished);
+        QVERIFY(w_->action(QStringLiteral("actionMergeControlled"))->isEnabled());
+        w_->action(QStringLiteral("actionMergeControlled"))->trigger();
+        QVERIFY(design->designJob()->isRunning());
+        QVERIFY(finished.wait(600000));
+        auto out = finished.at(0).at(0).value<doc::DesignJobResult>();
+        QVERIFY2(out.status == doc::DesignJobResult::Status::Ok, qPrintable(out.error));
+        QCOMPARE(doc()->undoStack()->index(), steps + 1);
+        QCOMPARE(doc()->undoStack()->undoText(), QStringLiteral("Merge the controlled base shape of chair + horse"));
+        QVERIFY(doc()->result() != first);
+        QCOMPARE(doc()->result()->origin, QStringLiteral("control"));
+        QVERIFY(doc()->result()->session->configuration.baseScales == stiff.phi.baseScales);
+        QVERIFY(doc()->result()->mesh.faceCount() > 1000);
+        QVERIFY(!w_->sceneController()->previewShown());
+        QVERIFY(w_->scene()->hasResult());
+
+        // Refine from the node a changed weight selects, with one base segment removed by the
+        // user and the automatic removals on: decisions in the Log.
+        QVERIFY(design->removeSegmentsList()->count() >= 2);
+        QListWidgetItem* removed = design->removeSegmentsList()->item(design->removeSegmentsList()->count() - 1);
+        removed->setCheckState(Qt::Checked);
+        design->automaticRemovalsBox()->setChecked(true);
+        design->slider(QStringLiteral("registration"))->setValue(400);
+        const int node = design->selectedNode();
+        QCOMPARE(node, argmin(weights()));
+        finished.clear();
+        QVERIFY(design->refineFromButton()->isEnabled());
+        QTest::mouseClick(design->refineFromButton(), Qt::LeftButton);
+        QVERIFY(design->designJob()->isRunning());
+        QVERIFY(finished.wait(600000));
+        out = finished.at(0).at(0).value<doc::DesignJobResult>();
+        QVERIFY2(out.status == doc::DesignJobResult::Status::Ok, qPrintable(out.error));
+        QCOMPARE(doc()->undoStack()->index(), steps + 3);
+        QCOMPARE(doc()->undoStack()->undoText(), QStringLiteral("Refine chair + horse from a search node"));
+        const doc::DesignResult* refined = doc()->result();
+        QCOMPARE(refined->origin, QStringLiteral("refine"));
+        QCOMPARE(refined->session->startNode, node);
+        QVERIFY(refined->session->search == session.search);  // the cached search is kept, not re-run
+        QVERIFY(refined->mesh.faceCount() > 1000);
+        QVERIFY(!refined->removals.isEmpty());
+        QVERIFY(refined->removals.first().contains(QStringLiteral("removed by the user")));
+        QVERIFY(w_->logDock()->plainText().contains(QStringLiteral("Merge: base segment ") + removed->text()));
+        for (const QString& line : refined->removals) qInfo("removal: %s", qPrintable(line));
+        removed->setCheckState(Qt::Unchecked);
+        design->automaticRemovalsBox()->setChecked(false);
+        // Undo back to the first design.
+        for (int i = 0; i < 3; ++i) w_->action(QStringLiteral("actionUndo"))->trigger();
+        QCOMPARE(doc()->undoStack()->index(), steps);
+        QCOMPARE(doc()->result(), first);
+        QCOMPARE(design->selectedNode(), session.startNode);
+    }
+
     void saveCloseReopenAndCompare() {
         doc()->setWeight(QStringLiteral("visual-salience"), 0.75);
         const int row = freeRow();
@@ -506,6 +650,11 @@ private slots:
         QVERIFY(!w_->isWindowModified());
         QCOMPARE(doc()->undoStack()->count(), 0);
         QCOMPARE(w_->designDock()->spinBox(QStringLiteral("visual-salience"))->value(), 0.75);
+        // The cached search is not in the file: no re-selection or base control after reopening.
+        QVERIFY(!doc()->result()->session);
+        QVERIFY(!w_->designDock()->refineFromButton()->isEnabled());
+        QVERIFY(!w_->designDock()->baseStiffnessSlider()->isEnabled());
+        QVERIFY(w_->designDock()->reselectLabel()->text().contains(QStringLiteral("not stored in project files")));
     }
 
     void corruptProjectGivesAMessage() {

@@ -1,0 +1,67 @@
+#pragma once
+// What a design run leaves behind for the user controls of Section 8, beside the merged
+// DesignResult: the prepared DesignProblem (it owns copies of both shapes), the cached
+// correspondence search (every visited node with its per-term energies) and the
+// configuration the result was merged from. Not stored in the project file: a reopened
+// project has its result but no session (re-selection needs a new Run design).
+//
+//  * Re-selection: selectedNode(weights) picks the node new weights select from the cached
+//    per-term energies, without evaluating anything (selectBestNode).
+//  * "Refine from this" and "Merge this shape" are further DesignJob runs that reuse the
+//    problem and the search (DesignRequest::session).
+//  * Base-shape control: control(...) runs BaseShapeControl on the GUI thread (≈10 ms per
+//    update) with an evaluator of its own, created on first use.
+//
+// Thread: the problem and the search are immutable and may be shared with a worker; the
+// base-control state is for the GUI thread only, used while holding the plugin mutex.
+#include "energy/Configuration.h"
+#include "energy/EnergyEvaluator.h"
+#include "optimize/CorrespondenceSearch.h"
+
+#include <QString>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace zm {
+class BaseShapeControl;
+class DesignProblem;
+class PluginHost;
+}  // namespace zm
+
+namespace zm::doc {
+
+struct DesignSession {
+    DesignSession();
+    ~DesignSession();
+
+    std::shared_ptr<const DesignProblem> problem;
+    std::shared_ptr<const CorrespondenceSearchResult> search;
+    Configuration configuration;  ///< what the result was merged from
+    int startNode = -1;           ///< the search node the refinement started from
+    EnergyWeights weights;        ///< the weights of the run
+
+    /// The node `weights` select from the cached energies (-1: none feasible).
+    int selectedNode(const EnergyWeights& weights) const;
+    /// "torso→back, leg-0→leg-1" with the shapes' segment names; a rigid placement or a
+    /// root without pairs is described as such.
+    QString correspondenceText(int node) const;
+
+    struct ControlOutcome {
+        Configuration phi;
+        EnergyBreakdown energy;      ///< deformation terms only
+        TriangleMesh preview;        ///< deformed base proxy + deformed animal proxy, one mesh
+        int iterations = 0;
+        double seconds = 0;
+    };
+    /// Base-shape control for base weight w_df^b (gradient descent on the base scales of
+    /// `configuration`, the animal following). Throws what the engine throws.
+    ControlOutcome control(PluginHost& host, double baseWeight, const EnergyWeights& weights);
+
+private:
+    std::unique_ptr<EnergyEvaluator> evaluator_;
+    std::unique_ptr<BaseShapeControl> control_;
+};
+
+}  // namespace zm::doc
