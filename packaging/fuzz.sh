@@ -62,8 +62,9 @@ failed=()
 for t in "${targets[@]}"; do
   exe="$BUILD/bin/fuzz_$t"
   work="$BUILD/fuzz-run/$t"; mkdir -p "$work" "$BUILD/corpus/$t" "$BUILD/artifacts/$t"
+  # A fixed seed (ZM_FUZZ_SEED, default 1) so that a CI failure can be replayed.
   opts=(-timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=16384 -print_final_stats=1
-        "-artifact_prefix=$BUILD/artifacts/$t/")
+        "-seed=${ZM_FUZZ_SEED:-1}" "-artifact_prefix=$BUILD/artifacts/$t/")
   case "$t" in shape_json|configuration|plugin_manifest) opts+=("-dict=$ROOT/tests/fuzz/json.dict") ;; esac
   log="$BUILD/fuzz-run/$t.log"
   t0=$(date +%s)
