@@ -528,33 +528,55 @@ private slots:
         QCOMPARE(doc()->undoStack()->index(), steps);
         QCOMPARE(design->selectedNode(), session.startNode);
 
-        // Base-shape control: the slider re-fits the base scales live and shows the proxies.
+        // Base-shape control on the design itself: the slider updates live and shows the
+        // deformed proxies (this short design keeps the base at rest, so little moves).
         QVERIFY(design->baseStiffnessSlider()->isEnabled());
         QVERIFY(!design->mergeControlButton()->isEnabled());
         design->baseStiffnessSlider()->setValue(0);
         QVERIFY(design->controlOutcome());
-        const doc::DesignSession::ControlOutcome soft = *design->controlOutcome();
-        qInfo("base control w=0: %d steps in %.1f ms", soft.iterations, soft.seconds * 1000);
-        QVERIFY(soft.seconds < 2.0);
-        QVERIFY(soft.preview.faceCount() > 1000);
+        QVERIFY(std::isfinite(design->controlOutcome()->energy.total));
+        QVERIFY(design->controlOutcome()->preview.faceCount() ==
+                session.problem->baseProxy().mesh.faceCount() + session.problem->animalProxy().mesh.faceCount());
         QVERIFY(w_->sceneController()->previewShown());
         QVERIFY(w_->scene()->hasResult() && w_->scene()->resultVisible());
-        const QImage softImage = w_->viewport()->grabImage();
-        design->baseStiffnessSlider()->setValue(1000);
-        const doc::DesignSession::ControlOutcome stiff = *design->controlOutcome();
-        qInfo("base control w=10: %d steps in %.1f ms", stiff.iterations, stiff.seconds * 1000);
         auto spread = [](const Configuration& c) {
             double s = 0;
             for (double x : c.baseScales) s = std::max(s, std::abs(std::log(x)));
             return s;
         };
-        qInfo("base scale spread: %.4f soft, %.4f stiff", spread(soft.phi), spread(stiff.phi));
+        qInfo("design: base scale spread %.4f (%zu scales, %zu pairs), E_df %g", spread(session.configuration),
+              session.configuration.baseScales.size(), session.configuration.correspondence.size(),
+              design->controlOutcome()->energy.total);
+        // A result whose base was stretched (same problem and search): a stiff base pulls
+        // its scales back, live, and the view follows.
+        auto stretched = std::make_shared<doc::DesignResult>(*first);
+        auto ss = std::make_shared<doc::DesignSession>();
+        ss->problem = session.problem;
+        ss->search = session.search;
+        ss->startNode = session.startNode;
+        ss->weights = session.weights;
+        ss->configuration = session.configuration;
+        for (std::size_t i = 0; i < ss->configuration.baseScales.size(); ++i) ss->configuration.baseScales[i] *= i % 2 ? 0.8 : 1.3;
+        stretched->session = ss;
+        QVERIFY(doc()->setResult(stretched));
+        QVERIFY(!design->controlOutcome());  // a new result starts without control
+        QVERIFY(!w_->sceneController()->previewShown());
+        design->baseStiffnessSlider()->setValue(0);
+        const doc::DesignSession::ControlOutcome soft = *design->controlOutcome();
+        qInfo("base control w=0: %d steps in %.1f ms, E_df %g", soft.iterations, soft.seconds * 1000, soft.energy.total);
+        QVERIFY(soft.seconds < 2.0);
+        const QImage softImage = w_->viewport()->grabImage();
+        design->baseStiffnessSlider()->setValue(1000);
+        const doc::DesignSession::ControlOutcome stiff = *design->controlOutcome();
+        qInfo("base control w=10: %d steps in %.1f ms, E_df %g", stiff.iterations, stiff.seconds * 1000, stiff.energy.total);
+        qInfo("base scale spread: %.4f stretched, %.4f soft, %.4f stiff", spread(ss->configuration), spread(soft.phi),
+              spread(stiff.phi));
+        QVERIFY(spread(stiff.phi) < spread(ss->configuration) - 0.01);
         QVERIFY(spread(stiff.phi) <= spread(soft.phi) + 1e-9);
-        QVERIFY(stiff.phi.baseScales != soft.phi.baseScales);
         QVERIFY(stiff.preview.vertices != soft.preview.vertices);
         QVERIFY(w_->viewport()->grabImage() != softImage);
         QVERIFY(design->mergeControlButton()->isEnabled());
-        QCOMPARE(doc()->undoStack()->index(), steps);  // a preview changes nothing yet
+        QCOMPARE(doc()->undoStack()->index(), steps + 1);  // a preview changes nothing yet
         // Merging the controlled configuration: a new result, one step.
         QSignalSpy finished(design, &DesignDock::designFinished);
         QVERIFY(w_->action(QStringLiteral("actionMergeControlled"))->isEnabled());
@@ -563,9 +585,9 @@ private slots:
         QVERIFY(finished.wait(600000));
         auto out = finished.at(0).at(0).value<doc::DesignJobResult>();
         QVERIFY2(out.status == doc::DesignJobResult::Status::Ok, qPrintable(out.error));
-        QCOMPARE(doc()->undoStack()->index(), steps + 1);
+        QCOMPARE(doc()->undoStack()->index(), steps + 2);
         QCOMPARE(doc()->undoStack()->undoText(), QStringLiteral("Merge the controlled base shape of chair + horse"));
-        QVERIFY(doc()->result() != first);
+        QVERIFY(doc()->result() != stretched.get());
         QCOMPARE(doc()->result()->origin, QStringLiteral("control"));
         QVERIFY(doc()->result()->session->configuration.baseScales == stiff.phi.baseScales);
         QVERIFY(doc()->result()->mesh.faceCount() > 1000);
@@ -588,7 +610,7 @@ private slots:
         QVERIFY(finished.wait(600000));
         out = finished.at(0).at(0).value<doc::DesignJobResult>();
         QVERIFY2(out.status == doc::DesignJobResult::Status::Ok, qPrintable(out.error));
-        QCOMPARE(doc()->undoStack()->index(), steps + 3);
+        QCOMPARE(doc()->undoStack()->index(), steps + 4);
         QCOMPARE(doc()->undoStack()->undoText(), QStringLiteral("Refine chair + horse from a search node"));
         const doc::DesignResult* refined = doc()->result();
         QCOMPARE(refined->origin, QStringLiteral("refine"));
@@ -602,7 +624,7 @@ private slots:
         removed->setCheckState(Qt::Unchecked);
         design->automaticRemovalsBox()->setChecked(false);
         // Undo back to the first design.
-        for (int i = 0; i < 3; ++i) w_->action(QStringLiteral("actionUndo"))->trigger();
+        for (int i = 0; i < 4; ++i) w_->action(QStringLiteral("actionUndo"))->trigger();
         QCOMPARE(doc()->undoStack()->index(), steps);
         QCOMPARE(doc()->result(), first);
         QCOMPARE(design->selectedNode(), session.startNode);
