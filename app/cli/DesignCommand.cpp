@@ -41,7 +41,7 @@ int runDesign(const Args& args) {
     const std::string output = p.value("output");
     if (!formatFromPath(output) || output.ends_with(".gltf") || output.ends_with(".glb"))
         throw UsageError("", "cannot write '" + output + "' (use .ply .obj .stl .off)");
-    const OptimizerOptions options = optimizerOptionsFrom(p);
+    OptimizerOptions options = optimizerOptionsFrom(p);
     std::vector<int> removals;
     for (const std::string& s : p.values("remove-base-segment")) {
         try {
@@ -63,6 +63,7 @@ int runDesign(const Args& args) {
         if (std::find(ids.begin(), ids.end(), id) == ids.end())
             throw UsageError("", "option --remove-base-segment: the base has no segment " + std::to_string(id));
     }
+    applyPose(p, problem, options);
     DesignOptimizer optimizer(problem, host, options);
     OptimizerResult opt;
     if (p.has("start")) {

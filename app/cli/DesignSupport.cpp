@@ -33,7 +33,7 @@ void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
 void declareDesignOptions(ArgParser& p) {
     p.option("base").option("animal", true).option("weights").option("seed").option("threads").option("generations")
         .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("refine-step")
-        .option("search-nodes").option("search-seconds").option("search-depth");
+        .option("search-nodes").option("search-seconds").option("search-depth").option("pose");
 }
 
 OptimizerOptions optimizerOptionsFrom(const ArgParser& p) {
@@ -132,6 +132,14 @@ nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const Des
 void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j) {
     const std::string text = j.dump(2) + "\n";
     writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+void applyPose(const ArgParser& p, const DesignProblem& problem, OptimizerOptions& options) {
+    if (!p.has("pose")) return;
+    const Configuration pose = readConfigurationFor(p.value("pose"), problem);
+    if (pose.pinnedHandles.empty())
+        throw UsageError("", "option --pose: " + p.value("pose") + " pins no handles (list them in \"pinnedHandles\")");
+    for (int h : pose.pinnedHandles) options.pinnedHandles[h] = pose.animalHandles[h];
 }
 
 Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem) {

@@ -47,6 +47,9 @@ nlohmann::ordered_json correspondenceJson(const std::vector<std::pair<int, int>>
 nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const DesignProblem& problem,
                                   const EnergyWeights& weights, int top);
 void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j);
+/// --pose PHI.json: the handles PHI pins ("pinnedHandles") at PHI's positions. Throws
+/// UsageError when PHI pins none.
+void applyPose(const ArgParser& p, const DesignProblem& problem, OptimizerOptions& options);
 /// Reads a configuration and checks it fits the problem (handle and scale counts).
 Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem);
 

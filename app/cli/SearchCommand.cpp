@@ -26,6 +26,7 @@ int runSearch(const Args& args) {
     const int top = static_cast<int>(p.number("top", 10, 0, 1e6));
     installInterruptHandler();
     DesignSetup setup = prepareDesign(p);
+    applyPose(p, *setup.problem, options);
     DesignOptimizer optimizer(*setup.problem, *setup.host, options);
     const CorrespondenceSearchResult r = optimizer.searchCorrespondence(printOptimizerProgress, &gInterrupted);
     std::cerr << "\n";

@@ -107,6 +107,32 @@ private slots:
         QVERIFY(std::abs(best.phi.animalScale - 1.0) < 0.05);
     }
 
+    void pinnedHandlesStayPutInSearchAndRefinement() {  // pose constraints
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        po.deformerParameters["warm-start"] = 0;
+        DesignProblem problem(makeDefaultShape("stool"), makeDefaultShape("dog"), po);
+        OptimizerOptions o;
+        o.searchNodeBudget = 60;
+        o.maxGenerations = 6;
+        // The user pins a handle where an unconstrained search put it, nudged a little
+        // (a pose edit); every visited configuration must keep it there.
+        const Configuration free = DesignOptimizer(problem, host_, o).searchCorrespondence({}, nullptr).bestNode().phi;
+        const Vec3 where = free.animalHandles[0] + Vec3(0, 0.01, 0);
+        o.pinnedHandles[0] = where;
+        DesignOptimizer optimizer(problem, host_, o);
+        const OptimizerResult r = optimizer.run();
+        int feasible = 0;
+        for (const CorrespondenceNode& n : r.search.nodes) {
+            if (n.terms.empty()) continue;
+            feasible += n.feasible();
+            QVERIFY((n.phi.animalHandles[0] - where).norm() < 1e-12);
+        }
+        QVERIFY(feasible > 0);
+        QVERIFY((r.refined.animalHandles[0] - where).norm() < 1e-12);
+        QCOMPARE(r.refined.pinnedHandles, std::vector<int>{0});
+    }
+
     void aNonAnimalShapeWithAnFfdLatticeCanBeTheAnimal() {  // Fig. 19b
         // A vase (a man-made, segmented shape) deformed by a 3×3×3 FFD lattice merges with
         // a stool: the search and the refinement work on the lattice points.

@@ -173,6 +173,11 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     out = rest_;
     for (Vec3& h : out.animalHandles) h = turned(h, turn);
     out.correspondence = pairs;
+    for (const auto& [h, position] : options_.pinnedHandles) {
+        if (h < 0 || h >= static_cast<int>(out.animalHandles.size())) continue;
+        out.animalHandles[h] = position;
+        out.pinnedHandles.push_back(h);
+    }
     if (pairs.empty()) return true;
     const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
     // One scale σ for the whole animal: the geometric mean of the pairs' alignment scales
@@ -271,6 +276,8 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
             }
             trial.animalHandles[h] = similarity(restHandles[h]) + (wsum > 0 ? Vec3(d / wsum) : Vec3::Zero());
         }
+        for (const auto& [h, position] : options_.pinnedHandles)
+            if (h >= 0 && h < static_cast<int>(trial.animalHandles.size())) trial.animalHandles[h] = position;
         const std::vector<Vec3> u = unscaledHandles(trial, problem_.animalCentre());
         if (evaluator.deformer().valid({u.data(), u.size()})) break;
     }
@@ -298,6 +305,12 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         const std::size_t count = r.nodes.size() - from;
         pool_.parallelFor(count, [&](EnergyEvaluator& e, std::size_t k) {
             CorrespondenceNode& n = r.nodes[from + k];
+            if (n.placement)
+                for (const auto& [h, position] : options_.pinnedHandles)
+                    if (h >= 0 && h < static_cast<int>(n.phi.animalHandles.size())) {
+                        n.phi.animalHandles[h] = position;
+                        n.phi.pinnedHandles.push_back(h);
+                    }
             if (!n.placement && !configurationFor(n.pairs, n.turn, e, n.phi)) {
                 n.terms.clear();  // the deformer cannot fit: infeasible
                 return;

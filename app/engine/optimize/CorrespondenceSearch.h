@@ -74,6 +74,8 @@ struct CorrespondenceSearchOptions {
     double maxGlobalScale = 2.0;
     EnergyWeights weights;
     std::vector<int> excludedBaseSegments;  ///< never paired (taken by another animal)
+    /// Pose constraints (Section 9): handles held at these positions in every φ(c).
+    std::map<int, Vec3> pinnedHandles;
     AlignmentOptions alignment{12, 200, 1.0, 0.5, 2.0};  ///< nearly similarity maps: see SegmentAlignment.h
 };
 

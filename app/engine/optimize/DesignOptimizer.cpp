@@ -73,6 +73,7 @@ CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::func
     o.maxDepth = options_.searchMaxDepth;
     o.weights = options_.weights;
     o.excludedBaseSegments = options_.excludedBaseSegments;
+    o.pinnedHandles = options_.pinnedHandles;
     o.minGlobalScale = options_.minAnimalScale;
     o.maxGlobalScale = options_.maxAnimalScale;
     CorrespondenceSearch search(problem_, pool_, o);

@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,8 @@ struct OptimizerOptions {
     /// first one left it (no base scales in their refinement) and are not paired with
     /// base segments an earlier animal already took.
     bool freezeBaseScales = false;
+    /// Pose constraints: handles held at these positions in the search and the refinement.
+    std::map<int, Vec3> pinnedHandles;
     std::vector<int> excludedBaseSegments;
 };
 
