@@ -28,12 +28,18 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, in
                                     tr("Run the design (search, refinement, merge) of the base and animal after opening."));
     const QCommandLineOption generations(QStringLiteral("generations"), tr("Refinement generations at most for --design."),
                                          tr("n"));
+    const QCommandLineOption stiffness(QStringLiteral("base-stiffness"),
+                                       tr("After --design: base-shape control with this base stiffness w_df^b (0 to 10)."),
+                                       tr("w"));
+    const QCommandLineOption weight(QStringLiteral("weight"),
+                                    tr("After --design: set an energy weight, TERM=VALUE (repeatable); the dock re-selects from the cached search."),
+                                    tr("term=w"));
     const QCommandLineOption saveAs(QStringLiteral("save-project"),
                                     tr("After everything else (and before --screenshot), save the project to this file."),
                                     tr("file"));
     const QCommandLineOption noRestore(QStringLiteral("no-restore"), tr("Do not restore the saved window layout."));
     const QCommandLineOption pluginPath(QStringLiteral("plugin-path"), tr("Also load plugins from this folder."), tr("dir"));
-    p.addOptions({open, base, animal, shot, size, color, view, dock, evaluate, design, generations, saveAs, noRestore, pluginPath});
+    p.addOptions({open, base, animal, shot, size, color, view, dock, evaluate, design, generations, stiffness, weight, saveAs, noRestore, pluginPath});
     p.addPositionalArgument(QStringLiteral("file"), tr("A project or mesh file to open."), QStringLiteral("[file...]"));
 
     *exitCode = 0;
@@ -67,6 +73,20 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, in
         o.generations = p.value(generations).toInt(&ok);
         if (!ok || o.generations < 0 || o.generations > 100000) return failWith(tr("--generations expects a number from 0 to 100000"));
     }
+    if (p.isSet(stiffness)) {
+        bool ok = false;
+        o.baseStiffness = p.value(stiffness).toDouble(&ok);
+        if (!ok || !(o.baseStiffness >= 0 && o.baseStiffness <= 10)) return failWith(tr("--base-stiffness expects a number from 0 to 10"));
+    }
+    for (const QString& w : p.values(weight)) {
+        const int eq = w.indexOf(QLatin1Char('='));
+        bool ok = false;
+        const double v = eq > 0 ? w.mid(eq + 1).toDouble(&ok) : 0;
+        if (!ok || !(v >= 0 && v <= 10)) return failWith(tr("--weight expects TERM=VALUE with a value from 0 to 10, e.g. registration=2.5"));
+        o.weights.insert(w.left(eq), v);
+    }
+    if ((o.baseStiffness >= 0 || !o.weights.isEmpty()) && !o.design)
+        return failWith(tr("--base-stiffness and --weight need --design"));
     o.restoreLayout = !p.isSet(noRestore) && o.screenshot.isEmpty();
     o.pluginPaths = p.values(pluginPath);
     if (p.isSet(size)) {

@@ -11,6 +11,7 @@
 // everything, waits until the library, the view and any --evaluate or --design run are
 // ready, saves a picture of the whole window and exits (status 0 on success). --design
 // runs the whole design (its result is one undo step); --save-project then saves.
+#include <QMap>
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -32,6 +33,8 @@ struct StudioOptions {
     bool evaluate = false; ///< evaluate the energy after opening
     bool design = false;   ///< run the design after opening
     int generations = -1;  ///< refinement generations for the design (-1: the dock's default)
+    double baseStiffness = -1;  ///< after --design: base-shape control at this w_df^b (-1: none)
+    QMap<QString, double> weights;  ///< after --design: these weights (re-selection from the cached search)
     QString saveProject;   ///< save the project here once idle (before the screenshot)
     bool restoreLayout = true;
     QStringList pluginPaths;

@@ -4,6 +4,7 @@
 #include "gui/StudioOptions.h"
 
 #include "document/Log.h"
+#include "document/ProjectDocument.h"
 #include "render/OpenGL.h"
 #include "render/SceneTypes.h"
 
@@ -83,6 +84,16 @@ int main(int argc, char** argv) {
     }
     if (options->design) {
         if (options->generations >= 0) window.designDock()->generationsBox()->setValue(options->generations);
+        if (options->baseStiffness >= 0 || !options->weights.isEmpty()) {
+            // Section 8 after the design: new weights re-select, the stiffness slider controls the base.
+            auto* once = new QObject(&window);
+            QObject::connect(window.designDock(), &zm::gui::DesignDock::designFinished, once, [&window, &options, once] {
+                once->deleteLater();
+                for (auto it = options->weights.cbegin(); it != options->weights.cend(); ++it)
+                    window.document()->setWeight(it.key(), it.value());
+                if (options->baseStiffness >= 0) window.designDock()->setBaseStiffness(options->baseStiffness);
+            });
+        }
         // After any evaluation (one job at a time per kind; both may run together).
         QTimer::singleShot(0, &window, [&window, &options] {
             window.designDock()->runDesign();
