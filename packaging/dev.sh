@@ -45,6 +45,9 @@ case "${1:-}" in
   build) setup && build ;;
   test)  setup && build && run_tests ;;
   demo)  setup && build && demo ;;
+  # CI, after test: the .deb and .tar.gz from $BUILD, installed into a scratch root and
+  # checked (packaging/package-test.sh, docs/packaging.md)
+  package-test) setup && build && bash "$ROOT/packaging/package-test.sh" "$BUILD" ;;
   sanitize) setup && bash "$ROOT/packaging/sanitize.sh" ;;
   fuzz)  shift; setup && bash "$ROOT/packaging/fuzz.sh" "$@" ;;
   reliability)  # CI: sanitizer tests, then every fuzz target for ZM_FUZZ_SECONDS (default 30)
