@@ -4,6 +4,7 @@
 // work, and the background energy job reports results, failures and cancellation.
 #include "document/Autosave.h"
 #include "document/DesignJob.h"
+#include "document/DesignSession.h"
 #include "document/DesignTerms.h"
 #include "document/EnergyJob.h"
 #include "document/ProjectDocument.h"
@@ -104,6 +105,34 @@ private slots:
         QVERIFY(!doc.base());
         doc.undoStack()->undo();
         QCOMPARE(doc.baseId(), id);
+    }
+
+    void sessionReselectsFromCachedEnergies() {
+        // Two cached nodes: one that deforms the animal little but registers badly, one
+        // the other way round. New weights pick the other node without any evaluation.
+        auto search = std::make_shared<CorrespondenceSearchResult>();
+        auto term = [](const char* id, double v) {
+            TermValue t;
+            t.id = id;
+            t.value = v;
+            return t;
+        };
+        CorrespondenceNode a, b, invalid;
+        a.terms = {term("animal-deformation", 0.1), term("registration", 2.0)};
+        b.terms = {term("animal-deformation", 1.5), term("registration", 0.2)};
+        invalid.terms = {term("animal-deformation", std::numeric_limits<double>::infinity()), term("registration", 0)};
+        search->nodes = {a, b, invalid};
+        search->best = 0;
+        DesignSession session;
+        session.search = search;
+        QCOMPARE(session.selectedNode({}), 1);                           // 2.1 vs 1.7
+        QCOMPARE(session.selectedNode({{"registration", 0.1}}), 0);      // 0.3 vs 1.52
+        QCOMPARE(session.selectedNode({{"animal-deformation", 10}}), 0); // 3.0 vs 15.2
+        QCOMPARE(session.selectedNode({{"registration", 5.0}}), 1);      // 10.1 vs 2.5
+        // The node with an infinite (weighted) term is not selected, however good the rest.
+        QVERIFY(session.selectedNode({{"animal-deformation", 0.01}, {"registration", 100}}) != 2);
+        // Without a problem there are no names to show.
+        QVERIFY(session.correspondenceText(0).isEmpty());
     }
 
     void weightsUndoRedoAndMerge() {
