@@ -214,6 +214,129 @@
         <source>%1 of %2 animal proxy vertices lie in restricted zones (magenta in the view).</source>
         <translation>%1 von %2 Eckpunkten des Tier-Stellvertreters liegen in Sperrzonen (in der Ansicht magenta).</translation>
     </message>
+    <message>
+        <source>Re-selection from the cached search (Sec. 8)</source>
+        <translation>Neuauswahl aus der zwischengespeicherten Suche (Abschn. 8)</translation>
+    </message>
+    <message>
+        <source>Refine from this</source>
+        <translation>Von hier verfeinern</translation>
+    </message>
+    <message>
+        <source>Refine the selected correspondence with the current weights and merge it (Ctrl+Shift+F)</source>
+        <translation>Die ausgewählte Zuordnung mit den aktuellen Gewichten verfeinern und verschmelzen (Ctrl+Shift+F)</translation>
+    </message>
+    <message>
+        <source>Base-shape control (Sec. 8)</source>
+        <translation>Steuerung der Basisform (Abschn. 8)</translation>
+    </message>
+    <message>
+        <source>Base stiffness (w_df^b)</source>
+        <translation>Steifigkeit der Basis (w_df^b)</translation>
+    </message>
+    <message>
+        <source>After a design: how strongly the base keeps its proportions. Moving it re-fits only the base&apos;s part scales, the animal following, and shows the result live</source>
+        <translation>Nach einem Entwurf: wie stark die Basis ihre Proportionen behält. Beim Verschieben werden nur die Teilskalierungen der Basis neu angepasst, das Tier folgt, und das Ergebnis wird sofort angezeigt</translation>
+    </message>
+    <message>
+        <source>Merge this shape</source>
+        <translation>Diese Form verschmelzen</translation>
+    </message>
+    <message>
+        <source>Merge the animal into the controlled base shape as a new result (Ctrl+Shift+M)</source>
+        <translation>Das Tier mit der gesteuerten Basisform zu einem neuen Ergebnis verschmelzen (Ctrl+Shift+M)</translation>
+    </message>
+    <message>
+        <source>Base segment removals (Sec. 7.3)</source>
+        <translation>Entfernen von Basissegmenten (Abschn. 7.3)</translation>
+    </message>
+    <message>
+        <source>Remove covered base segments automatically</source>
+        <translation>Verdeckte Basissegmente automatisch entfernen</translation>
+    </message>
+    <message>
+        <source>Remove a base segment when the animal segment on it covers it, no gash is revealed and its neighbours are overlapped; every decision is written to the Log</source>
+        <translation>Ein Basissegment entfernen, wenn das zugeordnete Tiersegment es ersetzt, keine Schnittwunde sichtbar wird und seine Nachbarn überlappt werden; jede Entscheidung steht im Protokoll</translation>
+    </message>
+    <message>
+        <source>Always remove these base segments:</source>
+        <translation>Diese Basissegmente immer entfernen:</translation>
+    </message>
+    <message>
+        <source>Checked segments of the base are cut away by the next merge</source>
+        <translation>Markierte Segmente der Basis werden beim nächsten Verschmelzen entfernt</translation>
+    </message>
+    <message>
+        <source>The cached search is not stored in project files: run the design again to re-select with new weights.</source>
+        <translation>Die zwischengespeicherte Suche wird nicht in Projektdateien gespeichert: Entwurf erneut ausführen, um mit neuen Gewichten neu auszuwählen.</translation>
+    </message>
+    <message>
+        <source>After a design, moving a weight shows here which correspondence the new weights select, without searching again.</source>
+        <translation>Nach einem Entwurf zeigt das Verschieben eines Gewichts hier, welche Zuordnung die neuen Gewichte wählen, ohne erneut zu suchen.</translation>
+    </message>
+    <message>
+        <source>No feasible node of the cached search under these weights.</source>
+        <translation>Kein zulässiger Knoten der zwischengespeicherten Suche unter diesen Gewichten.</translation>
+    </message>
+    <message>
+        <source>Node %1 of %2 — correspondence: %3, E = %4</source>
+        <translation>Knoten %1 von %2 — Zuordnung: %3, E = %4</translation>
+    </message>
+    <message>
+        <source>(the node the current result was refined from)</source>
+        <translation>(der Knoten, von dem das aktuelle Ergebnis verfeinert wurde)</translation>
+    </message>
+    <message>
+        <source>(differs from the current result&apos;s node %1)</source>
+        <translation>(weicht vom Knoten %1 des aktuellen Ergebnisses ab)</translation>
+    </message>
+    <message>
+        <source>Move the slider to re-fit the base&apos;s proportions live.</source>
+        <translation>Schieberegler bewegen, um die Proportionen der Basis live neu anzupassen.</translation>
+    </message>
+    <message>
+        <source>Available after a design (not after reopening a project).</source>
+        <translation>Verfügbar nach einem Entwurf (nicht nach dem erneuten Öffnen eines Projekts).</translation>
+    </message>
+    <message>
+        <source>Busy: another computation uses the plugins; try again when it has finished.</source>
+        <translation>Beschäftigt: eine andere Berechnung verwendet die Plugins; bitte erneut versuchen, wenn sie beendet ist.</translation>
+    </message>
+    <message>
+        <source>Base-shape control failed: %1</source>
+        <translation>Steuerung der Basisform fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>w_df^b = %1: deformation energy %2 after %3 steps (%4 ms); base part scales %5 – %6.</source>
+        <translation>w_df^b = %1: Deformationsenergie %2 nach %3 Schritten (%4 ms); Teilskalierungen der Basis %5 – %6.</translation>
+    </message>
+    <message>
+        <source>segment %1</source>
+        <translation>Segment %1</translation>
+    </message>
+    <message>
+        <source>Refining %1 + %2 from search node %3 (%4)…</source>
+        <translation>Verfeinere %1 + %2 ab Suchknoten %3 (%4)…</translation>
+    </message>
+    <message>
+        <source>Merging %1 + %2 with the controlled base shape (w_df^b = %3)…</source>
+        <translation>Verschmelze %1 + %2 mit der gesteuerten Basisform (w_df^b = %3)…</translation>
+    </message>
+    <message>
+        <source>Merge: %1</source>
+        <translation>Verschmelzen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>DesignSession</name>
+    <message>
+        <source>rigid placement (no segment pairs)</source>
+        <translation>starre Platzierung (keine Segmentpaare)</translation>
+    </message>
+    <message>
+        <source>no segment pairs, turn %1×90°</source>
+        <translation>keine Segmentpaare, Drehung %1×90°</translation>
+    </message>
 </context>
 <context>
     <name>EnergyPlot</name>
@@ -269,7 +392,7 @@
         <translation>Zielsegment zum Malen; eine neue Nummer legt ein neues Segment an</translation>
     </message>
     <message>
-        <source>Brush radius, in percent of the shape's size</source>
+        <source>Brush radius, in percent of the shape&apos;s size</source>
         <translation>Pinselradius in Prozent der Formgröße</translation>
     </message>
     <message>
@@ -353,7 +476,10 @@
     </message>
     <message numerus="yes">
         <source>%n shape(s)</source>
-        <translation><numerusform>%n Form</numerusform><numerusform>%n Formen</numerusform></translation>
+        <translation>
+            <numerusform>%n Form</numerusform>
+            <numerusform>%n Formen</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -406,7 +532,10 @@
     </message>
     <message numerus="yes">
         <source>Refinement of %1 + %2: best energy per generation (%n generation(s))</source>
-        <translation><numerusform>Verfeinerung von %1 + %2: beste Energie je Generation (%n Generation)</numerusform><numerusform>Verfeinerung von %1 + %2: beste Energie je Generation (%n Generationen)</numerusform></translation>
+        <translation>
+            <numerusform>Verfeinerung von %1 + %2: beste Energie je Generation (%n Generation)</numerusform>
+            <numerusform>Verfeinerung von %1 + %2: beste Energie je Generation (%n Generationen)</numerusform>
+        </translation>
     </message>
     <message>
         <source>Designing…</source>
@@ -430,7 +559,10 @@
     </message>
     <message numerus="yes">
         <source>Plugins: %n found</source>
-        <translation><numerusform>Plugins: %n gefunden</numerusform><numerusform>Plugins: %n gefunden</numerusform></translation>
+        <translation>
+            <numerusform>Plugins: %n gefunden</numerusform>
+            <numerusform>Plugins: %n gefunden</numerusform>
+        </translation>
     </message>
     <message>
         <source>Plugin: %1</source>
@@ -589,7 +721,7 @@
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <source>After "Evaluate energy": the animal where the design places it on the base, with the parts that intrude into restricted zones in magenta</source>
+        <source>After &quot;Evaluate energy&quot;: the animal where the design places it on the base, with the parts that intrude into restricted zones in magenta</source>
         <translation>Nach „Energie auswerten“: das Tier dort, wo der Entwurf es auf der Basis platziert; Teile, die in Sperrzonen eindringen, in Magenta</translation>
     </message>
     <message>
@@ -693,7 +825,7 @@
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <source>The project "%1" has unsaved changes. Save them?</source>
+        <source>The project &quot;%1&quot; has unsaved changes. Save them?</source>
         <translation>Das Projekt „%1“ hat ungespeicherte Änderungen. Speichern?</translation>
     </message>
     <message>
@@ -817,7 +949,7 @@
         <translation>Form öffnen</translation>
     </message>
     <message>
-        <source>"%1" is neither a default-library shape (%2) nor a file.</source>
+        <source>&quot;%1&quot; is neither a default-library shape (%2) nor a file.</source>
         <translation>„%1“ ist weder eine Form der Standardbibliothek (%2) noch eine Datei.</translation>
     </message>
     <message>
@@ -865,7 +997,7 @@
         <translation>Über Zoomorph Studio</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Zoomorph Studio %1&lt;/h3&gt;&lt;p&gt;Computational zoomorphic design: merging a man-made base shape with an animal into one object that keeps the base's function, after Duncan et al., "Zoomorphic Design" (SIGGRAPH 2015).&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3&lt;br&gt;3D view: %4&lt;/p&gt;</source>
+        <source>&lt;h3&gt;Zoomorph Studio %1&lt;/h3&gt;&lt;p&gt;Computational zoomorphic design: merging a man-made base shape with an animal into one object that keeps the base&apos;s function, after Duncan et al., &quot;Zoomorphic Design&quot; (SIGGRAPH 2015).&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3&lt;br&gt;3D view: %4&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Zoomorph Studio %1&lt;/h3&gt;&lt;p&gt;Computergestütztes zoomorphes Design: eine von Menschen gemachte Basisform und ein Tier zu einem Objekt verschmelzen, das die Funktion der Basis behält, nach Duncan et al., „Zoomorphic Design“ (SIGGRAPH 2015).&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3&lt;br&gt;3D-Ansicht: %4&lt;/p&gt;</translation>
     </message>
     <message>
@@ -875,6 +1007,30 @@
     <message>
         <source>No plugins were found.</source>
         <translation>Es wurden keine Plugins gefunden.</translation>
+    </message>
+    <message>
+        <source>Re&amp;fine from Selected Node</source>
+        <translation>Vom ausgewählten Knoten ver&amp;feinern</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+F</source>
+        <translation>Ctrl+Shift+F</translation>
+    </message>
+    <message>
+        <source>Refine the correspondence the current weights select in the cached search, and merge it</source>
+        <translation>Die Zuordnung, die die aktuellen Gewichte in der zwischengespeicherten Suche wählen, verfeinern und verschmelzen</translation>
+    </message>
+    <message>
+        <source>&amp;Merge Controlled Base Shape</source>
+        <translation>Gesteuerte Basisform &amp;verschmelzen</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+M</source>
+        <translation>Ctrl+Shift+M</translation>
+    </message>
+    <message>
+        <source>Merge the animal into the base shape set with the base-stiffness slider</source>
+        <translation>Das Tier mit der über den Steifigkeitsregler eingestellten Basisform verschmelzen</translation>
     </message>
 </context>
 <context>
@@ -918,7 +1074,7 @@
         <translation>%1 als Tier wählen</translation>
     </message>
     <message>
-        <source>Rename %1 of %2 to "%3"</source>
+        <source>Rename %1 of %2 to &quot;%3&quot;</source>
         <translation>%1 von %2 in „%3“ umbenennen</translation>
     </message>
     <message>
@@ -993,7 +1149,7 @@
         <translation>Zone α (Abschnitt 6.1): Sperrzonen halten das Tier in der Nähe dieses Teils fern, freie Zonen lassen es hinein.</translation>
     </message>
     <message>
-        <source>Distance β of the zone, in model units; type "inf" for ∞.</source>
+        <source>Distance β of the zone, in model units; type &quot;inf&quot; for ∞.</source>
         <translation>Abstand β der Zone in Modelleinheiten; „inf“ für ∞ eingeben.</translation>
     </message>
     <message>
@@ -1054,6 +1210,14 @@
         <source>Remove the design result</source>
         <translation>Das Entwurfsergebnis entfernen</translation>
     </message>
+    <message>
+        <source>Refine %1 + %2 from a search node</source>
+        <translation>%1 + %2 ab einem Suchknoten verfeinern</translation>
+    </message>
+    <message>
+        <source>Merge the controlled base shape of %1 + %2</source>
+        <translation>Gesteuerte Basisform von %1 + %2 verschmelzen</translation>
+    </message>
 </context>
 <context>
     <name>SetUpAxisCommand</name>
@@ -1106,7 +1270,7 @@
 <context>
     <name>VdrLabel</name>
     <message>
-        <source>expected "free" or "restricted"</source>
+        <source>expected &quot;free&quot; or &quot;restricted&quot;</source>
         <translation>„free“ oder „restricted“ erwartet</translation>
     </message>
 </context>
@@ -1199,7 +1363,7 @@
         <translation>Registrierung</translation>
     </message>
     <message>
-        <source>How well the animal's surface follows the base's functional zones (E_reg, Eq. 5)</source>
+        <source>How well the animal&apos;s surface follows the base&apos;s functional zones (E_reg, Eq. 5)</source>
         <translation>Wie gut die Oberfläche des Tiers den Funktionszonen der Basis folgt (E_reg, Gl. 5)</translation>
     </message>
     <message>
@@ -1207,7 +1371,7 @@
         <translation>Visuelle Salienz</translation>
     </message>
     <message>
-        <source>How much of the animal's salient parts stays visible (E_vs, Eq. 6)</source>
+        <source>How much of the animal&apos;s salient parts stays visible (E_vs, Eq. 6)</source>
         <translation>Wie viel von den salienten Teilen des Tiers sichtbar bleibt (E_vs, Gl. 6)</translation>
     </message>
     <message>
@@ -1231,7 +1395,7 @@
         <translation>darf nicht leer sein</translation>
     </message>
     <message>
-        <source>expected "library" or "file"</source>
+        <source>expected &quot;library&quot; or &quot;file&quot;</source>
         <translation>„library“ oder „file“ erwartet</translation>
     </message>
     <message>
@@ -1239,11 +1403,11 @@
         <translation>%1 kann nicht geladen werden: %2</translation>
     </message>
     <message>
-        <source>expected "base" or "animal"</source>
+        <source>expected &quot;base&quot; or &quot;animal&quot;</source>
         <translation>„base“ oder „animal“ erwartet</translation>
     </message>
     <message>
-        <source>expected an axis such as "+y" or "-z"</source>
+        <source>expected an axis such as &quot;+y&quot; or &quot;-z&quot;</source>
         <translation>Achse wie „+y“ oder „-z“ erwartet</translation>
     </message>
     <message>
@@ -1263,7 +1427,7 @@
         <translation>Fläche %1 existiert nicht (das Netz hat %2 Flächen)</translation>
     </message>
     <message>
-        <source>refers to shape "%1", which the project does not have</source>
+        <source>refers to shape &quot;%1&quot;, which the project does not have</source>
         <translation>verweist auf die Form „%1“, die das Projekt nicht enthält</translation>
     </message>
     <message>
@@ -1299,7 +1463,7 @@
         <translation>kein Zoomorph-Projekt (das JSON ist kein Objekt)</translation>
     </message>
     <message>
-        <source>not a Zoomorph project (expected "%1")</source>
+        <source>not a Zoomorph project (expected &quot;%1&quot;)</source>
         <translation>kein Zoomorph-Projekt („%1“ erwartet)</translation>
     </message>
     <message>
@@ -1311,7 +1475,7 @@
         <translation>unbekannte Projektformat-Version %1</translation>
     </message>
     <message>
-        <source>id "%1" appears twice</source>
+        <source>id &quot;%1&quot; appears twice</source>
         <translation>Kennung „%1“ kommt doppelt vor</translation>
     </message>
     <message>
@@ -1327,7 +1491,7 @@
         <translation>%1 Polygone wurden trianguliert</translation>
     </message>
     <message>
-        <source>no segmentation found: all faces are in one segment "whole" (paint faces to split it)</source>
+        <source>no segmentation found: all faces are in one segment &quot;whole&quot; (paint faces to split it)</source>
         <translation>keine Segmentierung gefunden: alle Flächen sind in einem Segment „whole“ (malen Sie Flächen, um es zu teilen)</translation>
     </message>
     <message>
@@ -1341,6 +1505,50 @@
     <message>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>base segment %1: removed by the user</source>
+        <translation>Basissegment %1: vom Benutzer entfernt</translation>
+    </message>
+    <message>
+        <source>base segment %1: removed automatically (covered by animal segment %2, no gash, neighbours overlapped)</source>
+        <translation>Basissegment %1: automatisch entfernt (ersetzt durch Tiersegment %2, keine Schnittwunde, Nachbarn überlappt)</translation>
+    </message>
+    <message>
+        <source>no corresponding animal segment</source>
+        <translation>kein zugeordnetes Tiersegment</translation>
+    </message>
+    <message>
+        <source>removing it would reveal a gash (%1 voxels)</source>
+        <translation>Entfernen würde eine Schnittwunde freilegen (%1 Voxel)</translation>
+    </message>
+    <message>
+        <source>adjacent segments not overlapped: %1</source>
+        <translation>nicht überlappte Nachbarsegmente: %1</translation>
+    </message>
+    <message>
+        <source>base segment %1: kept (%2)</source>
+        <translation>Basissegment %1: behalten (%2)</translation>
+    </message>
+    <message>
+        <source>conditions not met</source>
+        <translation>Bedingungen nicht erfüllt</translation>
+    </message>
+    <message>
+        <source>Evaluating the controlled configuration…</source>
+        <translation>Werte die gesteuerte Konfiguration aus…</translation>
+    </message>
+    <message>
+        <source>Refining from search node %1…</source>
+        <translation>Verfeinere ab Suchknoten %1…</translation>
+    </message>
+    <message>
+        <source>Attachment</source>
+        <translation>Zusammenhalt</translation>
+    </message>
+    <message>
+        <source>Keeps the animal attached to the base so the merged object is one piece</source>
+        <translation>Hält das Tier mit der Basis verbunden, damit das verschmolzene Objekt aus einem Stück besteht</translation>
     </message>
 </context>
 <context>
@@ -1385,7 +1593,7 @@
         <translation>ganze Zahl erwartet</translation>
     </message>
     <message>
-        <source>expected a non-negative number or "inf"</source>
+        <source>expected a non-negative number or &quot;inf&quot;</source>
         <translation>nichtnegative Zahl oder „inf“ erwartet</translation>
     </message>
     <message>
@@ -1518,6 +1726,34 @@
         <source>--dock must be library, labels, design, undo, log or monitor</source>
         <translation>--dock muss library, labels, design, undo, log oder monitor sein</translation>
     </message>
+    <message>
+        <source>After --design: base-shape control with this base stiffness w_df^b (0 to 10).</source>
+        <translation>Nach --design: Steuerung der Basisform mit dieser Steifigkeit w_df^b (0 bis 10).</translation>
+    </message>
+    <message>
+        <source>w</source>
+        <translation>w</translation>
+    </message>
+    <message>
+        <source>After --design: set an energy weight, TERM=VALUE (repeatable); the dock re-selects from the cached search.</source>
+        <translation>Nach --design: ein Energiegewicht setzen, TERM=WERT (wiederholbar); das Dock wählt neu aus der zwischengespeicherten Suche.</translation>
+    </message>
+    <message>
+        <source>term=w</source>
+        <translation>term=w</translation>
+    </message>
+    <message>
+        <source>--base-stiffness expects a number from 0 to 10</source>
+        <translation>--base-stiffness erwartet eine Zahl von 0 bis 10</translation>
+    </message>
+    <message>
+        <source>--weight expects TERM=VALUE with a value from 0 to 10, e.g. registration=2.5</source>
+        <translation>--weight erwartet TERM=WERT mit einem Wert von 0 bis 10, z. B. registration=2.5</translation>
+    </message>
+    <message>
+        <source>--base-stiffness and --weight need --design</source>
+        <translation>--base-stiffness und --weight benötigen --design</translation>
+    </message>
 </context>
 <context>
     <name>zm::gui::StudioOptions</name>
@@ -1533,7 +1769,7 @@
         <translation>OpenGL wurde mit ZOOMORPH_DISABLE_OPENGL abgeschaltet.</translation>
     </message>
     <message>
-        <source>The Qt platform "%1" provides no OpenGL for widgets. Run on a display (or under xvfb-run).</source>
+        <source>The Qt platform &quot;%1&quot; provides no OpenGL for widgets. Run on a display (or under xvfb-run).</source>
         <translation>Die Qt-Plattform „%1“ bietet kein OpenGL für Widgets. Auf einem Bildschirm (oder unter xvfb-run) ausführen.</translation>
     </message>
     <message>

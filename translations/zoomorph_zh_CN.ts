@@ -214,6 +214,129 @@
         <source>%1 of %2 animal proxy vertices lie in restricted zones (magenta in the view).</source>
         <translation>动物代理网格的 %2 个顶点中有 %1 个位于受限区域（视图中为洋红色）。</translation>
     </message>
+    <message>
+        <source>Re-selection from the cached search (Sec. 8)</source>
+        <translation>从缓存的搜索结果中重新选择（第 8 节）</translation>
+    </message>
+    <message>
+        <source>Refine from this</source>
+        <translation>从此处细化</translation>
+    </message>
+    <message>
+        <source>Refine the selected correspondence with the current weights and merge it (Ctrl+Shift+F)</source>
+        <translation>使用当前权重细化所选对应关系并合并（Ctrl+Shift+F）</translation>
+    </message>
+    <message>
+        <source>Base-shape control (Sec. 8)</source>
+        <translation>基础形状控制（第 8 节）</translation>
+    </message>
+    <message>
+        <source>Base stiffness (w_df^b)</source>
+        <translation>基础刚度（w_df^b）</translation>
+    </message>
+    <message>
+        <source>After a design: how strongly the base keeps its proportions. Moving it re-fits only the base&apos;s part scales, the animal following, and shows the result live</source>
+        <translation>设计完成后：基础形状保持其比例的程度。移动滑块只重新拟合基础各部件的缩放，动物随之变化，并实时显示结果</translation>
+    </message>
+    <message>
+        <source>Merge this shape</source>
+        <translation>合并此形状</translation>
+    </message>
+    <message>
+        <source>Merge the animal into the controlled base shape as a new result (Ctrl+Shift+M)</source>
+        <translation>将动物与受控的基础形状合并为新结果（Ctrl+Shift+M）</translation>
+    </message>
+    <message>
+        <source>Base segment removals (Sec. 7.3)</source>
+        <translation>移除基础分段（第 7.3 节）</translation>
+    </message>
+    <message>
+        <source>Remove covered base segments automatically</source>
+        <translation>自动移除被覆盖的基础分段</translation>
+    </message>
+    <message>
+        <source>Remove a base segment when the animal segment on it covers it, no gash is revealed and its neighbours are overlapped; every decision is written to the Log</source>
+        <translation>当对应的动物分段覆盖基础分段、不会露出切口且与其相邻分段重叠时，移除该基础分段；每个决定都会写入日志</translation>
+    </message>
+    <message>
+        <source>Always remove these base segments:</source>
+        <translation>始终移除以下基础分段：</translation>
+    </message>
+    <message>
+        <source>Checked segments of the base are cut away by the next merge</source>
+        <translation>下次合并时将切除勾选的基础分段</translation>
+    </message>
+    <message>
+        <source>The cached search is not stored in project files: run the design again to re-select with new weights.</source>
+        <translation>缓存的搜索结果不会保存在项目文件中：请重新运行设计，以便用新权重重新选择。</translation>
+    </message>
+    <message>
+        <source>After a design, moving a weight shows here which correspondence the new weights select, without searching again.</source>
+        <translation>设计完成后，移动权重会在此显示新权重所选的对应关系，无需重新搜索。</translation>
+    </message>
+    <message>
+        <source>No feasible node of the cached search under these weights.</source>
+        <translation>在这些权重下，缓存的搜索中没有可行节点。</translation>
+    </message>
+    <message>
+        <source>Node %1 of %2 — correspondence: %3, E = %4</source>
+        <translation>节点 %1 / %2 — 对应关系：%3，E = %4</translation>
+    </message>
+    <message>
+        <source>(the node the current result was refined from)</source>
+        <translation>（当前结果由此节点细化而来）</translation>
+    </message>
+    <message>
+        <source>(differs from the current result&apos;s node %1)</source>
+        <translation>（与当前结果的节点 %1 不同）</translation>
+    </message>
+    <message>
+        <source>Move the slider to re-fit the base&apos;s proportions live.</source>
+        <translation>移动滑块以实时重新拟合基础形状的比例。</translation>
+    </message>
+    <message>
+        <source>Available after a design (not after reopening a project).</source>
+        <translation>设计完成后可用（重新打开项目后不可用）。</translation>
+    </message>
+    <message>
+        <source>Busy: another computation uses the plugins; try again when it has finished.</source>
+        <translation>忙碌：另一项计算正在使用插件；请在其完成后重试。</translation>
+    </message>
+    <message>
+        <source>Base-shape control failed: %1</source>
+        <translation>基础形状控制失败：%1</translation>
+    </message>
+    <message>
+        <source>w_df^b = %1: deformation energy %2 after %3 steps (%4 ms); base part scales %5 – %6.</source>
+        <translation>w_df^b = %1：经过 %3 步（%4 毫秒）后变形能量为 %2；基础部件缩放 %5 – %6。</translation>
+    </message>
+    <message>
+        <source>segment %1</source>
+        <translation>分段 %1</translation>
+    </message>
+    <message>
+        <source>Refining %1 + %2 from search node %3 (%4)…</source>
+        <translation>正在从搜索节点 %3（%4）细化 %1 + %2…</translation>
+    </message>
+    <message>
+        <source>Merging %1 + %2 with the controlled base shape (w_df^b = %3)…</source>
+        <translation>正在将 %1 + %2 与受控的基础形状合并（w_df^b = %3）…</translation>
+    </message>
+    <message>
+        <source>Merge: %1</source>
+        <translation>合并：%1</translation>
+    </message>
+</context>
+<context>
+    <name>DesignSession</name>
+    <message>
+        <source>rigid placement (no segment pairs)</source>
+        <translation>刚性放置（无分段配对）</translation>
+    </message>
+    <message>
+        <source>no segment pairs, turn %1×90°</source>
+        <translation>无分段配对，旋转 %1×90°</translation>
+    </message>
 </context>
 <context>
     <name>EnergyPlot</name>
@@ -269,7 +392,7 @@
         <translation>要绘制到的分段；输入新编号将创建新分段</translation>
     </message>
     <message>
-        <source>Brush radius, in percent of the shape's size</source>
+        <source>Brush radius, in percent of the shape&apos;s size</source>
         <translation>画笔半径，占形状尺寸的百分比</translation>
     </message>
     <message>
@@ -353,7 +476,9 @@
     </message>
     <message numerus="yes">
         <source>%n shape(s)</source>
-        <translation><numerusform>%n 个形状</numerusform></translation>
+        <translation>
+            <numerusform>%n 个形状</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -406,7 +531,9 @@
     </message>
     <message numerus="yes">
         <source>Refinement of %1 + %2: best energy per generation (%n generation(s))</source>
-        <translation><numerusform>%1 + %2 的优化：每代的最佳能量（%n 代）</numerusform></translation>
+        <translation>
+            <numerusform>%1 + %2 的优化：每代的最佳能量（%n 代）</numerusform>
+        </translation>
     </message>
     <message>
         <source>Designing…</source>
@@ -430,7 +557,9 @@
     </message>
     <message numerus="yes">
         <source>Plugins: %n found</source>
-        <translation><numerusform>插件：找到 %n 个</numerusform></translation>
+        <translation>
+            <numerusform>插件：找到 %n 个</numerusform>
+        </translation>
     </message>
     <message>
         <source>Plugin: %1</source>
@@ -589,7 +718,7 @@
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <source>After "Evaluate energy": the animal where the design places it on the base, with the parts that intrude into restricted zones in magenta</source>
+        <source>After &quot;Evaluate energy&quot;: the animal where the design places it on the base, with the parts that intrude into restricted zones in magenta</source>
         <translation>在“评估能量”之后：显示设计将动物放在基座上的位置，侵入受限区域的部分以洋红色显示</translation>
     </message>
     <message>
@@ -693,7 +822,7 @@
         <translation>未保存的更改</translation>
     </message>
     <message>
-        <source>The project "%1" has unsaved changes. Save them?</source>
+        <source>The project &quot;%1&quot; has unsaved changes. Save them?</source>
         <translation>项目“%1”有未保存的更改。是否保存？</translation>
     </message>
     <message>
@@ -817,7 +946,7 @@
         <translation>打开形状</translation>
     </message>
     <message>
-        <source>"%1" is neither a default-library shape (%2) nor a file.</source>
+        <source>&quot;%1&quot; is neither a default-library shape (%2) nor a file.</source>
         <translation>“%1”既不是默认形状库中的形状（%2），也不是文件。</translation>
     </message>
     <message>
@@ -865,7 +994,7 @@
         <translation>关于 Zoomorph Studio</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Zoomorph Studio %1&lt;/h3&gt;&lt;p&gt;Computational zoomorphic design: merging a man-made base shape with an animal into one object that keeps the base's function, after Duncan et al., "Zoomorphic Design" (SIGGRAPH 2015).&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3&lt;br&gt;3D view: %4&lt;/p&gt;</source>
+        <source>&lt;h3&gt;Zoomorph Studio %1&lt;/h3&gt;&lt;p&gt;Computational zoomorphic design: merging a man-made base shape with an animal into one object that keeps the base&apos;s function, after Duncan et al., &quot;Zoomorphic Design&quot; (SIGGRAPH 2015).&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3&lt;br&gt;3D view: %4&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Zoomorph Studio %1&lt;/h3&gt;&lt;p&gt;计算式拟动物造型设计：将人造基座形状与动物融合为一个保留基座功能的物体，基于 Duncan 等人的“Zoomorphic Design”（SIGGRAPH 2015）。&lt;/p&gt;&lt;p&gt;Qt %2 · VTK %3&lt;br&gt;三维视图：%4&lt;/p&gt;</translation>
     </message>
     <message>
@@ -875,6 +1004,30 @@
     <message>
         <source>No plugins were found.</source>
         <translation>未找到插件。</translation>
+    </message>
+    <message>
+        <source>Re&amp;fine from Selected Node</source>
+        <translation>从所选节点细化(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+F</source>
+        <translation>Ctrl+Shift+F</translation>
+    </message>
+    <message>
+        <source>Refine the correspondence the current weights select in the cached search, and merge it</source>
+        <translation>细化当前权重在缓存搜索中所选的对应关系，并进行合并</translation>
+    </message>
+    <message>
+        <source>&amp;Merge Controlled Base Shape</source>
+        <translation>合并受控的基础形状(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+M</source>
+        <translation>Ctrl+Shift+M</translation>
+    </message>
+    <message>
+        <source>Merge the animal into the base shape set with the base-stiffness slider</source>
+        <translation>将动物与通过基础刚度滑块设置的基础形状合并</translation>
     </message>
 </context>
 <context>
@@ -918,7 +1071,7 @@
         <translation>选择 %1 作为动物</translation>
     </message>
     <message>
-        <source>Rename %1 of %2 to "%3"</source>
+        <source>Rename %1 of %2 to &quot;%3&quot;</source>
         <translation>将 %2 的 %1 重命名为“%3”</translation>
     </message>
     <message>
@@ -993,7 +1146,7 @@
         <translation>区域 α（第 6.1 节）：受限区域让动物远离此部件，自由区域允许动物进入。</translation>
     </message>
     <message>
-        <source>Distance β of the zone, in model units; type "inf" for ∞.</source>
+        <source>Distance β of the zone, in model units; type &quot;inf&quot; for ∞.</source>
         <translation>区域的距离 β，以模型单位计；输入“inf”表示 ∞。</translation>
     </message>
     <message>
@@ -1054,6 +1207,14 @@
         <source>Remove the design result</source>
         <translation>移除设计结果</translation>
     </message>
+    <message>
+        <source>Refine %1 + %2 from a search node</source>
+        <translation>从搜索节点细化 %1 + %2</translation>
+    </message>
+    <message>
+        <source>Merge the controlled base shape of %1 + %2</source>
+        <translation>合并 %1 + %2 的受控基础形状</translation>
+    </message>
 </context>
 <context>
     <name>SetUpAxisCommand</name>
@@ -1106,7 +1267,7 @@
 <context>
     <name>VdrLabel</name>
     <message>
-        <source>expected "free" or "restricted"</source>
+        <source>expected &quot;free&quot; or &quot;restricted&quot;</source>
         <translation>应为“free”或“restricted”</translation>
     </message>
 </context>
@@ -1199,7 +1360,7 @@
         <translation>配准</translation>
     </message>
     <message>
-        <source>How well the animal's surface follows the base's functional zones (E_reg, Eq. 5)</source>
+        <source>How well the animal&apos;s surface follows the base&apos;s functional zones (E_reg, Eq. 5)</source>
         <translation>动物表面贴合基座功能区域的程度（E_reg，式 5）</translation>
     </message>
     <message>
@@ -1207,7 +1368,7 @@
         <translation>视觉显著性</translation>
     </message>
     <message>
-        <source>How much of the animal's salient parts stays visible (E_vs, Eq. 6)</source>
+        <source>How much of the animal&apos;s salient parts stays visible (E_vs, Eq. 6)</source>
         <translation>动物显著部位保持可见的程度（E_vs，式 6）</translation>
     </message>
     <message>
@@ -1231,7 +1392,7 @@
         <translation>不能为空</translation>
     </message>
     <message>
-        <source>expected "library" or "file"</source>
+        <source>expected &quot;library&quot; or &quot;file&quot;</source>
         <translation>应为“library”或“file”</translation>
     </message>
     <message>
@@ -1239,11 +1400,11 @@
         <translation>无法加载 %1：%2</translation>
     </message>
     <message>
-        <source>expected "base" or "animal"</source>
+        <source>expected &quot;base&quot; or &quot;animal&quot;</source>
         <translation>应为“base”或“animal”</translation>
     </message>
     <message>
-        <source>expected an axis such as "+y" or "-z"</source>
+        <source>expected an axis such as &quot;+y&quot; or &quot;-z&quot;</source>
         <translation>应为坐标轴，例如“+y”或“-z”</translation>
     </message>
     <message>
@@ -1263,7 +1424,7 @@
         <translation>面 %1 不存在（网格共有 %2 个面）</translation>
     </message>
     <message>
-        <source>refers to shape "%1", which the project does not have</source>
+        <source>refers to shape &quot;%1&quot;, which the project does not have</source>
         <translation>引用了项目中不存在的形状“%1”</translation>
     </message>
     <message>
@@ -1299,7 +1460,7 @@
         <translation>不是 Zoomorph 项目（JSON 不是对象）</translation>
     </message>
     <message>
-        <source>not a Zoomorph project (expected "%1")</source>
+        <source>not a Zoomorph project (expected &quot;%1&quot;)</source>
         <translation>不是 Zoomorph 项目（应为“%1”）</translation>
     </message>
     <message>
@@ -1311,7 +1472,7 @@
         <translation>未知的项目格式版本 %1</translation>
     </message>
     <message>
-        <source>id "%1" appears twice</source>
+        <source>id &quot;%1&quot; appears twice</source>
         <translation>标识“%1”出现了两次</translation>
     </message>
     <message>
@@ -1327,7 +1488,7 @@
         <translation>已对 %1 个多边形进行三角化</translation>
     </message>
     <message>
-        <source>no segmentation found: all faces are in one segment "whole" (paint faces to split it)</source>
+        <source>no segmentation found: all faces are in one segment &quot;whole&quot; (paint faces to split it)</source>
         <translation>未找到分段：所有面都在同一个分段“whole”中（可通过绘制面来拆分）</translation>
     </message>
     <message>
@@ -1341,6 +1502,50 @@
     <message>
         <source>All files (*)</source>
         <translation>所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>base segment %1: removed by the user</source>
+        <translation>基础分段 %1：已由用户移除</translation>
+    </message>
+    <message>
+        <source>base segment %1: removed automatically (covered by animal segment %2, no gash, neighbours overlapped)</source>
+        <translation>基础分段 %1：已自动移除（由动物分段 %2 覆盖，无切口，相邻分段已重叠）</translation>
+    </message>
+    <message>
+        <source>no corresponding animal segment</source>
+        <translation>没有对应的动物分段</translation>
+    </message>
+    <message>
+        <source>removing it would reveal a gash (%1 voxels)</source>
+        <translation>移除它会露出切口（%1 个体素）</translation>
+    </message>
+    <message>
+        <source>adjacent segments not overlapped: %1</source>
+        <translation>未重叠的相邻分段：%1</translation>
+    </message>
+    <message>
+        <source>base segment %1: kept (%2)</source>
+        <translation>基础分段 %1：保留（%2）</translation>
+    </message>
+    <message>
+        <source>conditions not met</source>
+        <translation>条件不满足</translation>
+    </message>
+    <message>
+        <source>Evaluating the controlled configuration…</source>
+        <translation>正在评估受控配置…</translation>
+    </message>
+    <message>
+        <source>Refining from search node %1…</source>
+        <translation>正在从搜索节点 %1 细化…</translation>
+    </message>
+    <message>
+        <source>Attachment</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <source>Keeps the animal attached to the base so the merged object is one piece</source>
+        <translation>使动物与基础形状保持连接，让合并后的物体成为一个整体</translation>
     </message>
 </context>
 <context>
@@ -1385,7 +1590,7 @@
         <translation>应为整数</translation>
     </message>
     <message>
-        <source>expected a non-negative number or "inf"</source>
+        <source>expected a non-negative number or &quot;inf&quot;</source>
         <translation>应为非负数或“inf”</translation>
     </message>
     <message>
@@ -1518,6 +1723,34 @@
         <source>--dock must be library, labels, design, undo, log or monitor</source>
         <translation>--dock 必须是 library、labels、design、undo、log 或 monitor</translation>
     </message>
+    <message>
+        <source>After --design: base-shape control with this base stiffness w_df^b (0 to 10).</source>
+        <translation>在 --design 之后：使用此基础刚度 w_df^b（0 到 10）进行基础形状控制。</translation>
+    </message>
+    <message>
+        <source>w</source>
+        <translation>w</translation>
+    </message>
+    <message>
+        <source>After --design: set an energy weight, TERM=VALUE (repeatable); the dock re-selects from the cached search.</source>
+        <translation>在 --design 之后：设置能量权重，TERM=VALUE（可重复）；面板会从缓存的搜索中重新选择。</translation>
+    </message>
+    <message>
+        <source>term=w</source>
+        <translation>term=w</translation>
+    </message>
+    <message>
+        <source>--base-stiffness expects a number from 0 to 10</source>
+        <translation>--base-stiffness 需要 0 到 10 之间的数字</translation>
+    </message>
+    <message>
+        <source>--weight expects TERM=VALUE with a value from 0 to 10, e.g. registration=2.5</source>
+        <translation>--weight 需要 TERM=VALUE 形式，值在 0 到 10 之间，例如 registration=2.5</translation>
+    </message>
+    <message>
+        <source>--base-stiffness and --weight need --design</source>
+        <translation>--base-stiffness 和 --weight 需要与 --design 一起使用</translation>
+    </message>
 </context>
 <context>
     <name>zm::gui::StudioOptions</name>
@@ -1533,7 +1766,7 @@
         <translation>OpenGL 已通过 ZOOMORPH_DISABLE_OPENGL 禁用。</translation>
     </message>
     <message>
-        <source>The Qt platform "%1" provides no OpenGL for widgets. Run on a display (or under xvfb-run).</source>
+        <source>The Qt platform &quot;%1&quot; provides no OpenGL for widgets. Run on a display (or under xvfb-run).</source>
         <translation>Qt 平台“%1”不为控件提供 OpenGL。请在显示器上（或在 xvfb-run 下）运行。</translation>
     </message>
     <message>
