@@ -37,8 +37,8 @@ double CorrespondenceNode::total(const EnergyWeights& weights) const {
         if (t.disabled) continue;
         auto it = weights.find(t.id);
         const double w = it == weights.end() ? 1.0 : it->second;
+        if (!std::isfinite(t.value)) return kInf;  // invalid (e.g. C(φ_a) = ∞) whatever its weight
         if (w == 0) continue;
-        if (!std::isfinite(t.value)) return kInf;
         sum += w * t.value;
     }
     return sum;

@@ -60,7 +60,7 @@ struct CorrespondenceNode {
     std::vector<TermValue> terms;  ///< unweighted per-term energies (value) of φ(c)
 
     /// Σ w_t E_t over the enabled terms (weight 1 for terms without an entry);
-    /// +∞ when a weighted term is infinite.
+    /// +∞ when any term is infinite (an invalid configuration stays invalid at weight 0).
     double total(const EnergyWeights& weights) const;
     bool feasible() const;
 };
