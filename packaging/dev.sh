@@ -50,8 +50,9 @@ case "${1:-}" in
   package-test) setup && build && bash "$ROOT/packaging/package-test.sh" "$BUILD" ;;
   sanitize) setup && bash "$ROOT/packaging/sanitize.sh" ;;
   fuzz)  shift; setup && bash "$ROOT/packaging/fuzz.sh" "$@" ;;
-  reliability)  # CI: sanitizer tests, then every fuzz target for ZM_FUZZ_SECONDS (default 30)
+  reliability)  # CI: sanitizer tests, then every fuzz target over its seed corpus (deterministic;
+                # ZM_FUZZ_MODE=run explores for ZM_FUZZ_SECONDS each, as `dev.sh fuzz` does)
     setup && bash "$ROOT/packaging/sanitize.sh" &&
-      ZM_FUZZ_SECONDS="${ZM_FUZZ_SECONDS:-30}" bash "$ROOT/packaging/fuzz.sh" run ;;
+      ZM_FUZZ_SECONDS="${ZM_FUZZ_SECONDS:-30}" bash "$ROOT/packaging/fuzz.sh" "${ZM_FUZZ_MODE:-regress}" ;;
   *) echo "usage: bash packaging/dev.sh setup|build|test|demo|sanitize|fuzz|reliability" >&2; exit 2 ;;
 esac
