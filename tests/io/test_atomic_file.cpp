@@ -8,7 +8,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <csignal>
 #include <stdexcept>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -46,6 +48,12 @@ private slots:
     void parentIsAFileThrows();
     void targetIsADirectoryThrows();
     void readOnlyFolderThrows();
+    void injectedFailureLeavesOldContent_data();
+    void injectedFailureLeavesOldContent();
+    void deviceIsNotReplaced();
+    void fileSizeLimitIsARealWriteFailure();
+    void staleTemporariesAreRemoved();
+    void stepsAreCounted();
     void readFileToStringCases();
 };
 
@@ -170,6 +178,113 @@ void TestAtomicFile::readOnlyFolderThrows() {
     QVERIFY(threw);
     QCOMPARE(contentOf(sub + "/f.txt"), std::string("old"));
     QCOMPARE(entries(sub), QStringList{"f.txt"});
+}
+
+// The fault-injection seam simulates what a read-only folder, a full disk or a failing
+// device does at each system call, so these paths run even as root (CI).
+void TestAtomicFile::injectedFailureLeavesOldContent_data() {
+    QTest::addColumn<int>("step");
+    QTest::addColumn<int>("error");
+    QTest::addColumn<QString>("expected");
+    using S = AtomicWriteFault::Step;
+    QTest::newRow("open EACCES") << int(S::Open) << EACCES << "cannot create a temporary file in its folder: permission denied";
+    QTest::newRow("open ENOSPC") << int(S::Open) << ENOSPC << "cannot create a temporary file in its folder: no space left on device";
+    QTest::newRow("write ENOSPC") << int(S::Write) << ENOSPC << "cannot write: no space left on device";
+    QTest::newRow("write EIO") << int(S::Write) << EIO << "cannot write: input/output error";
+    QTest::newRow("fsync EIO") << int(S::Fsync) << EIO << "cannot write: input/output error";
+    QTest::newRow("fsync ENOSPC") << int(S::Fsync) << ENOSPC << "cannot write: no space left on device";
+    QTest::newRow("close EDQUOT") << int(S::Close) << EDQUOT << "cannot write: disk quota exceeded";
+    QTest::newRow("rename EACCES") << int(S::Rename) << EACCES << "cannot replace the file: permission denied";
+    QTest::newRow("rename EXDEV") << int(S::Rename) << EXDEV << "cannot replace the file: invalid cross-device link";
+}
+
+void TestAtomicFile::injectedFailureLeavesOldContent() {
+    QFETCH(int, step);
+    QFETCH(int, error);
+    QFETCH(QString, expected);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("keep.txt");
+    writeText(path.toStdString(), "old");
+    AtomicWriteFault fault;
+    fault.failAt = static_cast<AtomicWriteFault::Step>(step);
+    fault.error = error;
+    setAtomicWriteFaultForTesting(fault);
+    QString message;
+    try {
+        writeText(path.toStdString(), std::string(300000, 'n'));
+    } catch (const IoError& e) {
+        message = QString::fromUtf8(e.what());
+    }
+    setAtomicWriteFaultForTesting({});
+    QCOMPARE(message, path + ": " + expected);
+    QCOMPARE(contentOf(path), std::string("old"));
+    QCOMPARE(entries(dir.path()), QStringList{"keep.txt"});
+    writeText(path.toStdString(), "new");  // the seam is off again
+    QCOMPARE(contentOf(path), std::string("new"));
+}
+
+void TestAtomicFile::deviceIsNotReplaced() {
+    // As root, renaming a temporary over /dev/full would replace the device: refused.
+    struct stat before {};
+    if (::stat("/dev/full", &before) != 0 || !S_ISCHR(before.st_mode)) QSKIP("no /dev/full character device here");
+    try {
+        writeText("/dev/full", "x");
+        QFAIL("no exception");
+    } catch (const IoError& e) {
+        QCOMPARE(QString::fromUtf8(e.what()),
+                 QStringLiteral("/dev/full: cannot write: it is not a regular file (a device, pipe or socket)"));
+    }
+    struct stat after {};
+    QCOMPARE(::stat("/dev/full", &after), 0);
+    QVERIFY(S_ISCHR(after.st_mode));
+    QVERIFY(after.st_rdev == before.st_rdev);
+}
+
+void TestAtomicFile::fileSizeLimitIsARealWriteFailure() {
+    // RLIMIT_FSIZE makes write() fail with EFBIG for every user, root included: a real
+    // failure in the middle of the data, not a simulated one.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("big.txt");
+    writeText(path.toStdString(), "old");
+    struct rlimit saved {};
+    QCOMPARE(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+    void (*previous)(int) = std::signal(SIGXFSZ, SIG_IGN);
+    struct rlimit small = saved;
+    small.rlim_cur = 100000;
+    QCOMPARE(::setrlimit(RLIMIT_FSIZE, &small), 0);
+    QString message;
+    try {
+        writeText(path.toStdString(), std::string(1 << 20, 'n'));
+    } catch (const IoError& e) {
+        message = QString::fromUtf8(e.what());
+    }
+    ::setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, previous);
+    QCOMPARE(message, path + ": cannot write: file too large");
+    QCOMPARE(contentOf(path), std::string("old"));
+    QCOMPARE(entries(dir.path()), QStringList{"big.txt"});
+}
+
+void TestAtomicFile::staleTemporariesAreRemoved() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("p.zoomorph");
+    // What a killed save leaves: PID 2^22+1 exceeds Linux's pid_max limit, so it is dead.
+    const QString stale = dir.filePath(".p.zoomorph.tmp-4194305-0-0");
+    const QString live = dir.filePath(QStringLiteral(".p.zoomorph.tmp-%1-0-0").arg(::getppid()));
+    const QString other = dir.filePath(".q.zoomorph.tmp-4194305-0-0");
+    for (const QString& f : {stale, live, other}) writeText(f.toStdString(), "partial");
+    writeText(path.toStdString(), "new");
+    QCOMPARE(contentOf(path), std::string("new"));
+    QCOMPARE(entries(dir.path()), (QStringList{".p.zoomorph.tmp-" + QString::number(::getppid()) + "-0-0",
+                                                ".q.zoomorph.tmp-4194305-0-0", "p.zoomorph"}));
+}
+
+void TestAtomicFile::stepsAreCounted() {
+    QTemporaryDir dir;
+    setAtomicWriteFaultForTesting({});
+    writeText(dir.filePath("s").toStdString(), std::string(3 * 65536 + 10, 's'));
+    // create, 4 write() calls, fsync, close, rename, folder sync
+    QCOMPARE(atomicWriteStepsCounted(), 9L);
 }
 
 void TestAtomicFile::readFileToStringCases() {

@@ -4,10 +4,13 @@
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fcntl.h>
+#include <mutex>
 #include <streambuf>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -23,10 +26,29 @@ std::string reason(int err) {
     return text;
 }
 
+// ---- test-only fault injection (see setAtomicWriteFaultForTesting)
+std::mutex faultMutex;
+AtomicWriteFault injected;               // guarded by faultMutex
+std::atomic<long> stepsCounted{0};
+std::atomic<long> exitAtStep{0};
+
+AtomicWriteFault currentFault() {
+    std::lock_guard<std::mutex> lock(faultMutex);
+    return injected;
+}
+
+/// One step of a write: counted, and the end of the process when the test asked for it.
+void step() {
+    const long n = stepsCounted.fetch_add(1) + 1;
+    if (n == exitAtStep.load()) ::_exit(kExitedAtStep);
+}
+
 /// Output stream buffer on a POSIX file descriptor that remembers the first errno.
 class FdStreamBuf : public std::streambuf {
 public:
-    explicit FdStreamBuf(int fd) : fd_(fd), buffer_(1 << 16) { resetBuffer(); }
+    FdStreamBuf(int fd, int injectedWriteError) : fd_(fd), injectedError_(injectedWriteError), buffer_(1 << 16) {
+        resetBuffer();
+    }
     int error() const { return error_; }
 
 protected:
@@ -44,7 +66,9 @@ private:
     bool drain() {
         const char* p = pbase();
         while (p < pptr()) {
-            const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+            if (injectedError_) errno = injectedError_;
+            const ssize_t n = injectedError_ ? -1 : ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+            step();
             if (n < 0) {
                 if (errno == EINTR) continue;
                 if (!error_) error_ = errno;
@@ -58,6 +82,7 @@ private:
     void resetBuffer() { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
 
     int fd_;
+    int injectedError_;
     int error_ = 0;
     std::vector<char> buffer_;  // on the heap: callers may run on small thread stacks
 };
@@ -71,12 +96,16 @@ std::string temporaryName(const std::filesystem::path& target, unsigned attempt)
 }
 
 /// Opens a new temporary file next to `path` (O_EXCL: never reuses an existing file).
-int createTemporary(const std::string& path, std::string& tempPath) {
+int createTemporary(const std::string& path, std::string& tempPath, int injectedError) {
     const std::filesystem::path target(path);
     for (unsigned attempt = 0;; ++attempt) {
         tempPath = temporaryName(target, attempt);
-        const int fd = ::open(tempPath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) return fd;
+        if (injectedError) errno = injectedError;
+        const int fd = injectedError ? -1 : ::open(tempPath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0) {
+            step();
+            return fd;
+        }
         if (errno != EEXIST || attempt >= 100) {
             const int err = errno;
             throw IoError(path, "cannot create a temporary file in its folder: " + reason(err));
@@ -94,16 +123,57 @@ void syncFolderOf(const std::string& path) {
     ::close(fd);
 }
 
+/// Removes the temporaries ".NAME.tmp-PID-..." that writes of `path` by processes that no
+/// longer exist left behind (killed mid-save). Best effort; a live PID's file is kept.
+void removeStaleTemporaries(const std::string& path) {
+    const std::filesystem::path target(path);
+    const std::string prefix = "." + target.filename().string() + ".tmp-";
+    std::filesystem::path folder = target.parent_path();
+    if (folder.empty()) folder = ".";
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string leaf = it->path().filename().string();
+        if (leaf.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string rest = leaf.substr(prefix.size());
+        const std::size_t dash = rest.find('-');
+        if (dash == 0 || dash == std::string::npos || rest.find_first_not_of("0123456789") != dash) continue;
+        const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+        if (pid <= 0 || pid == ::getpid()) continue;
+        if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+        std::error_code ignored;
+        std::filesystem::remove(it->path(), ignored);
+    }
+}
+
 }  // namespace
+
+void setAtomicWriteFaultForTesting(const AtomicWriteFault& fault) {
+    std::lock_guard<std::mutex> lock(faultMutex);
+    injected = fault;
+    stepsCounted.store(0);
+    exitAtStep.store(fault.exitAtStep);
+}
+
+long atomicWriteStepsCounted() { return stepsCounted.load(); }
 
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& writer) {
     if (path.empty()) throw IoError(path, "cannot write a file with an empty path");
     struct stat existing {};
     const bool exists = ::stat(path.c_str(), &existing) == 0;
     if (exists && S_ISDIR(existing.st_mode)) throw IoError(path, "cannot write: it is a directory");
+    // Renaming over a device such as /dev/full (possible as root) would replace the device.
+    if (exists && !S_ISREG(existing.st_mode))
+        throw IoError(path, "cannot write: it is not a regular file (a device, pipe or socket)");
 
+    const AtomicWriteFault fault = currentFault();
+    auto injectedAt = [&](AtomicWriteFault::Step s) { return fault.failAt == s ? (fault.error ? fault.error : EIO) : 0; };
+    auto failsAt = [&](AtomicWriteFault::Step s) {
+        if (!injectedAt(s)) return false;
+        errno = injectedAt(s);
+        return true;
+    };
     std::string tempPath;
-    int fd = createTemporary(path, tempPath);
+    int fd = createTemporary(path, tempPath, injectedAt(AtomicWriteFault::Step::Open));
     auto discard = [&] {
         if (fd >= 0) ::close(fd);
         fd = -1;
@@ -111,7 +181,7 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
     };
     try {
         if (exists) ::fchmod(fd, existing.st_mode & 07777);  // keep the old permissions
-        FdStreamBuf buffer(fd);
+        FdStreamBuf buffer(fd, injectedAt(AtomicWriteFault::Step::Write));
         {
             std::ostream out(&buffer);
             writer(out);
@@ -119,17 +189,23 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
             if (!out || buffer.error())
                 throw IoError(path, "cannot write: " + reason(buffer.error() ? buffer.error() : EIO));
         }
-        if (::fsync(fd) != 0) throw IoError(path, "cannot write: " + reason(errno));
+        if (failsAt(AtomicWriteFault::Step::Fsync) || ::fsync(fd) != 0)
+            throw IoError(path, "cannot write: " + reason(errno));
+        step();
         const int closed = ::close(fd);
         fd = -1;
-        if (closed != 0) throw IoError(path, "cannot write: " + reason(errno));
-        if (::rename(tempPath.c_str(), path.c_str()) != 0)
+        if (failsAt(AtomicWriteFault::Step::Close) || closed != 0) throw IoError(path, "cannot write: " + reason(errno));
+        step();
+        if (failsAt(AtomicWriteFault::Step::Rename) || ::rename(tempPath.c_str(), path.c_str()) != 0)
             throw IoError(path, "cannot replace the file: " + reason(errno));
+        step();
     } catch (...) {
         discard();
         throw;
     }
     syncFolderOf(path);
+    step();
+    removeStaleTemporaries(path);
 }
 
 void requireReadableFile(const std::string& path) {
