@@ -9,3 +9,5 @@ target_include_directories(test_energy_terms PRIVATE ${_p})
 zm_add_qtest(test_energy_evaluator SOURCES test_energy_evaluator.cpp LIBS zm_energy zm_library TIMEOUT 900)
 add_dependencies(test_energy_evaluator zm_plugins)
 target_compile_definitions(test_energy_evaluator PRIVATE ZM_PLUGIN_DIR="${ZM_PLUGIN_OUTPUT_DIR}")
+
+zm_add_qtest(test_configuration_json SOURCES test_configuration_json.cpp LIBS zm_energy)

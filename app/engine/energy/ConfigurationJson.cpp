@@ -1,15 +1,28 @@
 #include "energy/Configuration.h"
 
 #include "core/Error.h"
+#include "core/Quoted.h"
 #include "io/AtomicFile.h"
 
 #include <nlohmann/json.hpp>
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <sstream>
 
 namespace zm {
+namespace {
+
+/// A JSON integer in [0, INT32_MAX]; nlohmann's get<int>() would silently wrap 4294967296 to 0.
+bool isIndex(const nlohmann::json& v) {
+    if (v.is_number_unsigned()) return v.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT32_MAX);
+    if (v.is_number_integer()) return v.get<std::int64_t>() >= 0 && v.get<std::int64_t>() <= INT32_MAX;
+    return false;
+}
+
+}  // namespace
 
 std::string configurationToJson(const Configuration& c) {
     nlohmann::ordered_json j;
@@ -45,9 +58,10 @@ Configuration parseConfigurationJson(const std::string& text, const std::string&
                                              "baseScales", "correspondence", "pinnedHandles",
                                              "deformationNormalizer", "animalScale"};
     for (auto it = j.begin(); it != j.end(); ++it)
-        if (!known.count(it.key()) && it.key().rfind("x-", 0) != 0) fail(it.key(), "unknown key");
+        if (!known.count(it.key()) && it.key().rfind("x-", 0) != 0)
+            fail(quote(it.key()), "unknown key");
     if (j.contains("format") && j["format"] != "zoomorph-configuration") fail("format", "expected \"zoomorph-configuration\"");
-    if (j.contains("version") && (!j["version"].is_number_integer() || j["version"].get<int>() > Configuration::kFormatVersion))
+    if (j.contains("version") && (!isIndex(j["version"]) || j["version"].get<int>() > Configuration::kFormatVersion))
         fail("version", "unsupported configuration version");
     Configuration c;
     for (const char* key : {"base", "animal", "deformer"})
@@ -82,8 +96,8 @@ Configuration parseConfigurationJson(const std::string& text, const std::string&
         if (!s.is_array()) fail("correspondence", "expected an array of {animal, base}");
         for (std::size_t i = 0; i < s.size(); ++i) {
             const json& p = s[i];
-            if (!p.is_object() || !p.contains("animal") || !p.contains("base") || !p["animal"].is_number_integer() ||
-                !p["base"].is_number_integer())
+            if (!p.is_object() || !p.contains("animal") || !p.contains("base") || !isIndex(p["animal"]) ||
+                !isIndex(p["base"]))
                 fail("correspondence[" + std::to_string(i) + "]", "expected {\"animal\": id, \"base\": id}");
             c.correspondence.emplace_back(p["animal"].get<int>(), p["base"].get<int>());
         }
@@ -92,7 +106,7 @@ Configuration parseConfigurationJson(const std::string& text, const std::string&
         const json& s = j["pinnedHandles"];
         if (!s.is_array()) fail("pinnedHandles", "expected an array of handle indices");
         for (const json& v : s) {
-            if (!v.is_number_integer() || v.get<int>() < 0) fail("pinnedHandles", "expected non-negative integers");
+            if (!isIndex(v)) fail("pinnedHandles", "expected non-negative integers below 2^31");
             c.pinnedHandles.push_back(v.get<int>());
         }
     }

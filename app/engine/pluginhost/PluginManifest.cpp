@@ -1,6 +1,7 @@
 #include "pluginhost/PluginManifest.h"
 
 #include "core/Error.h"
+#include "core/Quoted.h"
 #include "io/AtomicFile.h"
 
 #include <nlohmann/json.hpp>
@@ -55,7 +56,7 @@ PluginManifest parsePluginManifest(const std::string& text, const std::string& p
     static const std::set<std::string> known{"id", "name", "version", "description", "library", "sdk", "provides"};
     for (auto it = j.begin(); it != j.end(); ++it)
         if (!known.count(it.key()) && it.key().rfind("x-", 0) != 0)
-            throw InputError(path, "unknown key \"" + it.key() + "\" in plugin manifest");
+            throw InputError(path, "unknown key " + quote(it.key()) + " in plugin manifest");
     auto str = [&](const json& o, const char* key, bool required, const std::string& where) {
         auto it = o.find(key);
         if (it == o.end()) {
@@ -92,7 +93,7 @@ PluginManifest parsePluginManifest(const std::string& text, const std::string& p
         if (!p.is_object()) throw InputError(path, "provides: entries must be objects");
         PluginProvides pr{str(p, "kind", true, "provides: "), str(p, "id", true, "provides: ")};
         if (pr.kind != "energy-term" && pr.kind != "animal-deformer")
-            throw InputError(path, "provides: unknown kind \"" + pr.kind + "\" (expected energy-term or animal-deformer)");
+            throw InputError(path, "provides: unknown kind " + quote(pr.kind) + " (expected energy-term or animal-deformer)");
         m.provides.push_back(pr);
     }
     return m;

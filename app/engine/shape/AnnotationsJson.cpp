@@ -1,6 +1,7 @@
 #include "shape/AnnotationsJson.h"
 
 #include "core/Error.h"
+#include "core/Quoted.h"
 #include "io/AtomicFile.h"
 #include "shape/SidecarFiles.h"
 
@@ -60,7 +61,7 @@ public:
         for (auto it = object_.begin(); it != object_.end(); ++it) {
             const std::string& key = it.key();
             if (seen_.count(key) || key.rfind("x-", 0) == 0) continue;
-            fail("unknown key \"" + key + "\"");
+            fail("unknown key " + quote(key));
         }
     }
 
@@ -83,7 +84,7 @@ int parseIntKey(const std::string& key, const std::string& file, const std::stri
         if (used == key.size() && v >= 0) return v;
     } catch (const std::exception&) {
     }
-    ObjectReader::failAt(file, path, "key \"" + key + "\" is not a non-negative integer");
+    ObjectReader::failAt(file, path, "key " + quote(key) + " is not a non-negative integer");
 }
 
 int intValue(const json& v, const std::string& file, const std::string& path) {
