@@ -149,6 +149,13 @@ cmake --build "$EX_BUILD" -j "$JOBS" >"$WORK/example-build.log" 2>&1 ||
     >"$WORK/energy.txt" 2>&1 || { cat "$WORK/energy.txt" >&2; fail "installed 'zoomorph energy --terms stability'"; }
 grep -qi "stability" "$WORK/energy.txt" || { cat "$WORK/energy.txt" >&2; fail "no stability term in 'zoomorph energy'"; }
 say "example-stability: built against the installed SDK, loaded; $(grep -i stability "$WORK/energy.txt" | head -1 | tr -s ' ')"
+# The third-party term takes part in the optimisation itself, not only in `energy`.
+"$ZOOMORPH" search --base stool --animal dog --terms +stability --plugin-path "$EX_BUILD" --search-nodes 20 \
+    -o "$WORK/phi-stability.json" --report "$WORK/search-stability.json" >"$WORK/search.txt" 2>&1 ||
+  { cat "$WORK/search.txt" >&2; fail "installed 'zoomorph search --terms +stability'"; }
+grep -q '"stability"' "$WORK/search-stability.json" ||
+  fail "the search report has no stability energy per node (--terms +stability)"
+say "example-stability: takes part in 'zoomorph search --terms +stability'"
 
 # ---- 5. the portable tarball, unpacked somewhere else
 mkdir -p "$WORK/portable"

@@ -2,6 +2,7 @@
 
 #include "PluginSupport.h"
 #include "ShapeArgument.h"
+#include "TermList.h"
 
 #include "core/Error.h"
 #include "io/AtomicFile.h"
@@ -33,7 +34,7 @@ void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
 void declareDesignOptions(ArgParser& p) {
     p.option("base").option("animal", true).option("weights").option("seed").option("threads").option("generations")
         .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("refine-step")
-        .option("search-nodes").option("search-seconds").option("search-depth").option("pose");
+        .option("search-nodes").option("search-seconds").option("search-depth").option("pose").option("terms");
 }
 
 OptimizerOptions optimizerOptionsFrom(const ArgParser& p) {
@@ -46,6 +47,7 @@ OptimizerOptions optimizerOptionsFrom(const ArgParser& p) {
     o.searchSeconds = p.number("search-seconds", o.searchSeconds, 0, 1e6);
     o.searchMaxDepth = static_cast<int>(p.number("search-depth", o.searchMaxDepth, 1, 64));
     if (p.has("weights")) o.weights = parseWeights(p.value("weights"));
+    if (p.has("terms")) o.terms = parseTermList(p.value("terms"), designEnergyTerms());
     return o;
 }
 

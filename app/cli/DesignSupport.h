@@ -18,7 +18,7 @@ namespace zm::cli {
 
 /// Declares --base --animal --weights --seed --threads --generations --proxy-faces
 /// --plugin-path --base-seg --animal-seg --refine-step --search-nodes --search-seconds
-/// --search-depth on p.
+/// --search-depth --pose --terms on p.
 void declareDesignOptions(ArgParser& p);
 OptimizerOptions optimizerOptionsFrom(const ArgParser& p);
 

@@ -1,11 +1,12 @@
 // `zoomorph energy --base SHAPE --animal SHAPE [--config PHI.json] [--weights T=W,...]
-//                  [--terms a,b] [--proxy-faces N] [--json]`
+//                  [--terms a,b | +c,-d] [--proxy-faces N] [--json]`
 // Prints every term of the configuration energy (Eq. 2) for a configuration (default: the
 // animal at rest, placed on the base, undeformed).
 #include "ArgParser.h"
 #include "Commands.h"
 #include "PluginSupport.h"
 #include "ShapeArgument.h"
+#include "TermList.h"
 
 #include "core/Error.h"
 #include "energy/EnergyEvaluator.h"
@@ -32,12 +33,8 @@ int runEnergy(const Args& args) {
     const int proxy = static_cast<int>(p.number("proxy-faces", 4000, 0, 1e7));
     options.baseProxyFaces = options.animalProxyFaces = proxy;
     const EnergyWeights weights = p.has("weights") ? parseWeights(p.value("weights")) : EnergyWeights{};
-    std::vector<std::string> terms = designEnergyTerms();
-    if (p.has("terms")) {
-        terms.clear();
-        std::stringstream ss(p.value("terms"));
-        for (std::string t; std::getline(ss, t, ',');) terms.push_back(t);
-    }
+    const std::vector<std::string> terms =
+        p.has("terms") ? parseTermList(p.value("terms"), designEnergyTerms()) : designEnergyTerms();
 
     PluginHost host;
     loadPlugins(host, p.values("plugin-path"));

@@ -119,6 +119,24 @@ private slots:
         checkPrintable(at("b101.ply"));
     }
 
+    // --terms chooses the energy of the optimisation (the report's per-node energies show it).
+    void termsOptionChoosesTheEnergy() {
+        Run r = zoomorph({"search", "--base", "stool", "--animal", "dog", "-o", at("phi-terms.json"), "--report",
+                          at("search-terms.json"), "--search-nodes", "20", "--terms", "-attachment,-gash"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonArray best = readJson(at("search-terms.json"))["search"].toObject()["best"].toArray();
+        QVERIFY(!best.isEmpty());
+        const QJsonObject terms = best[0].toObject()["terms"].toObject();
+        QVERIFY2(!terms.contains("attachment") && !terms.contains("gash"), qPrintable(QJsonDocument(terms).toJson()));
+        QVERIFY(terms.contains("registration") && terms.contains("animal-deformation"));
+        r = zoomorph({"search", "--base", "stool", "--animal", "dog", "-o", at("never.json"), "--terms", "+no-such-term"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("no-such-term"), qPrintable(r.err));
+        r = zoomorph({"design", "--base", "stool", "--animal", "dog", "-o", at("never.ply"), "--terms", "gash,+x"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(!QFile::exists(at("never.json")) && !QFile::exists(at("never.ply")));
+    }
+
     void badInputExitsWithAMessageAndWritesNothing() {
         Run r = zoomorph({"design", "--base", at("missing.off"), "--animal", "dog", "-o", at("x.ply")});
         QVERIFY(r.code == 1 || r.code == 3);

@@ -31,6 +31,9 @@ struct OptimizerOptions {
     double stallFraction = 0.10;
     double initialStep = 0.005;  ///< CMA-ES σ₀ as a fraction of the base diagonal
     EnergyWeights weights;
+    /// The energy terms of the design (plugin ids); a third-party term such as the
+    /// example "stability" takes part when listed here (CLI --terms +stability).
+    std::vector<std::string> terms = designEnergyTerms();
     int searchNodeBudget = 240;
     double searchSeconds = 60;
     int searchMaxDepth = 4;
