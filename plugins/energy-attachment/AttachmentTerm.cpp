@@ -5,28 +5,17 @@
 namespace zm::plugins {
 
 sdk::ParameterSchema AttachmentTerm::parameters() const {
-    sdk::ParameterSpec penalty;
-    penalty.name = "penalty";
-    penalty.label = "Penalty";
-    penalty.help = "Value of the term when the whole animal is detached or has vanished.";
-    penalty.defaultValue = 5.0;
-    penalty.minimum = 0.0;
-    penalty.maximum = 1000.0;
-    sdk::ParameterSpec contact;
-    contact.name = "contact-distance";
-    contact.label = "Contact distance";
-    contact.help = "A free animal part within this fraction of the scene diagonal of the base counts as attached.";
-    contact.defaultValue = 0.005;
-    contact.minimum = 0.0;
-    contact.maximum = 0.5;
-    sdk::ParameterSpec kept;
-    kept.name = "min-kept";
-    kept.label = "Minimum kept fraction";
-    kept.help = "Below this fraction of the animal's vertices in free zones, the animal counts as vanished.";
-    kept.defaultValue = 0.1;
-    kept.minimum = 0.0;
-    kept.maximum = 1.0;
-    return {penalty, contact, kept};
+    using Type = sdk::ParameterSpec::Type;
+    return {
+        {"penalty", "Penalty", "Value of the term when the whole animal is detached or has vanished.",
+         Type::Real, 5.0, 0.0, 1000.0, {}},
+        {"contact-distance", "Contact distance",
+         "A free animal part within this fraction of the scene diagonal of the base counts as attached.",
+         Type::Real, 0.005, 0.0, 0.5, {}},
+        {"min-kept", "Minimum kept fraction",
+         "Below this fraction of the animal's vertices in free zones, the animal counts as vanished.",
+         Type::Real, 0.1, 0.0, 1.0, {}},
+    };
 }
 
 double AttachmentTerm::evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) {

@@ -7,21 +7,15 @@
 namespace zm::plugins {
 
 sdk::ParameterSchema RegistrationTerm::parameters() const {
-    sdk::ParameterSpec distance;
-    distance.name = "sigma-distance";
-    distance.label = "Distance falloff";
-    distance.help = "σ_v as a fraction of the diagonal of the box enclosing both shapes (paper: 0.25).";
-    distance.defaultValue = 0.25;
-    distance.minimum = 0.01;
-    distance.maximum = 2.0;
-    sdk::ParameterSpec normal;
-    normal.name = "sigma-normal";
-    normal.label = "Normal falloff (degrees)";
-    normal.help = "σ_n, the angular falloff between animal normals and the distance gradient (paper: 45°).";
-    normal.defaultValue = 45.0;
-    normal.minimum = 1.0;
-    normal.maximum = 180.0;
-    return {distance, normal};
+    using Type = sdk::ParameterSpec::Type;
+    return {
+        {"sigma-distance", "Distance falloff",
+         "σ_v as a fraction of the diagonal of the box enclosing both shapes (paper: 0.25).", Type::Real, 0.25, 0.01,
+         2.0, {}},
+        {"sigma-normal", "Normal falloff (degrees)",
+         "σ_n, the angular falloff between animal normals and the distance gradient (paper: 45°).", Type::Real, 45.0,
+         1.0, 180.0, {}},
+    };
 }
 
 double RegistrationTerm::evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) {

@@ -143,23 +143,14 @@ StabilityAnalysis analyseStability(sdk::EvaluationContext& context, int upAxis, 
 }
 
 sdk::ParameterSchema StabilityTerm::parameters() const {
-    sdk::ParameterSpec tol;
-    tol.name = "contact-tolerance";
-    tol.label = "Contact tolerance";
-    tol.help = "Vertices this close to the lowest one (as a fraction of the scene diagonal) touch the ground.";
-    tol.defaultValue = 0.01;
-    tol.minimum = 0;
-    tol.maximum = 0.2;
-    sdk::ParameterSpec up;
-    up.name = "up-axis";
-    up.label = "Up axis";
-    up.help = "The axis along which the object stands (the host's shapes are upright along +y).";
-    up.type = sdk::ParameterSpec::Type::Choice;
-    up.choices = {"x", "y", "z"};
-    up.defaultValue = 1;
-    up.minimum = 0;
-    up.maximum = 2;
-    return {tol, up};
+    using Type = sdk::ParameterSpec::Type;
+    return {
+        {"contact-tolerance", "Contact tolerance",
+         "Vertices this close to the lowest one (as a fraction of the scene diagonal) touch the ground.", Type::Real,
+         0.01, 0.0, 0.2, {}},
+        {"up-axis", "Up axis", "The axis along which the object stands (the host's shapes are upright along +y).",
+         Type::Choice, 1, 0, 2, {"x", "y", "z"}},
+    };
 }
 
 double StabilityTerm::evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) {
