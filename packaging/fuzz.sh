@@ -20,7 +20,7 @@ BUILD="${ZM_FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
 JOBS="${ZM_JOBS:-$(nproc)}"
 SECONDS_EACH="${ZM_FUZZ_SECONDS:-60}"
 SEEDS="$ROOT/tests/fuzz/corpus"
-ALL=(off obj ply stl gltf seg tgf dmat shape_json configuration plugin_manifest)
+ALL=(off obj ply stl gltf seg tgf dmat shape_json configuration plugin_manifest project)
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
 export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 
@@ -65,7 +65,7 @@ for t in "${targets[@]}"; do
   # A fixed seed (ZM_FUZZ_SEED, default 1) so that a CI failure can be replayed.
   opts=(-timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=16384 -print_final_stats=1
         "-seed=${ZM_FUZZ_SEED:-1}" "-artifact_prefix=$BUILD/artifacts/$t/")
-  case "$t" in shape_json|configuration|plugin_manifest) opts+=("-dict=$ROOT/tests/fuzz/json.dict") ;; esac
+  case "$t" in shape_json|configuration|plugin_manifest|project) opts+=("-dict=$ROOT/tests/fuzz/json.dict") ;; esac
   log="$BUILD/fuzz-run/$t.log"
   t0=$(date +%s)
   set +e

@@ -1,11 +1,7 @@
 #include "document/ProjectFile.h"
 
-#include "document/DesignTerms.h"
-
 #include "core/Error.h"
 #include "io/AtomicFile.h"
-#include "library/DefaultLibrary.h"
-#include "shape/ShapeIO.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -378,13 +374,6 @@ std::shared_ptr<const DesignResult> resultFromJson(const Reader& r, const QJsonO
 }
 
 }  // namespace
-
-ShapeResolver defaultShapeResolver() {
-    return [](const ShapeSource& source) -> zm::Shape {
-        if (source.isLibrary()) return makeDefaultShape(source.name.toStdString());
-        return loadShape(source.path.toStdString()).shape;
-    };
-}
 
 QByteArray serializeProject(const ProjectContents& contents, const QString& projectPath, const RecoveryInfo* recovery) {
     const QString dir = projectPath.isEmpty() ? QString() : QFileInfo(projectPath).absolutePath();

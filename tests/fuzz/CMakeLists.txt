@@ -37,3 +37,8 @@ zm_fuzz_target(plugin_manifest LIBS zm_pluginhost)
 # The configuration reader alone: zm_energy would pull in Embree, CGAL and the renderer.
 zm_fuzz_target(configuration SOURCES ${ZM_SOURCE_ROOT}/app/engine/energy/ConfigurationJson.cpp
                LIBS zm_io nlohmann_json::nlohmann_json)
+# The project file: ProjectFile.cpp compiled in (app/document, which needs Qt Gui and the
+# engine, is not configured in this GUI-less build; zm_projectfile is the same file set).
+zm_fuzz_target(project SOURCES ${ZM_SOURCE_ROOT}/app/document/ProjectFile.cpp ${ZM_SOURCE_ROOT}/app/document/ShapeSource.cpp
+               LIBS zm_shape zm_io Qt6::Core)
+target_include_directories(fuzz_project PRIVATE ${ZM_SOURCE_ROOT}/app ${ZM_SOURCE_ROOT}/tests/support)
