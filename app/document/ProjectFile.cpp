@@ -133,11 +133,26 @@ QJsonObject resultToJson(const DesignResult& r) {
 
 // ---- reading, with the JSON path in every message
 
+/// Messages are one line: ids, names and keys quoted from the file may hold control
+/// characters (Qt's JSON parser accepts a raw newline in a string; found by fuzz_project).
+QString oneLine(const QString& text) {
+    QString out;
+    out.reserve(text.size());
+    for (const QChar c : text) {
+        if (c == QLatin1Char('\n')) out += QStringLiteral("\\n");
+        else if (c == QLatin1Char('\r')) out += QStringLiteral("\\r");
+        else if (c == QLatin1Char('\t')) out += QStringLiteral("\\t");
+        else if (c.unicode() < 0x20 || c.unicode() == 0x7f) out += QStringLiteral("\\u%1").arg(c.unicode(), 4, 16, QLatin1Char('0'));
+        else out += c;
+    }
+    return out;
+}
+
 class Reader {
 public:
     explicit Reader(QString file) : file_(std::move(file)) {}
     [[noreturn]] void fail(const QString& path, const QString& problem) const {
-        throw InputError(file_.toStdString(), (path.isEmpty() ? problem : path + QStringLiteral(": ") + problem).toStdString());
+        throw InputError(file_.toStdString(), oneLine(path.isEmpty() ? problem : path + QStringLiteral(": ") + problem).toStdString());
     }
     QJsonObject object(const QJsonValue& v, const QString& path) const {
         if (!v.isObject()) fail(path, tr("expected an object"));
