@@ -254,4 +254,48 @@ void SetResultCommand::redo() { DocumentEditor::setResult(doc_, new_); }
 
 void SetResultCommand::undo() { DocumentEditor::setResult(doc_, old_); }
 
+// ---- PaintSalienceCommand
+
+PaintSalienceCommand::PaintSalienceCommand(ProjectDocument* doc, const QString& shapeId, const QVector<int>& faces, bool salient)
+    : doc_(doc), shapeId_(shapeId) {
+    if (const zm::Shape* s = doc->shape(shapeId)) {
+        for (int f : faces) {
+            if (f < 0 || f >= s->mesh.faceCount() || s->faceSalient(f) == salient || before_.count(f)) continue;
+            const auto it = s->annotations.faceOverrides.find(f);
+            std::optional<FaceOverride> old;
+            if (it != s->annotations.faceOverrides.end()) old = it->second;
+            FaceOverride now = old.value_or(FaceOverride{});
+            // Salience of the face's segment (what it shows without an override).
+            bool segmentSalient = false;
+            if (f < static_cast<int>(s->faceSegments.size()))
+                if (auto seg = s->annotations.segments.find(s->faceSegments[static_cast<std::size_t>(f)]);
+                    seg != s->annotations.segments.end())
+                    segmentSalient = seg->second.salient;
+            if (segmentSalient == salient) now.salient.reset();
+            else now.salient = salient;
+            before_.emplace(f, old);
+            after_.emplace(f, now.vdr || now.salient ? std::optional<FaceOverride>(now) : std::nullopt);
+        }
+    }
+    const int n = changes();
+    const QString name = shapeName(doc, shapeId);
+    if (salient) setText(n == 1 ? tr("Paint 1 face of %1 salient").arg(name) : tr("Paint %1 faces of %2 salient").arg(n).arg(name));
+    else setText(n == 1 ? tr("Paint 1 face of %1 not salient").arg(name) : tr("Paint %1 faces of %2 not salient").arg(n).arg(name));
+}
+
+void PaintSalienceCommand::apply(bool forward) {
+    ProjectShape* p = DocumentEditor::shape(doc_, shapeId_);
+    if (!p) return;
+    auto& overrides = p->shape->annotations.faceOverrides;
+    for (const auto& [f, o] : forward ? after_ : before_) {
+        if (o) overrides[f] = *o;
+        else overrides.erase(f);
+    }
+    DocumentEditor::edited(doc_, shapeId_);
+}
+
+void PaintSalienceCommand::redo() { apply(true); }
+
+void PaintSalienceCommand::undo() { apply(false); }
+
 }  // namespace zm::doc

@@ -7,6 +7,7 @@
 #include <QUndoCommand>
 
 #include <map>
+#include <optional>
 
 namespace zm::doc {
 
@@ -120,6 +121,25 @@ public:
 private:
     ProjectDocument* doc_;
     std::shared_ptr<const DesignResult> old_, new_;
+};
+
+/// Paints visual salience (Section 6.3) onto faces: each face's override is set so that
+/// Shape::faceSalient(f) == salient (an override that only repeats its segment's salience
+/// is dropped). The design's salience energy E_s (Eq. 6) reads the same faceSalient.
+/// Build it, check changes(), then push it on the document's undo stack.
+class PaintSalienceCommand : public QUndoCommand {
+public:
+    PaintSalienceCommand(ProjectDocument* doc, const QString& shapeId, const QVector<int>& faces, bool salient);
+    /// How many faces change (0: pushing it would do nothing).
+    int changes() const { return static_cast<int>(before_.size()); }
+    void redo() override;
+    void undo() override;
+
+private:
+    void apply(bool forward);
+    ProjectDocument* doc_;
+    QString shapeId_;
+    std::map<int, std::optional<FaceOverride>> before_, after_;  ///< face -> override (none: absent)
 };
 
 }  // namespace zm::doc

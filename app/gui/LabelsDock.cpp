@@ -71,6 +71,13 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
     paint_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     paint_->setToolTip(tr("Drag over the shape in the view to move the faces under the brush into the chosen "
                           "segment (right button still orbits)"));
+    brush_ = new QComboBox(w);
+    brush_->setObjectName(QStringLiteral("brushTarget"));
+    brush_->addItem(tr("Segment"), int(BrushTarget::Segment));
+    brush_->addItem(tr("Salient"), int(BrushTarget::Salient));
+    brush_->addItem(tr("Not salient"), int(BrushTarget::NotSalient));
+    brush_->setToolTip(tr("What the brush paints: faces into a segment, or visual salience (Section 6.3) — salient "
+                          "faces should stay visible in the design"));
     segment_ = new QSpinBox(w);
     segment_->setObjectName(QStringLiteral("paintSegment"));
     segment_->setRange(0, 9999);
@@ -83,6 +90,7 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
     radius_->setToolTip(tr("Brush radius, in percent of the shape's size"));
     radiusLabel_ = new QLabel(w);
     paintRow->addWidget(paint_);
+    paintRow->addWidget(brush_);
     paintRow->addWidget(segment_);
     paintRow->addWidget(radius_, 1);
     paintRow->addWidget(radiusLabel_);
@@ -117,6 +125,13 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
     });
     connect(model_, &QAbstractItemModel::modelReset, this, [this] { emit highlightChanged(targetSlot(), -1); });
     connect(paint_, &QToolButton::toggled, this, &LabelsDock::paintModeChanged);
+    auto salienceBrush = [this] {
+        const bool salience = brushTarget() != BrushTarget::Segment;
+        segment_->setEnabled(!salience);
+        emit salienceBrushChanged(salience && paint_->isChecked());
+    };
+    connect(brush_, &QComboBox::currentIndexChanged, this, salienceBrush);
+    connect(paint_, &QToolButton::toggled, this, salienceBrush);
 
     connect(doc_, &doc::ProjectDocument::baseChanged, this, &LabelsDock::updateTargets);
     connect(doc_, &doc::ProjectDocument::animalChanged, this, &LabelsDock::updateTargets);
@@ -133,6 +148,9 @@ void LabelsDock::setTargetSlot(int slot) { target_->setCurrentIndex(std::max(0, 
 QString LabelsDock::targetShapeId() const {
     return targetSlot() == render::AnimalSlot ? doc_->animalId() : doc_->baseId();
 }
+
+LabelsDock::BrushTarget LabelsDock::brushTarget() const { return static_cast<BrushTarget>(brush_->currentData().toInt()); }
+void LabelsDock::setBrushTarget(BrushTarget target) { brush_->setCurrentIndex(std::max(0, brush_->findData(int(target)))); }
 
 bool LabelsDock::paintMode() const { return paint_->isChecked(); }
 void LabelsDock::setPaintMode(bool on) { paint_->setChecked(on); }

@@ -2,7 +2,10 @@
 // The Labels dock: the annotations of the base or the animal. A table of segments (name,
 // VDR zone and distance, salience), the up axis, and face painting: with "Paint faces" on,
 // dragging over the shape in the view assigns the faces under the brush to the chosen
-// segment (one undo step per stroke). Clicking a face in the view selects its segment.
+// segment (one undo step per stroke). The brush can instead paint salience (Section 6.3):
+// faces marked salient or not salient through per-face overrides, which the next design's
+// salience energy E_s (Eq. 6) uses; the view then colours by salience. Clicking a face in
+// the view selects its segment.
 #include "render/SceneTypes.h"
 
 #include <QDockWidget>
@@ -36,6 +39,12 @@ public:
     SegmentTableModel* model() const { return model_; }
     QComboBox* upAxisBox() const { return up_; }
 
+    /// What the brush paints: faces into a segment, or salience.
+    enum class BrushTarget { Segment, Salient, NotSalient };
+    BrushTarget brushTarget() const;
+    void setBrushTarget(BrushTarget target);
+    QComboBox* brushTargetBox() const { return brush_; }
+
     bool paintMode() const;
     void setPaintMode(bool on);
     int paintSegment() const;
@@ -49,6 +58,8 @@ signals:
     /// The segment selected in the table (for highlighting in the view); -1 = none.
     void highlightChanged(int slot, int segment);
     void paintModeChanged(bool on);
+    /// Painting salience was switched on or off (the view shows salience meanwhile).
+    void salienceBrushChanged(bool on);
 
 private:
     void updateTargets();
@@ -61,6 +72,7 @@ private:
     QTableView* table_;
     SegmentTableModel* model_;
     QToolButton* paint_;
+    QComboBox* brush_;
     QSpinBox* segment_;
     QSlider* radius_;
     QLabel* radiusLabel_;

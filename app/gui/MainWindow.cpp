@@ -1,10 +1,12 @@
 #include "gui/MainWindow.h"
 
 #include "gui/DesignDock.h"
+#include "gui/GashOverlay.h"
 #include "gui/LabelsDock.h"
 #include "gui/LibraryDock.h"
 #include "gui/LogDock.h"
 #include "gui/MonitorDock.h"
+#include "gui/PreferencesDialog.h"
 #include "gui/SceneController.h"
 #include "gui/WindowCapture.h"
 
@@ -85,6 +87,13 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
     createStatusBar();
     controller_ = new SceneController(doc_, scene_.get(), viewport_, labels_, this);
     connect(design_, &DesignDock::evaluationFinished, controller_, &SceneController::showEvaluation);
+    gash_ = new GashOverlay(doc_, scene_.get(), plugins_, action(QStringLiteral("actionShowGash")), this);
+    connect(gash_, &GashOverlay::curvesChanged, this, [this](int segments, const QString& message) {
+        if (segments < 0) statusBar()->showMessage(message, 8000);
+    });
+    connect(labels_, &LabelsDock::salienceBrushChanged, this, [this](bool on) {
+        if (on) setColorMode(render::SceneColorMode::Salience);  // show what the salience brush paints
+    });
     QAction* placement = action(QStringLiteral("actionShowPlacement"));
     connect(controller_, &SceneController::placementChanged, this, [placement](bool available) {
         placement->setEnabled(available);
@@ -129,6 +138,13 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
     connect(doc_, &doc::ProjectDocument::baseChanged, this, &MainWindow::updateSelectionStatus);
     connect(doc_, &doc::ProjectDocument::animalChanged, this, &MainWindow::updateSelectionStatus);
     connect(library_, &LibraryDock::shapeActivated, this, [this](const doc::ShapeSource& s) { useSource(s); });
+    auto designShapes = [this] {  // the references of the Library's similarity sorts
+        const doc::ProjectShape* b = doc_->findShape(doc_->baseId());
+        const doc::ProjectShape* a = doc_->findShape(doc_->animalId());
+        library_->setDesignShapes(b ? b->source : doc::ShapeSource{}, a ? a->source : doc::ShapeSource{});
+    };
+    connect(doc_, &doc::ProjectDocument::baseChanged, this, designShapes);
+    connect(doc_, &doc::ProjectDocument::animalChanged, this, designShapes);
     connect(library_, &LibraryDock::importRequested, this, [this] { importMesh(); });
     connect(design_, &DesignDock::problem, this, &MainWindow::showError);
     connect(recent_, &doc::RecentFiles::changed, this, &MainWindow::updateRecentMenu);
@@ -248,6 +264,9 @@ void MainWindow::createMenus() {
     redo->setIcon(QIcon(QStringLiteral(":/icons/redo.svg")));
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    connect(addAction(edit, QStringLiteral("actionPreferences"), tr("&Preferences…"), QKeySequence(tr("Ctrl+,"))),
+            &QAction::triggered, this, [this] { PreferencesDialog(this).exec(); });
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     struct ViewEntry {
@@ -306,6 +325,10 @@ void MainWindow::createMenus() {
     placement->setEnabled(false);
     placement->setStatusTip(tr("After \"Evaluate energy\": the animal where the design places it on the base, with "
                                "the parts that intrude into restricted zones in magenta"));
+    QAction* gash = addAction(view, QStringLiteral("actionShowGash"), tr("Show &Gash Curves"), QKeySequence(tr("Ctrl+Shift+G")));
+    gash->setCheckable(true);
+    gash->setChecked(true);
+    gash->setStatusTip(tr("Over the design result: the curves where the base surface cuts the animal, in red"));
     view->addSeparator();
     QMenu* docks = view->addMenu(tr("&Docks"));
     for (QDockWidget* d : {static_cast<QDockWidget*>(library_), static_cast<QDockWidget*>(labels_),
@@ -690,7 +713,9 @@ bool MainWindow::offerRecovery() {
 
 QImage MainWindow::capture() { return captureWindow(this); }
 
-bool MainWindow::isBusy() const { return catalog_->isLoading() || importsRunning_ > 0 || design_->isBusy(); }
+bool MainWindow::isBusy() const {
+    return catalog_->isLoading() || importsRunning_ > 0 || design_->isBusy() || (gash_ && gash_->isRunning());
+}
 
 void MainWindow::whenIdle(std::function<void(bool)> fn, int timeoutMs) {
     auto* timer = new QTimer(this);

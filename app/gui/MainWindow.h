@@ -38,6 +38,7 @@ class Viewport;
 namespace zm::gui {
 
 class DesignDock;
+class GashOverlay;
 class LabelsDock;
 class LibraryDock;
 class LogDock;
@@ -66,6 +67,7 @@ public:
     render::Viewport* viewport() const { return viewport_; }
     render::ShapeScene* scene() const { return scene_.get(); }
     SceneController* sceneController() const { return controller_; }
+    GashOverlay* gashOverlay() const { return gash_; }
     LibraryDock* libraryDock() const { return library_; }
     LabelsDock* labelsDock() const { return labels_; }
     DesignDock* designDock() const { return design_; }
@@ -150,6 +152,7 @@ private:
     QDockWidget* undoDock_ = nullptr;
     MonitorDock* monitor_ = nullptr;
     SceneController* controller_ = nullptr;
+    GashOverlay* gash_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QActionGroup* colorModes_ = nullptr;
     QLabel* selectionLabel_ = nullptr;

@@ -2,12 +2,15 @@
 
 #include "gui/LabelsDock.h"
 
+#include "document/Commands.h"
 #include "document/EnergyJob.h"
 #include "document/ProjectDocument.h"
 #include "render/ShapeScene.h"
 #include "render/Viewport.h"
 
 #include <QUndoStack>
+
+#include <memory>
 
 namespace zm::gui {
 
@@ -114,8 +117,13 @@ void SceneController::brushAt(const render::PickResult& pick) {
     const QString id = idOf(pick.slot);
     const zm::Shape* s = doc_->shape(id);
     if (!s) return;
-    const int segment = labels_->paintSegment();
     const QVector<int> faces = facesUnderBrush(pick, labels_->brushRadius());
+    if (labels_->brushTarget() != LabelsDock::BrushTarget::Segment) {
+        brushSalience(id, faces, labels_->brushTarget() == LabelsDock::BrushTarget::Salient);
+        return;
+    }
+    const int segment = labels_->paintSegment();
+
     bool change = false;
     for (int f : faces) change = change || !s->segmented() || s->faceSegments[static_cast<std::size_t>(f)] != segment;
     if (!change) return;
@@ -125,6 +133,18 @@ void SceneController::brushAt(const render::PickResult& pick) {
         macroOpen_ = true;
     }
     doc_->paintFaces(id, faces, segment);
+}
+
+void SceneController::brushSalience(const QString& id, const QVector<int>& faces, bool salient) {
+    auto command = std::make_unique<doc::PaintSalienceCommand>(doc_, id, faces, salient);
+    if (command->changes() == 0) return;
+    if (!macroOpen_) {  // one stroke = one undo step
+        const zm::Shape* s = doc_->shape(id);
+        doc_->undoStack()->beginMacro(salient ? tr("Paint salience onto %1").arg(QString::fromStdString(s->name))
+                                              : tr("Erase salience from %1").arg(QString::fromStdString(s->name)));
+        macroOpen_ = true;
+    }
+    doc_->undoStack()->push(command.release());
 }
 
 }  // namespace zm::gui

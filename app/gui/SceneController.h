@@ -51,6 +51,7 @@ private:
     void showSlot(int slot);
     QString idOf(int slot) const;
     void brushAt(const render::PickResult& pick);
+    void brushSalience(const QString& id, const QVector<int>& faces, bool salient);
 
     doc::ProjectDocument* doc_;
     render::ShapeScene* scene_;

@@ -38,8 +38,11 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, in
                                     tr("After everything else (and before --screenshot), save the project to this file."),
                                     tr("file"));
     const QCommandLineOption noRestore(QStringLiteral("no-restore"), tr("Do not restore the saved window layout."));
+    // Read (and installed) before parsing, in main.cpp; declared here for --help.
+    const QCommandLineOption language(QStringLiteral("language"), tr("User-interface language: system, en, de or zh_CN."),
+                                      tr("code"));
     const QCommandLineOption pluginPath(QStringLiteral("plugin-path"), tr("Also load plugins from this folder."), tr("dir"));
-    p.addOptions({open, base, animal, shot, size, color, view, dock, evaluate, design, generations, stiffness, weight, saveAs, noRestore, pluginPath});
+    p.addOptions({open, base, animal, shot, size, color, view, dock, evaluate, design, generations, stiffness, weight, saveAs, noRestore, pluginPath, language});
     p.addPositionalArgument(QStringLiteral("file"), tr("A project or mesh file to open."), QStringLiteral("[file...]"));
 
     *exitCode = 0;

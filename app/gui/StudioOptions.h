@@ -4,7 +4,7 @@
 //   zoomorph-studio [PROJECT_OR_SHAPE] [--open PROJECT_OR_SHAPE]... [--base NAME] [--animal NAME]
 //                   [--screenshot FILE.png] [--size WxH] [--color-mode MODE] [--view VIEW]
 //                   [--dock NAME] [--evaluate] [--design [--generations N]] [--save-project FILE]
-//                   [--no-restore] [--plugin-path DIR]...
+//                   [--no-restore] [--plugin-path DIR]... [--language system|en|de|zh_CN]
 //
 // --open takes a project (.zoomorph) or a mesh file (with sidecars), and may repeat.
 // --base/--animal preselect a default-library name or a mesh file. --screenshot opens

@@ -1,5 +1,6 @@
 // zoomorph-studio: the desktop workstation. See StudioOptions.h for the command line.
 #include "gui/DesignDock.h"
+#include "gui/LanguageSettings.h"
 #include "gui/MainWindow.h"
 #include "gui/StudioOptions.h"
 
@@ -50,6 +51,17 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Zoomorph"));
     QApplication::setApplicationName(QStringLiteral("zoomorph-studio"));
+    // The language first (--language, else the saved choice): everything after is translated.
+    QString language = zm::gui::savedLanguage();
+    if (const QString arg = zm::gui::languageArgument(QApplication::arguments()); !arg.isNull()) {
+        language = zm::gui::normalizeLanguage(arg);
+        if (language.isNull()) {
+            std::fprintf(stderr, "zoomorph-studio: --language: unknown language %s (system, en, de, zh_CN)\n", qPrintable(arg));
+            return 2;
+        }
+    }
+    QString languageError;
+    const bool languageOk = zm::gui::installLanguage(language, &languageError);
     QApplication::setApplicationDisplayName(QObject::tr("Zoomorph Studio"));
     QApplication::setApplicationVersion(QStringLiteral(ZM_VERSION));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/zoomorph.svg")));
@@ -58,6 +70,7 @@ int main(int argc, char** argv) {
     const auto options = zm::gui::parseStudioOptions(QApplication::arguments(), &exitCode);
     if (!options) return exitCode;
     qInstallMessageHandler(logQtMessage);
+    if (!languageOk) qWarning("%s", qPrintable(languageError));
 
     const bool screenshot = !options->screenshot.isEmpty();
     zm::gui::MainWindow::Options wo;

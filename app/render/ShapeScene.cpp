@@ -312,6 +312,51 @@ void ShapeScene::setResultVisible(bool visible) {
 
 bool ShapeScene::resultVisible() const { return impl_->resultVisible; }
 
+void ShapeScene::setGashCurves(const std::vector<std::array<double, 3>>& ends) {
+    Impl& d = *impl_;
+    if (d.gash) d.overlay->RemoveActor(d.gash);
+    d.gash = nullptr;
+    d.gashSegments = static_cast<int>(ends.size() / 2);
+    if (d.gashSegments > 0) {
+        vtkNew<vtkPoints> points;
+        points->SetDataTypeToDouble();
+        vtkNew<vtkCellArray> lines;
+        for (std::size_t i = 0; i + 1 < ends.size(); i += 2) {
+            const vtkIdType ids[2] = {points->InsertNextPoint(ends[i].data()), points->InsertNextPoint(ends[i + 1].data())};
+            lines->InsertNextCell(2, ids);
+        }
+        vtkNew<vtkPolyData> poly;
+        poly->SetPoints(points);
+        poly->SetLines(lines);
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputData(poly);
+        d.gash = vtkSmartPointer<vtkActor>::New();
+        d.gash->SetMapper(mapper);
+        d.gash->GetProperty()->SetColor(0.9, 0.05, 0.05);
+        d.gash->GetProperty()->SetLineWidth(3.0);
+        d.gash->GetProperty()->LightingOff();
+        d.gash->PickableOff();
+        d.overlay->AddActor(d.gash);
+    }
+    d.updateVisibility();
+    d.updateLegend();
+    d.notify();
+}
+
+bool ShapeScene::hasGashCurves() const { return impl_->gash != nullptr; }
+int ShapeScene::gashSegmentCount() const { return impl_->gashSegments; }
+
+void ShapeScene::setGashCurvesVisible(bool visible) {
+    impl_->gashVisible = visible;
+    impl_->updateVisibility();
+    impl_->updateLegend();
+    impl_->notify();
+}
+
+bool ShapeScene::gashCurvesVisible() const { return impl_->gashVisible; }
+
+bool ShapeScene::gashCurvesShown() const { return impl_->gash && impl_->gash->GetVisibility(); }
+
 bool ShapeScene::skeletonVisible() const { return impl_->skeletonVisible; }
 
 void ShapeScene::setHighlight(int slot, int segment) {
@@ -460,6 +505,7 @@ void ShapeScene::Impl::layout() {
 void ShapeScene::Impl::updateVisibility() {
     const bool merged = result && resultVisible;
     if (result) result->SetVisibility(merged);
+    if (gash) gash->SetVisibility(merged && gashVisible);
     const bool placed = placement && placementVisible && !merged;
     if (placement) placement->SetVisibility(placed);
     for (int i = 0; i < SlotCount; ++i) {
@@ -484,6 +530,8 @@ void ShapeScene::Impl::updateLegend() {
     }
     if (result && resultVisible)
         text = tr("Design result: the merged object (Ctrl+Shift+R shows the base and the animal)");
+    if (result && resultVisible && gash && gashVisible)
+        text += QLatin1Char('\n') + tr("Red: gash curves, where the base surface cuts the animal");
     else if (placement && placementVisible)
         text += QLatin1Char('\n') + tr("Evaluated placement: the animal on the base; magenta = inside a restricted zone");
     legend->SetInput(text.toUtf8().constData());

@@ -12,6 +12,8 @@
 #include <QColor>
 #include <QString>
 
+#include <array>
+
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -57,6 +59,18 @@ public:
     bool hasResult() const;
     void setResultVisible(bool visible);
     bool resultVisible() const;
+
+    /// Gash curves (Section 6.3): line segments, two endpoints each, in the design
+    /// result's frame, drawn in red on top of everything while the result is shown and
+    /// the curves are visible. An empty list clears them.
+    void setGashCurves(const std::vector<std::array<double, 3>>& segmentEnds);
+    bool hasGashCurves() const;
+    /// Segments of the curves currently set.
+    int gashSegmentCount() const;
+    void setGashCurvesVisible(bool visible);
+    bool gashCurvesVisible() const;
+    /// True when the curves are actually drawn (set, visible, result shown).
+    bool gashCurvesShown() const;
 
     /// Brightens one segment of one slot (segment < 0: none).
     void setHighlight(int slot, int segment);

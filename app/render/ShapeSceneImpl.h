@@ -44,6 +44,9 @@ struct ShapeScene::Impl {
     bool placementVisible = true;
     vtkSmartPointer<vtkActor> result;     // the merged design result, base frame
     bool resultVisible = true;
+    vtkSmartPointer<vtkActor> gash;       // red gash curves over the result (overlay layer)
+    int gashSegments = 0;
+    bool gashVisible = true;
     std::function<void()> changed;
 
     void notify() const {

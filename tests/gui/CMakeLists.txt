@@ -12,6 +12,16 @@ if(TARGET zm_studio)
   if(TARGET zm_plugins)
     add_dependencies(test_studio zm_plugins)
   endif()
+  # Library kernel sorting, salience painting, gash curves, language: runs the executable
+  # for --language --help, loads plugins from bin/plugins and the built .qm catalogues.
+  zm_add_qtest(test_studio_annotate SOURCES test_studio_annotate.cpp LIBS zm_studio LABELS gui GUI TIMEOUT 600)
+  add_dependencies(test_studio_annotate zoomorph-studio)
+  if(TARGET zm_plugins)
+    add_dependencies(test_studio_annotate zm_plugins)
+  endif()
+  if(TARGET zm_translations)
+    add_dependencies(test_studio_annotate zm_translations)
+  endif()
   # Deliberately broken plugins from the plugin-host tests: the window must survive them.
   # (tests/pluginhost is configured after this folder: test for it by its source.)
   if(EXISTS ${CMAKE_SOURCE_DIR}/tests/pluginhost/CMakeLists.txt)
