@@ -126,8 +126,9 @@ int runDesign(const Args& args) {
     for (int faces : debris) std::cerr << "note: removed a loose fragment of " << faces << " faces\n";
     if (smoothLevels > 0) {
         std::cerr << "[smooth] Loop subdivision, " << smoothLevels << " level(s)\n";
-        merged.mesh = loopSubdivide(merged.mesh, smoothLevels);
+        merged.mesh = loopSubdivide(merged.mesh, smoothLevels, &gInterrupted);
     }
+    if (gInterrupted) throw CancelledError();  // before the printability check of a large mesh
     const PrintabilityReport printability = printabilityReport(merged.mesh);
     if (gInterrupted) throw CancelledError();
 

@@ -3,6 +3,7 @@
 zm_add_qtest(test_mesh_io        SOURCES test_mesh_io.cpp        LIBS zm_io LABELS io)
 zm_add_qtest(test_mesh_malformed SOURCES test_mesh_malformed.cpp LIBS zm_io LABELS io)
 zm_add_qtest(test_atomic_file    SOURCES test_atomic_file.cpp    LIBS zm_io LABELS io)
+zm_add_qtest(test_mesh_limits    SOURCES test_mesh_limits.cpp    LIBS zm_io LABELS io reliability)
 
 # libFuzzer harness for the readers: needs Clang. Configure with
 #   -DCMAKE_CXX_COMPILER=clang++ -DZM_IO_FUZZER=ON

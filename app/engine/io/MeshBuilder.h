@@ -5,6 +5,7 @@
 #include "core/Error.h"
 #include "geometry/TriangleMesh.h"
 #include "io/MeshIO.h"
+#include "io/MeshLimits.h"
 
 #include <cstddef>
 #include <string>

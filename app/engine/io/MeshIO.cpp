@@ -5,8 +5,10 @@
 #include "core/Error.h"
 #include "io/AtomicFile.h"
 #include "io/FormatCodecs.h"
+#include "io/MeshLimits.h"
 
 #include <cmath>
+#include <filesystem>
 
 namespace zm {
 namespace {
@@ -44,6 +46,8 @@ std::string extensionList(bool exportOnly) {
 
 void requireFaces(const TriangleMesh& mesh, const std::string& name) {
     if (mesh.faces.empty()) throw InputError(name, "file contains no faces");
+    // Formats without a declared count (OBJ, ASCII STL, glTF) and triangulated polygons.
+    requireMeshFacesWithinLimit(static_cast<long long>(mesh.faces.size()), name);
 }
 
 void checkWritable(const TriangleMesh& mesh, const std::string& path) {
@@ -72,6 +76,9 @@ std::optional<MeshFormat> formatFromPath(const std::string& path) {
 TriangleMesh readMesh(const std::string& path, MeshImportReport* report) {
     // File problems come before extension problems: "missing" is the better message.
     requireReadableFile(path);
+    std::error_code sizeError;
+    const auto bytes = std::filesystem::file_size(path, sizeError);
+    if (!sizeError) requireMeshFileWithinLimit(static_cast<long long>(bytes), path);
     const std::optional<MeshFormat> format = formatFromPath(path);
     if (!format)
         throw UsageError(path, "unsupported mesh file extension (supported: " + extensionList(false) + ")");

@@ -94,6 +94,7 @@ private:
         if (nv > room / kMinLineBytes || nf > room / kMinLineBytes || (nv + nf) * kMinLineBytes > room)
             fail("header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                  " faces, which cannot fit in the remaining " + std::to_string(room - 1) + " bytes");
+        requireMeshFacesWithinLimit(faceCount_, name_);
         // Valid lines are at least "0 0 0\n" and "3 0 1 2\n": reserve no more than fits.
         mesh_.vertices.reserve(cappedReserve(nv, static_cast<std::size_t>(room), 6));
         mesh_.faces.reserve(cappedReserve(nf, static_cast<std::size_t>(room), 8));

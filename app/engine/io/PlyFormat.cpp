@@ -10,6 +10,7 @@
 #include "io/PlyHeader.h"
 #include "io/TextScanner.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -175,6 +176,8 @@ const char* encodingName(PlyEncoding encoding) {
 
 TriangleMesh readPly(std::string_view bytes, const std::string& name, MeshImportReport& report) {
     const PlyHeader header = parsePlyHeader(bytes, name);
+    requireMeshFacesWithinLimit(static_cast<long long>(std::min<std::uint64_t>(
+        header.elements[static_cast<std::size_t>(header.faceElement)].count, 1ULL << 62)), name);
     report.format = encodingName(header.encoding);
     TriangleMesh mesh;
     FaceCollector faces(mesh, report);

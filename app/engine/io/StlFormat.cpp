@@ -43,6 +43,7 @@ TriangleMesh readBinary(std::string_view bytes, const std::string& name, MeshImp
     report.format = "STL (binary)";
     const std::uint64_t n = declaredTriangles(bytes);
     if (n * 3 > static_cast<std::uint64_t>(kMaxVertices)) throwInput(name, "too many triangles (" + std::to_string(n) + ")");
+    requireMeshFacesWithinLimit(static_cast<long long>(n), name);
     TriangleMesh mesh;
     mesh.faces.reserve(static_cast<std::size_t>(n));
     VertexWelder welder(mesh, static_cast<std::size_t>(3 * n));
