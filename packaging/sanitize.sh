@@ -16,7 +16,7 @@ JOBS="${ZM_JOBS:-$(nproc)}"
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
 export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 
-TESTS_DEFAULT=(test_mesh_io test_mesh_malformed test_atomic_file test_shape_formats
+TESTS_DEFAULT=(test_mesh_io test_mesh_malformed test_atomic_file test_mesh_limits test_shape_formats
                test_mesh_validation test_plugin_host test_base_deformation)
 read -r -a TARGETS <<< "${ZM_SANITIZE_TARGETS:-${TESTS_DEFAULT[*]}}"
 TEST_RE="${ZM_SANITIZE_TESTS:-^($(IFS='|'; echo "${TESTS_DEFAULT[*]}"))\$}"
