@@ -87,6 +87,9 @@ void TestKillWhileSaving::checkLitter(const QString& dir, const QString& name) {
         QVERIFY2(e.startsWith(QLatin1Char('.') + name + QStringLiteral(".tmp-")), qPrintable(e));
         QVERIFY(!e.endsWith(QStringLiteral(".zoomorph")));
     }
+    // What File > Open and the recovery scan list ("*.zoomorph", "session-*.zoomorph"),
+    // hidden files included: only the project.
+    QCOMPARE(QDir(dir).entryList({QStringLiteral("*.zoomorph")}, QDir::Files | QDir::Hidden), QStringList{name});
 }
 
 void TestKillWhileSaving::exitAtEveryStep() {
