@@ -51,6 +51,10 @@ public:
         d->contents_.result = std::move(r);
         emit d->resultChanged();
     }
+    static void setSetup(ProjectDocument* d, const DesignSetup& s) {
+        d->contents_.setup = s;
+        emit d->designSetupChanged();
+    }
     static void segmentationEdited(ProjectDocument* d, const QString& id) {
         emit d->segmentationEdited(id);
         emit d->shapeEdited(id);
@@ -245,6 +249,7 @@ SetResultCommand::SetResultCommand(ProjectDocument* doc, std::shared_ptr<const D
     if (new_)
         setText(new_->origin == QLatin1String("refine")    ? tr("Refine %1 + %2 from a search node").arg(new_->baseName, new_->animalName)
                 : new_->origin == QLatin1String("control") ? tr("Merge the controlled base shape of %1 + %2").arg(new_->baseName, new_->animalName)
+                : new_->origin == QLatin1String("pose")    ? tr("Refine %1 + %2 from the pose").arg(new_->baseName, new_->animalName)
                                                            : tr("Design %1 + %2").arg(new_->baseName, new_->animalName));
     else
         setText(tr("Remove the design result"));
@@ -253,6 +258,17 @@ SetResultCommand::SetResultCommand(ProjectDocument* doc, std::shared_ptr<const D
 void SetResultCommand::redo() { DocumentEditor::setResult(doc_, new_); }
 
 void SetResultCommand::undo() { DocumentEditor::setResult(doc_, old_); }
+
+// ---- SetDesignSetupCommand
+
+SetDesignSetupCommand::SetDesignSetupCommand(ProjectDocument* doc, DesignSetup setup, const QString& text)
+    : doc_(doc), old_(doc->designSetup()), new_(std::move(setup)) {
+    setText(text);
+}
+
+void SetDesignSetupCommand::redo() { DocumentEditor::setSetup(doc_, new_); }
+
+void SetDesignSetupCommand::undo() { DocumentEditor::setSetup(doc_, old_); }
 
 // ---- PaintSalienceCommand
 

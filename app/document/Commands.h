@@ -123,6 +123,18 @@ private:
     std::shared_ptr<const DesignResult> old_, new_;
 };
 
+/// Replaces the design set-up (further animals, pinned handles).
+class SetDesignSetupCommand : public QUndoCommand {
+public:
+    SetDesignSetupCommand(ProjectDocument* doc, DesignSetup setup, const QString& text);
+    void redo() override;
+    void undo() override;
+
+private:
+    ProjectDocument* doc_;
+    DesignSetup old_, new_;
+};
+
 /// Paints visual salience (Section 6.3) onto faces: each face's override is set so that
 /// Shape::faceSalient(f) == salient (an override that only repeats its segment's salience
 /// is dropped). The design's salience energy E_s (Eq. 6) reads the same faceSalient.

@@ -14,6 +14,7 @@
 #include <QtConcurrent>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 namespace zm::doc {
@@ -62,7 +63,37 @@ QStringList removalLines(const DesignProblem& problem, const MergeStats& stats, 
 }
 
 // Stage ranges of the progress bar (percent).
-constexpr int kPrepare = 2, kSearch = 10, kRefine = 30, kDeform = 75, kMerge = 80, kDone = 100;
+constexpr int kPrepare = 2, kSearch = 10, kRefine = 30, kDeform = 75, kMore = 78, kMerge = 80, kDone = 100;
+
+/// φ with the pins: the pinned handles at their positions and listed in pinnedHandles.
+Configuration withPins(Configuration phi, const std::map<int, Vec3>& pins) {
+    for (const auto& [h, position] : pins) {
+        phi.animalHandles[static_cast<std::size_t>(h)] = position;
+        if (std::find(phi.pinnedHandles.begin(), phi.pinnedHandles.end(), h) == phi.pinnedHandles.end())
+            phi.pinnedHandles.push_back(h);
+    }
+    return phi;
+}
+
+void checkPins(const std::map<int, Vec3>& pins, int handles, const std::string& animal) {
+    for (const auto& [h, position] : pins)
+        if (h < 0 || h >= handles)
+            throw UsageError("", "a pinned handle (" + std::to_string(h) + ") does not exist: the animal '" + animal + "' has " +
+                                     std::to_string(handles) + " handles");
+}
+
+AnimalReport reportOf(const DesignProblem& problem, const QString& id, const Configuration& phi, double searched,
+                      double refined, int generations) {
+    AnimalReport a;
+    a.id = id;
+    a.name = QString::fromStdString(problem.animal().name);
+    a.searchedEnergy = searched;
+    a.refinedEnergy = refined;
+    a.generations = generations;
+    a.correspondence = DesignSession::pairsText(problem, phi.correspondence);
+    a.configuration = QString::fromStdString(configurationToJson(phi));
+    return a;
+}
 
 template <typename SharedT>
 void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> plugins, std::shared_ptr<SharedT> shared,
@@ -73,9 +104,14 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
     auto stage = [&](int percent, const QString& text) {
         if (promise.isCanceled()) cancel->store(true);
         promise.setProgressValueAndText(percent, text);
+        shared->checkpoint();  // waits here while paused
         if (cancel->load()) throw CancelledError();
     };
     std::lock_guard lock(plugins->mutex());
+    struct Release {  // sessions retired while this job held the plugins die under the lock
+        PluginService* p;
+        ~Release() { p->releaseRetired(); }
+    } release{plugins.get()};
     try {
         std::shared_ptr<const DesignProblem> problem;
         std::shared_ptr<const CorrespondenceSearchResult> search;
@@ -89,6 +125,8 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
         options.threads = request.threads;
         options.maxGenerations = request.generations;
         options.weights = request.weights;
+        options.pinnedHandles = request.pinnedHandles;
+        QString animalText;  // "horse" / "cat" in the progress texts of several animals
         auto onProgress = [&](const OptimizerProgress& p) {
             if (p.stage == "refine") {
                 {
@@ -97,14 +135,14 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
                 }
                 const int steps = std::max(1, p.steps);
                 stage(kRefine + (kDeform - kRefine) * p.step / steps,
-                      tr("Refining: generation %1 of at most %2, E = %3")
+                      tr("Refining%4: generation %1 of at most %2, E = %3")
                           .arg(p.step)
                           .arg(p.steps)
-                          .arg(QString::number(p.bestEnergy, 'g', 5)));
+                          .arg(QString::number(p.bestEnergy, 'g', 5), animalText));
             } else {
                 const int steps = std::max(1, p.steps);
                 stage(kSearch + (kRefine - kSearch) * std::min(p.step, steps) / steps,
-                      tr("Searching: %1 of %2 candidates").arg(p.step).arg(p.steps));
+                      tr("Searching%3: %1 of %2 candidates").arg(p.step).arg(p.steps).arg(animalText));
             }
         };
         if (request.session) {
@@ -124,12 +162,28 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
                 refinedEnergy = evaluator.evaluate(refined, request.weights).total;
                 evaluations = 2;
             } else {
-                origin = QStringLiteral("refine");
-                startNode = request.startNode;
-                if (startNode < 0 || startNode >= static_cast<int>(search->nodes.size()))
-                    throw UsageError("no such node of the cached search");
-                const Configuration& start = search->nodes[startNode].phi;
-                stage(kRefine, tr("Refining from search node %1…").arg(startNode));
+                Configuration start;
+                if (request.fromPose) {
+                    // "Refine from this pose": the result's configuration with the pins moved.
+                    origin = QStringLiteral("pose");
+                    startNode = request.session->startNode;
+                    checkPins(request.pinnedHandles, static_cast<int>(request.session->configuration.animalHandles.size()),
+                              problem->animal().name);
+                    start = withPins(request.session->configuration, request.pinnedHandles);
+                    stage(kRefine, QCoreApplication::translate("zm::doc::DesignJob", "Refining from the pose (%n pinned handle(s))…",
+                                                              nullptr, static_cast<int>(request.pinnedHandles.size())));
+                } else {
+                    origin = QStringLiteral("refine");
+                    startNode = request.startNode;
+                    if (startNode < 0 || startNode >= static_cast<int>(search->nodes.size()))
+                        throw UsageError("no such node of the cached search");
+                    start = search->nodes[startNode].phi;
+                    if (!request.pinnedHandles.empty()) {
+                        checkPins(request.pinnedHandles, static_cast<int>(start.animalHandles.size()), problem->animal().name);
+                        start = withPins(std::move(start), request.pinnedHandles);
+                    }
+                    stage(kRefine, tr("Refining from search node %1…").arg(startNode));
+                }
                 DesignOptimizer optimizer(*problem, plugins->host(), options);
                 if (dm > 0) optimizer.pool().setDeformationNormalizer(dm);
                 OptimizerResult opt;
@@ -148,6 +202,8 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
             problem = std::make_shared<const DesignProblem>(request.base, request.animal, problemOptions);
             stage(kSearch, tr("Searching correspondences and placements…"));
             DesignOptimizer optimizer(*problem, plugins->host(), options);
+            if (!request.pinnedHandles.empty())
+                checkPins(request.pinnedHandles, optimizer.pool()[0].handleCount(), problem->animal().name);
             OptimizerResult opt = optimizer.run(onProgress, cancel);
             refined = opt.refined;
             searchedEnergy = opt.searchedEnergy.total;
@@ -163,7 +219,6 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
         const TriangleMesh animal = deformedFullAnimal(*problem, plugins->host(), refined);
         const Shape base = deformedFullBase(*problem, refined);
 
-        stage(kMerge, tr("Merging (removals, volumetric union, seam smoothing)…"));
         MergeInputs in;
         in.base = base.mesh;
         in.baseFaceSegments = base.faceSegments;
@@ -171,13 +226,48 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
         in.animals = {animal};
         in.removeBaseSegments = request.removeBaseSegments;
         in.automaticRemovals = request.automaticRemovals;
-        if (request.automaticRemovals) {
-            in.animalFaceSegments = {problem->animal().faceSegments};
-            std::vector<std::pair<int, int>> pairs = refined.correspondence;
-            if (pairs.empty() && startNode >= 0 && startNode < static_cast<int>(search->nodes.size()))
-                pairs = search->nodes[startNode].pairs;
-            in.correspondences = {pairs};
+        std::vector<std::pair<int, int>> pairs = refined.correspondence;
+        if (pairs.empty() && startNode >= 0 && startNode < static_cast<int>(search->nodes.size()))
+            pairs = search->nodes[startNode].pairs;
+        in.animalFaceSegments = {problem->animal().faceSegments};
+        in.correspondences = {pairs};
+
+        auto result = std::make_shared<DesignResult>();
+        const QString firstId = request.animalId;
+        result->animals.push_back(reportOf(*problem, firstId, refined, searchedEnergy, refinedEnergy, generations));
+        for (const auto& [h, position] : request.pinnedHandles) result->pins.emplace_back(h, position);
+
+        // Several animals (Fig. 19a): each later one against the base the earlier ones left.
+        std::vector<int> taken;
+        for (const auto& [a, b] : pairs) taken.push_back(b);
+        for (std::size_t k = 0; k < request.moreAnimals.size(); ++k) {
+            const DesignAnimal& extra = request.moreAnimals[k];
+            animalText = QStringLiteral(" (%1)").arg(QString::fromStdString(extra.shape.name));
+            stage(kMore, tr("Designing animal %1 of %2 (%3) against the deformed base…")
+                             .arg(k + 2)
+                             .arg(request.moreAnimals.size() + 1)
+                             .arg(QString::fromStdString(extra.shape.name)));
+            DesignProblem next(base, extra.shape, problem->options());
+            OptimizerOptions o = options;
+            o.freezeBaseScales = true;
+            o.excludedBaseSegments = taken;
+            o.pinnedHandles.clear();  // the pins belong to the first animal
+            DesignOptimizer nextOptimizer(next, plugins->host(), o);
+            const OptimizerResult r = nextOptimizer.run(onProgress, cancel);
+            in.animals.push_back(deformedFullAnimal(next, plugins->host(), r.refined));
+            in.animalFaceSegments.push_back(next.animal().faceSegments);
+            in.correspondences.push_back(r.refined.correspondence);
+            for (const auto& [a, b] : r.refined.correspondence) taken.push_back(b);
+            result->animals.push_back(reportOf(next, extra.id, r.refined, r.searchedEnergy.total, r.refinedEnergy.total,
+                                               r.generations));
+            evaluations += r.evaluations;
         }
+        if (!in.automaticRemovals) {
+            in.animalFaceSegments.clear();
+            in.correspondences.clear();
+        }
+
+        stage(kMerge, tr("Merging (removals, volumetric union, seam smoothing)…"));
         MergeOptions mergeOptions;
         mergeOptions.voxelSize = request.voxelSize;
         MergeResult merged = mergeVolumetric(
@@ -190,7 +280,6 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
         removeSmallComponents(merged.mesh, 0.005);
         const PrintabilityReport printability = printabilityReport(merged.mesh);
 
-        auto result = std::make_shared<DesignResult>();
         result->baseId = request.baseId;
         result->animalId = request.animalId;
         result->baseName = QString::fromStdString(problem->base().name);
@@ -213,6 +302,7 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
         session->configuration = refined;
         session->startNode = startNode;
         session->weights = request.weights;
+        session->plugins = plugins;
         result->session = session;
         result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         out.result = result;
@@ -232,6 +322,23 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
 }
 }  // namespace
 
+void DesignJob::Shared::checkpoint() {
+    std::unique_lock l(mutex);
+    ++steps;
+    if (!pause || cancel.load()) return;
+    waiting = true;
+    wake.wait(l, [this] { return !pause || cancel.load(); });
+    waiting = false;
+}
+
+void DesignJob::Shared::setPaused(bool on) {
+    {
+        std::lock_guard l(mutex);
+        pause = on;
+    }
+    wake.notify_all();
+}
+
 DesignJob::DesignJob(std::shared_ptr<PluginService> plugins, QObject* parent)
     : QObject(parent), plugins_(std::move(plugins)), shared_(std::make_shared<Shared>()) {
     qRegisterMetaType<DesignJobResult>();
@@ -242,6 +349,7 @@ DesignJob::~DesignJob() {
     if (watcher_) {
         watcher_->disconnect(this);
         shared_->cancel = true;
+        shared_->setPaused(false);  // wakes a paused worker so that it can run out
         QFutureWatcher<DesignJobResult>* old = watcher_.release();
         if (old->isFinished()) delete old;
         else connect(old, &QFutureWatcher<DesignJobResult>::finished, old, &QObject::deleteLater);
@@ -253,9 +361,36 @@ std::vector<double> DesignJob::history() const {
     return shared_->history;
 }
 
+bool DesignJob::pause() {
+    if (!running_ || paused_) return false;
+    paused_ = true;
+    shared_->setPaused(true);
+    emit pausedChanged(true);
+    return true;
+}
+
+bool DesignJob::resume() {
+    if (!running_ || !paused_) return false;
+    paused_ = false;
+    shared_->setPaused(false);
+    emit pausedChanged(false);
+    return true;
+}
+
+bool DesignJob::isWaiting() const {
+    std::lock_guard lock(shared_->mutex);
+    return shared_->waiting;
+}
+
+long long DesignJob::steps() const {
+    std::lock_guard lock(shared_->mutex);
+    return shared_->steps;
+}
+
 bool DesignJob::start(DesignRequest request) {
     if (running_) return false;
     running_ = true;
+    paused_ = false;
     shared_ = std::make_shared<Shared>();  // a cancelled run keeps its own flag
     watcher_ = std::make_unique<QFutureWatcher<DesignJobResult>>();
     QFutureWatcher<DesignJobResult>* w = watcher_.get();
@@ -264,6 +399,7 @@ bool DesignJob::start(DesignRequest request) {
     connect(w, &QFutureWatcher<DesignJobResult>::finished, this, [this, w] {
         if (w != watcher_.get()) return;
         running_ = false;
+        paused_ = false;
         DesignJobResult r;
         if (w->future().resultCount() > 0) r = w->future().result();
         else r.status = DesignJobResult::Status::Cancelled;
@@ -278,6 +414,10 @@ void DesignJob::cancel() {
     if (!running_) return;
     running_ = false;
     shared_->cancel = true;
+    shared_->setPaused(false);  // a paused worker wakes, sees the flag and stops
+    const bool wasPaused = paused_;
+    paused_ = false;
+    if (wasPaused) emit pausedChanged(false);
     watcher_->future().cancel();
     QFutureWatcher<DesignJobResult>* old = watcher_.release();
     old->disconnect(this);

@@ -10,6 +10,14 @@
 // cancel flag (checked between search nodes, generations and merge stages): the GUI gets
 // `finished(Cancelled)` at once and the worker's late result is dropped. Every engine or
 // plugin failure becomes `finished(Failed)` with its message.
+//
+// Pause: the worker stops at its next safe point — after a batch of search nodes or a
+// CMA-ES generation, between merge stages — and waits there without evaluating anything
+// until resume() (it continues from the same state: the same seed gives the same design
+// as a run never paused, as long as the search's 60 s time budget is not the limit) or
+// cancel(). Several animals (Fig. 19a, DesignRequest::moreAnimals): each later animal is
+// searched and refined against the base the earlier ones left (base scales frozen, base
+// segments already paired excluded), as `zoomorph design --animal A --animal B` does.
 #include "document/DesignResult.h"
 #include "document/DesignSession.h"
 #include "document/EnergyJob.h"
@@ -19,12 +27,20 @@
 #include <QString>
 
 #include <atomic>
+#include <condition_variable>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <vector>
 
 namespace zm::doc {
+
+/// A further animal of a design with several animals.
+struct DesignAnimal {
+    zm::Shape shape;
+    QString id;  ///< project id, copied into the report
+};
 
 struct DesignRequest {
     zm::Shape base, animal;
@@ -43,6 +59,13 @@ struct DesignRequest {
     std::optional<Configuration> mergeOnly;
     std::vector<int> removeBaseSegments;  ///< base segments the user removes (MergeInputs)
     bool automaticRemovals = false;       ///< the three conditions of Sec. 7.3
+    /// Pose constraints (Section 9): animal handles held at these positions (base frame)
+    /// in the search and the refinement of the first animal.
+    std::map<int, zm::Vec3> pinnedHandles;
+    /// With `session`: refine the session's configuration with the pinned handles moved
+    /// to their positions ("Refine from this pose") instead of a search node.
+    bool fromPose = false;
+    std::vector<DesignAnimal> moreAnimals;  ///< designed after the first, in this order
 };
 
 struct DesignJobResult {
@@ -63,24 +86,43 @@ public:
     bool start(DesignRequest request);
     void cancel();
     bool isRunning() const { return running_; }
+    /// Asks the worker to stop at its next safe point; false when nothing runs or it is
+    /// paused already.
+    bool pause();
+    /// Continues a paused run from where it stopped; false when it is not paused.
+    bool resume();
+    bool isPaused() const { return running_ && paused_; }
+    /// True while the worker actually waits at a safe point (a moment after pause()).
+    bool isWaiting() const;
+    /// Safe points (search batches, generations, stages) the worker has passed in this run:
+    /// it does not change while the worker waits.
+    long long steps() const;
     /// Best energy per refinement generation of the running (or last) job.
     std::vector<double> history() const;
 
 signals:
     void started();
+    void pausedChanged(bool paused);
     void progress(int percent, const QString& stage);
     void finished(const zm::doc::DesignJobResult& result);
 
 private:
     struct Shared {
         std::atomic<bool> cancel{false};
-        mutable std::mutex mutex;
+        mutable std::mutex mutex;  // history, the pause state
         std::vector<double> history;
+        std::condition_variable wake;
+        bool pause = false, waiting = false;
+        long long steps = 0;
+        /// At a safe point: counts it and waits while paused (until resume or cancel).
+        void checkpoint();
+        void setPaused(bool on);
     };
     std::shared_ptr<PluginService> plugins_;
     std::unique_ptr<QFutureWatcher<DesignJobResult>> watcher_;
     std::shared_ptr<Shared> shared_;
     bool running_ = false;
+    bool paused_ = false;
 };
 
 }  // namespace zm::doc

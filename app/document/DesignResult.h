@@ -16,6 +16,15 @@ namespace zm::doc {
 
 struct DesignSession;
 
+/// One animal of a design (several animals: Fig. 19a), for the per-animal report.
+struct AnimalReport {
+    QString id, name;                ///< the project shape and its name at the time
+    double searchedEnergy = 0, refinedEnergy = 0;
+    int generations = 0;
+    QString correspondence;          ///< "torso→seat, ..." with segment names
+    QString configuration;           ///< its refined configuration, JSON text
+};
+
 struct DesignResult {
     QString baseId, animalId;        ///< the project shapes it was designed from
     QString baseName, animalName;    ///< their names at the time (for display)
@@ -31,6 +40,12 @@ struct DesignResult {
     QStringList problems;            ///< printability problems of the mesh (empty: printable)
     QString origin;                  ///< how it was made: empty (Run design), "refine", "control"
     QStringList removals;            ///< one line per base removal decision of the merge
+    /// Every animal merged, the first one (animalId) first; the later ones were designed
+    /// against the base as the earlier ones left it. Empty in results saved before
+    /// several animals existed (then the one animal is animalId).
+    std::vector<AnimalReport> animals;
+    /// Pose constraints the refinement held (handle index → position, base frame).
+    std::vector<std::pair<int, zm::Vec3>> pins;
     /// The problem, cached search and configuration behind it (not in the project file:
     /// null after reopening). Used by re-selection, "Refine from this" and base control.
     std::shared_ptr<DesignSession> session;

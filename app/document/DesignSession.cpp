@@ -1,5 +1,6 @@
 #include "document/DesignSession.h"
 
+#include "document/EnergyJob.h"
 #include "energy/DesignProblem.h"
 #include "optimize/BaseShapeControl.h"
 
@@ -21,7 +22,22 @@ QString segmentName(const Shape& shape, int id) {
 }  // namespace
 
 DesignSession::DesignSession() = default;
-DesignSession::~DesignSession() = default;
+DesignSession::~DesignSession() {
+    if (!evaluator_ || !plugins) return;
+    // Destroyed under the plugin mutex (now, or by the job that holds it). The problem
+    // goes along: the evaluator and the control refer to it.
+    struct Retired {
+        std::shared_ptr<const DesignProblem> problem;
+        std::unique_ptr<EnergyEvaluator> evaluator;
+        std::unique_ptr<BaseShapeControl> control;
+        ~Retired() { control.reset(), evaluator.reset(); }
+    };
+    auto r = std::make_shared<Retired>();
+    r->problem = problem;
+    r->evaluator = std::move(evaluator_);
+    r->control = std::move(control_);
+    plugins->retire(std::move(r));
+}
 
 int DesignSession::selectedNode(const EnergyWeights& w) const {
     if (!search) return -1;
@@ -33,9 +49,14 @@ QString DesignSession::correspondenceText(int node) const {
     const CorrespondenceNode& n = search->nodes[node];
     if (n.pairs.empty())
         return n.placement ? tr("rigid placement (no segment pairs)") : tr("no segment pairs, turn %1×90°").arg(n.turn);
+    return pairsText(*problem, n.pairs);
+}
+
+QString DesignSession::pairsText(const DesignProblem& problem, const std::vector<std::pair<int, int>>& pairs) {
+    if (pairs.empty()) return tr("rigid placement (no segment pairs)");
     QStringList parts;
-    for (const auto& [a, b] : n.pairs)
-        parts << QStringLiteral("%1→%2").arg(segmentName(problem->animal(), a), segmentName(problem->base(), b));
+    for (const auto& [a, b] : pairs)
+        parts << QStringLiteral("%1→%2").arg(segmentName(problem.animal(), a), segmentName(problem.base(), b));
     return parts.join(QStringLiteral(", "));
 }
 

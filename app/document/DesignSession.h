@@ -14,6 +14,10 @@
 //
 // Thread: the problem and the search are immutable and may be shared with a worker; the
 // base-control state is for the GUI thread only, used while holding the plugin mutex.
+// The session may die on any thread while a job holds the plugins (the user changes the
+// base, undoes the result, closes the project during a run): its evaluator is then handed
+// to PluginService::retire and destroyed by the job under the plugin mutex, never
+// concurrently with the job's own use of the plugins.
 #include "energy/Configuration.h"
 #include "energy/EnergyEvaluator.h"
 #include "optimize/CorrespondenceSearch.h"
@@ -32,6 +36,8 @@ class PluginHost;
 
 namespace zm::doc {
 
+class PluginService;
+
 struct DesignSession {
     DesignSession();
     ~DesignSession();
@@ -41,12 +47,17 @@ struct DesignSession {
     Configuration configuration;  ///< what the result was merged from
     int startNode = -1;           ///< the search node the refinement started from
     EnergyWeights weights;        ///< the weights of the run
+    /// The plugins the base-control evaluator uses (set by DesignJob); null: destroyed
+    /// directly (sessions made by hand in tests, without plugins).
+    std::shared_ptr<PluginService> plugins;
 
     /// The node `weights` select from the cached energies (-1: none feasible).
     int selectedNode(const EnergyWeights& weights) const;
     /// "torso→back, leg-0→leg-1" with the shapes' segment names; a rigid placement or a
     /// root without pairs is described as such.
     QString correspondenceText(int node) const;
+    /// The same for any (animal segment, base segment) pairs of `problem`.
+    static QString pairsText(const DesignProblem& problem, const std::vector<std::pair<int, int>>& pairs);
 
     struct ControlOutcome {
         Configuration phi;

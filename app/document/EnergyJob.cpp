@@ -33,6 +33,10 @@ void evaluate(QPromise<EnergyResult>& promise, std::shared_ptr<PluginService> pl
         return !promise.isCanceled();
     };
     std::lock_guard lock(plugins->mutex());
+    struct Release {  // objects retired while this job held the plugins die under the lock
+        PluginService* p;
+        ~Release() { p->releaseRetired(); }
+    } release{plugins.get()};
     try {
         if (!stage(5, tr("Preparing the design problem (placement, proxies, deformation model)…"))) return;
         ProblemOptions options;
@@ -73,7 +77,37 @@ PluginService::PluginService(const QStringList& extraFolders) : host_(std::make_
     host_->loadFrom(paths);
 }
 
-PluginService::~PluginService() = default;
+PluginService::~PluginService() {
+    std::lock_guard lock(mutex_);
+    releaseRetired();  // before the host they refer to
+}
+
+void PluginService::retire(std::shared_ptr<void> object) {
+    std::unique_lock lock(mutex_, std::try_to_lock);
+    if (lock.owns_lock()) {
+        object.reset();  // nobody uses the plugins: destroy it now
+        releaseRetired();
+        return;
+    }
+    if (!object) return;
+    // A job holds the plugins: its worker destroys the object when it is done.
+    std::lock_guard r(retiredMutex_);
+    retired_.push_back(std::move(object));
+}
+
+void PluginService::releaseRetired() {
+    std::vector<std::shared_ptr<void>> doomed;
+    {
+        std::lock_guard r(retiredMutex_);
+        doomed.swap(retired_);
+    }
+    doomed.clear();
+}
+
+int PluginService::retiredCount() const {
+    std::lock_guard r(retiredMutex_);
+    return static_cast<int>(retired_.size());
+}
 
 QStringList PluginService::describe() {
     std::lock_guard lock(mutex_);

@@ -41,9 +41,22 @@ public:
     /// Lines for plugins that were refused, failed or were disabled.
     QStringList problems();
 
+    /// Hands over an object that uses the plugins (an EnergyEvaluator and what refers to
+    /// it) for destruction under mutex(): destroyed at once when the mutex is free, else
+    /// kept until the holder calls releaseRetired() (every job does before it unlocks).
+    /// retire(nullptr) only collects what is waiting, when the mutex is free.
+    /// Never call it on a thread that holds mutex() (std::mutex is not recursive).
+    void retire(std::shared_ptr<void> object);
+    /// Destroys the retired objects; the caller holds mutex().
+    void releaseRetired();
+    /// Retired objects still waiting for the mutex (for tests and diagnostics).
+    int retiredCount() const;
+
 private:
     std::unique_ptr<PluginHost> host_;
     std::mutex mutex_;
+    mutable std::mutex retiredMutex_;  // guards retired_ only (never held with mutex_ waiting)
+    std::vector<std::shared_ptr<void>> retired_;
 };
 
 struct EnergyRequest {

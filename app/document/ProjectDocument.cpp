@@ -213,6 +213,12 @@ bool ProjectDocument::setResult(std::shared_ptr<const DesignResult> result) {
     return true;
 }
 
+bool ProjectDocument::setDesignSetup(const DesignSetup& setup, const QString& text) {
+    if (setup == contents_.setup) return false;
+    undo_->push(new SetDesignSetupCommand(this, setup, text));
+    return true;
+}
+
 // ---- whole document
 
 void ProjectDocument::clear() { setContents(ProjectContents{}, QString()); }
@@ -235,6 +241,7 @@ void ProjectDocument::setContents(ProjectContents contents, const QString& fileP
     emit baseChanged(contents_.baseId);
     emit animalChanged(contents_.animalId);
     emit resultChanged();
+    emit designSetupChanged();
     for (auto it = contents_.weights.cbegin(); it != contents_.weights.cend(); ++it) emit weightChanged(it.key(), it.value());
     if (pathChanged) emit filePathChanged(filePath_);
     updateModified();

@@ -13,6 +13,7 @@
 // Thread: GUI thread only. Shapes are handed out as const pointers valid until the next
 // mutation that removes them; copy what a background job needs.
 #include "document/DesignResult.h"
+#include "document/DesignSetup.h"
 #include "document/ShapeSource.h"
 
 #include "shape/Shape.h"
@@ -43,6 +44,7 @@ struct ProjectContents {
     QString baseId, animalId;
     QMap<QString, double> weights;  ///< term id -> weight; missing terms weigh kDefaultWeight
     std::shared_ptr<const DesignResult> result;  ///< the last design run, or null
+    DesignSetup setup;  ///< further animals and pinned handles (DesignSetup.h)
 };
 
 class ProjectDocument : public QObject {
@@ -70,6 +72,8 @@ public:
     /// The current design result, or nullptr.
     const DesignResult* result() const { return contents_.result.get(); }
     std::shared_ptr<const DesignResult> resultPointer() const { return contents_.result; }
+    /// Further animals and pinned handles.
+    const DesignSetup& designSetup() const { return contents_.setup; }
     /// A copy of the whole state (what a project file stores).
     ProjectContents contents() const;
 
@@ -102,6 +106,9 @@ public:
     /// Replaces the design result (nullptr: removes it), as one undoable step.
     bool setResult(std::shared_ptr<const DesignResult> result);
 
+    /// Replaces the design set-up as one undoable step named `text` (false: no change).
+    bool setDesignSetup(const DesignSetup& setup, const QString& text);
+
     // ---- whole-document operations (not undoable, clear the history)
     void clear();
     void setContents(ProjectContents contents, const QString& filePath);
@@ -120,6 +127,7 @@ signals:
     void filePathChanged(const QString& path);
     void modifiedChanged(bool modified);
     void resultChanged();                          ///< the design result was set, replaced or removed
+    void designSetupChanged();                     ///< further animals or pins changed
     void contentsReset();                          ///< everything replaced (new / open)
 
 private:

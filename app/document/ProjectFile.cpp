@@ -101,6 +101,34 @@ QString encodeFaces(const std::vector<Tri>& f) {
     return QString::fromLatin1(bytes.toBase64());
 }
 
+QJsonArray pinsToJson(const std::vector<std::pair<int, Vec3>>& pins) {
+    QJsonArray a;
+    for (const auto& [h, p] : pins) {
+        QJsonObject pin;
+        pin.insert(QStringLiteral("handle"), h);
+        pin.insert(QStringLiteral("position"), QJsonArray{p.x(), p.y(), p.z()});
+        a.append(pin);
+    }
+    return a;
+}
+
+QJsonArray animalsToJson(const std::vector<AnimalReport>& animals) {
+    QJsonArray a;
+    for (const AnimalReport& r : animals) {
+        QJsonObject o;
+        o.insert(QStringLiteral("animal"), r.id);
+        o.insert(QStringLiteral("name"), r.name);
+        o.insert(QStringLiteral("afterSearch"), energyValue(r.searchedEnergy));
+        o.insert(QStringLiteral("afterRefinement"), energyValue(r.refinedEnergy));
+        o.insert(QStringLiteral("generations"), r.generations);
+        o.insert(QStringLiteral("correspondence"), r.correspondence);
+        const QJsonDocument config = QJsonDocument::fromJson(r.configuration.toUtf8());
+        o.insert(QStringLiteral("configuration"), config.isObject() ? QJsonValue(config.object()) : QJsonValue());
+        a.append(o);
+    }
+    return a;
+}
+
 QJsonObject resultToJson(const DesignResult& r) {
     QJsonObject o;
     o.insert(QStringLiteral("base"), r.baseId);
@@ -122,6 +150,9 @@ QJsonObject resultToJson(const DesignResult& r) {
     o.insert(QStringLiteral("problems"), QJsonArray::fromStringList(r.problems));
     const QJsonDocument config = QJsonDocument::fromJson(r.configuration.toUtf8());
     o.insert(QStringLiteral("configuration"), config.isObject() ? QJsonValue(config.object()) : QJsonValue());
+    if (!r.origin.isEmpty()) o.insert(QStringLiteral("origin"), r.origin);
+    if (!r.animals.empty()) o.insert(QStringLiteral("animals"), animalsToJson(r.animals));
+    if (!r.pins.empty()) o.insert(QStringLiteral("pins"), pinsToJson(r.pins));
     QJsonObject mesh;
     mesh.insert(QStringLiteral("vertexCount"), r.mesh.vertexCount());
     mesh.insert(QStringLiteral("faceCount"), r.mesh.faceCount());
@@ -324,6 +355,47 @@ ProjectShape shapeFromJson(const Reader& r, const QJsonObject& o, const QString&
     return p;
 }
 
+std::vector<std::pair<int, Vec3>> pinsFromJson(const Reader& r, const QJsonValue& v, const QString& path) {
+    std::vector<std::pair<int, Vec3>> pins;
+    const QJsonArray a = r.array(v, path);
+    for (qsizetype i = 0; i < a.size(); ++i) {
+        const QString pp = at(path, i);
+        const QJsonObject pin = r.object(a.at(i), pp);
+        const int h = r.integer(pin.value(QStringLiteral("handle")), at(pp, QStringLiteral("handle")));
+        if (h < 0) r.fail(at(pp, QStringLiteral("handle")), tr("must not be negative"));
+        const QString xp = at(pp, QStringLiteral("position"));
+        const QJsonArray x = r.array(pin.value(QStringLiteral("position")), xp);
+        if (x.size() != 3) r.fail(xp, tr("expected three numbers"));
+        Vec3 p;
+        for (int k = 0; k < 3; ++k) p[k] = r.number(x.at(k), at(xp, k));
+        if (!p.allFinite()) r.fail(xp, tr("expected finite numbers"));
+        pins.emplace_back(h, p);
+    }
+    return pins;
+}
+
+std::vector<AnimalReport> animalsFromJson(const Reader& r, const QJsonValue& v, const QString& path, const QSet<QString>& ids) {
+    std::vector<AnimalReport> out;
+    const QJsonArray a = r.array(v, path);
+    for (qsizetype i = 0; i < a.size(); ++i) {
+        const QString ap = at(path, i);
+        const QJsonObject o = r.object(a.at(i), ap);
+        AnimalReport rep;
+        rep.id = r.string(o.value(QStringLiteral("animal")), at(ap, QStringLiteral("animal")));
+        if (!ids.contains(rep.id))
+            r.fail(at(ap, QStringLiteral("animal")), tr("refers to shape \"%1\", which the project does not have").arg(rep.id));
+        rep.name = r.string(o.value(QStringLiteral("name")), at(ap, QStringLiteral("name")));
+        rep.searchedEnergy = r.energy(o.value(QStringLiteral("afterSearch")), at(ap, QStringLiteral("afterSearch")));
+        rep.refinedEnergy = r.energy(o.value(QStringLiteral("afterRefinement")), at(ap, QStringLiteral("afterRefinement")));
+        rep.generations = r.integer(o.value(QStringLiteral("generations")), at(ap, QStringLiteral("generations")));
+        rep.correspondence = r.string(o.value(QStringLiteral("correspondence")), at(ap, QStringLiteral("correspondence")));
+        const QJsonValue config = o.value(QStringLiteral("configuration"));
+        if (config.isObject()) rep.configuration = QString::fromUtf8(QJsonDocument(config.toObject()).toJson(QJsonDocument::Compact));
+        out.push_back(std::move(rep));
+    }
+    return out;
+}
+
 std::shared_ptr<const DesignResult> resultFromJson(const Reader& r, const QJsonObject& o, const QString& path,
                                                   const QSet<QString>& ids) {
     auto res = std::make_shared<DesignResult>();
@@ -357,6 +429,11 @@ std::shared_ptr<const DesignResult> resultFromJson(const Reader& r, const QJsonO
     const QJsonValue config = o.value(QStringLiteral("configuration"));
     if (config.isObject()) res->configuration = QString::fromUtf8(QJsonDocument(config.toObject()).toJson(QJsonDocument::Compact));
     else if (!config.isNull()) r.fail(at(path, QStringLiteral("configuration")), tr("expected an object"));
+    // Optional (format 1 files before several animals and pose constraints lack them).
+    if (o.contains(QStringLiteral("origin"))) res->origin = r.string(o.value(QStringLiteral("origin")), at(path, QStringLiteral("origin")));
+    if (o.contains(QStringLiteral("animals")))
+        res->animals = animalsFromJson(r, o.value(QStringLiteral("animals")), at(path, QStringLiteral("animals")), ids);
+    if (o.contains(QStringLiteral("pins"))) res->pins = pinsFromJson(r, o.value(QStringLiteral("pins")), at(path, QStringLiteral("pins")));
 
     const QString mp = at(path, QStringLiteral("mesh"));
     const QJsonObject mesh = r.object(o.value(QStringLiteral("mesh")), mp);
@@ -405,6 +482,16 @@ QByteArray serializeProject(const ProjectContents& contents, const QString& proj
     for (auto it = contents.weights.cbegin(); it != contents.weights.cend(); ++it) weights.insert(it.key(), it.value());
     QJsonObject design;
     design.insert(QStringLiteral("weights"), weights);
+    QJsonArray more;  // only shapes the project still has (a closed shape drops out)
+    for (const QString& id : contents.setup.moreAnimals)
+        for (const ProjectShape& s : contents.shapes)
+            if (s.id == id) {
+                more.append(id);
+                break;
+            }
+    if (!more.isEmpty()) design.insert(QStringLiteral("moreAnimals"), more);
+    if (!contents.setup.pins.empty())
+        design.insert(QStringLiteral("pins"), pinsToJson({contents.setup.pins.begin(), contents.setup.pins.end()}));
     root.insert(QStringLiteral("design"), design);
     if (contents.result) root.insert(QStringLiteral("result"), resultToJson(*contents.result));
     if (recovery) {
@@ -466,6 +553,18 @@ ProjectContents parseProject(const QByteArray& json, const QString& projectPath,
                 c.weights.insert(it.key(), v);
             }
         }
+        if (design.contains(QStringLiteral("moreAnimals"))) {
+            const QJsonArray more = r.array(design.value(QStringLiteral("moreAnimals")), QStringLiteral("design.moreAnimals"));
+            for (qsizetype i = 0; i < more.size(); ++i) {
+                const QString mp = at(QStringLiteral("design.moreAnimals"), i);
+                const QString id = r.string(more.at(i), mp);
+                if (!ids.contains(id)) r.fail(mp, tr("refers to shape \"%1\", which the project does not have").arg(id));
+                c.setup.moreAnimals << id;
+            }
+        }
+        if (design.contains(QStringLiteral("pins")))
+            for (const auto& [h, p] : pinsFromJson(r, design.value(QStringLiteral("pins")), QStringLiteral("design.pins")))
+                c.setup.pins[h] = p;
     }
     if (root.contains(QStringLiteral("result")) && !root.value(QStringLiteral("result")).isNull())
         c.result = resultFromJson(r, r.object(root.value(QStringLiteral("result")), QStringLiteral("result")),

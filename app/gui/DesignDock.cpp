@@ -1,9 +1,13 @@
 #include "gui/DesignDock.h"
 
+#include "gui/AnimalsPanel.h"
+#include "gui/PosePanel.h"
+
 #include "document/DesignTerms.h"
 #include "document/Log.h"
 #include "document/ProjectDocument.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -21,6 +25,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "pluginhost/PluginHost.h"
@@ -156,7 +161,12 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     cancelDesign_ = new QPushButton(QIcon(QStringLiteral(":/icons/cancel.svg")), tr("Cancel"), run);
     cancelDesign_->setObjectName(QStringLiteral("cancelDesignButton"));
     cancelDesign_->setEnabled(false);
+    pauseDesign_ = new QPushButton(QIcon(QStringLiteral(":/icons/pause.svg")), tr("Pause"), run);
+    pauseDesign_->setObjectName(QStringLiteral("pauseDesignButton"));
+    pauseDesign_->setToolTip(tr("Pause the running design after the current batch, or resume it from there (F8)"));
+    pauseDesign_->setEnabled(false);
     runButtons->addWidget(runDesign_);
+    runButtons->addWidget(pauseDesign_);
     runButtons->addWidget(cancelDesign_);
     rv->addLayout(runButtons);
     designProgress_ = new QProgressBar(run);
@@ -231,6 +241,27 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     removeSegments_->setToolTip(tr("Checked segments of the base are cut away by the next merge"));
     rmv->addWidget(removeSegments_);
     v->insertWidget(4, removals);
+
+    // ---- window actions the dock's buttons share (MainWindow puts them in menu and toolbar)
+    pauseAction_ = new QAction(QIcon(QStringLiteral(":/icons/pause.svg")), tr("&Pause Design"), this);
+    pauseAction_->setObjectName(QStringLiteral("actionPauseDesign"));
+    pauseAction_->setShortcut(QKeySequence(tr("F8")));
+    pauseAction_->setStatusTip(tr("Pause the running search or refinement; press again to resume from the same state"));
+    pauseAction_->setEnabled(false);
+    poseAction_ = new QAction(QIcon(QStringLiteral(":/icons/skeleton.svg")), tr("Pose &Handles"), this);
+    poseAction_->setObjectName(QStringLiteral("actionPoseMode"));
+    poseAction_->setShortcut(QKeySequence(tr("Ctrl+Shift+H")));
+    poseAction_->setCheckable(true);
+    poseAction_->setStatusTip(tr("Show the animal's handles over the result; drag one to pin it in the view plane"));
+    refinePoseAction_ = new QAction(QIcon(QStringLiteral(":/icons/design.svg")), tr("Refine from This &Pose"), this);
+    refinePoseAction_->setObjectName(QStringLiteral("actionRefineFromPose"));
+    refinePoseAction_->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
+    refinePoseAction_->setStatusTip(tr("Refine the result with the pinned handles held where you dropped them, and merge"));
+    refinePoseAction_->setEnabled(false);
+    pose_ = new PosePanel(doc_, poseAction_, refinePoseAction_, w);
+    v->insertWidget(3, pose_);
+    animals_ = new AnimalsPanel(doc_, w);
+    v->insertWidget(2, animals_);
     v->addStretch(1);
     scroll->setWidget(w);
     setWidget(scroll);
@@ -244,10 +275,37 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     connect(job_, &doc::EnergyJob::finished, this, &DesignDock::onFinished);
     connect(runDesign_, &QPushButton::clicked, this, &DesignDock::runDesign);
     connect(cancelDesign_, &QPushButton::clicked, this, &DesignDock::cancelDesign);
+    connect(pauseDesign_, &QPushButton::clicked, this, &DesignDock::togglePause);
+    connect(pauseAction_, &QAction::triggered, this, &DesignDock::togglePause);
+    connect(poseAction_, &QAction::toggled, this, &DesignDock::poseModeChanged);
+    connect(refinePoseAction_, &QAction::triggered, this, &DesignDock::refineFromPose);
+    connect(doc_, &doc::ProjectDocument::designSetupChanged, this, &DesignDock::updateRunActions);
+    connect(doc_, &doc::ProjectDocument::resultChanged, this, &DesignDock::updateRunActions);
+    connect(designJob_, &doc::DesignJob::pausedChanged, this, [this](bool paused) {
+        pauseDesign_->setText(paused ? tr("Resume") : tr("Pause"));
+        pauseAction_->setText(paused ? tr("&Resume Design") : tr("&Pause Design"));
+        if (!designJob_->isRunning()) return;
+        const QString text = paused ? tr("Paused — Resume (F8) continues from here; Cancel stops.") : tr("Resuming…");
+        designStatus_->setText(text);
+        doc::Log::info(paused ? tr("Design paused.") : tr("Design resumed."));
+        emit designProgress(lastPercent_, paused ? tr("Paused") : text, designJob_->history());  // the plot stays
+        if (paused) pauseWatch_->start();
+    });
+    // Progress reports are throttled: once the worker really waits, show its last state.
+    pauseWatch_ = new QTimer(this);
+    pauseWatch_->setInterval(100);
+    connect(pauseWatch_, &QTimer::timeout, this, [this] {
+        if (!designJob_->isPaused()) return pauseWatch_->stop();
+        if (!designJob_->isWaiting()) return;
+        pauseWatch_->stop();
+        emit designProgress(lastPercent_, tr("Paused"), designJob_->history());
+    });
     connect(designJob_, &doc::DesignJob::progress, this, [this](int percent, const QString& stage) {
+        lastPercent_ = percent;
+        const bool paused = designJob_->isPaused();  // the worker's last steps before it stops
         designProgress_->setValue(percent);
-        if (!stage.isEmpty()) designStatus_->setText(stage);
-        emit designProgress(percent, stage, designJob_->history());
+        if (!paused && !stage.isEmpty()) designStatus_->setText(stage);
+        emit designProgress(percent, paused ? tr("Paused") : stage, designJob_->history());
     });
     connect(designJob_, &doc::DesignJob::finished, this, &DesignDock::onDesignFinished);
     connect(doc_, &doc::ProjectDocument::resultChanged, this, &DesignDock::showDesignResult);
@@ -424,18 +482,70 @@ bool DesignDock::startSessionJob(doc::DesignRequest request, const QString& what
     request.weights = currentWeights();
     request.generations = generations_->value();
     request.seed = static_cast<std::uint64_t>(seed_->value());
+    return startJob(std::move(request), what);
+}
+
+bool DesignDock::startJob(doc::DesignRequest request, const QString& what) {
     applyRemovalOptions(request);
+    const doc::DesignSetup& setup = doc_->designSetup();
+    // The pins are positions in the frame of the current result: they hold for the same
+    // base and animal only.
+    const doc::DesignResult* r = doc_->result();
+    if (!setup.pins.empty()) {
+        if (r && r->baseId == request.baseId && r->animalId == request.animalId) request.pinnedHandles = setup.pins;
+        else doc::Log::warning(tr("The pinned handles belong to another base or animal: this run ignores them."));
+    }
+    for (const QString& id : setup.moreAnimals) {
+        const zm::Shape* s = doc_->shape(id);
+        if (!s) {
+            doc::Log::warning(tr("Further animal %1 is no longer in the project: skipped.").arg(id));
+            continue;
+        }
+        if (id == request.animalId) continue;
+        request.moreAnimals.push_back({*s, id});
+    }
     if (!designJob_->start(std::move(request))) return false;
     runDesign_->setEnabled(false);
     refineFrom_->setEnabled(false);
     mergeControl_->setEnabled(false);
     baseStiffness_->setEnabled(false);
     cancelDesign_->setEnabled(true);
+    lastPercent_ = 0;
     designProgress_->setValue(0);
     designStatus_->setText(what);
     doc::Log::info(what);
+    updateRunActions();
     emit designStarted();
     return true;
+}
+
+void DesignDock::updateRunActions() {
+    const bool running = designJob_->isRunning();
+    pauseDesign_->setEnabled(running);
+    pauseAction_->setEnabled(running);
+    if (!running) {
+        pauseDesign_->setText(tr("Pause"));
+        pauseAction_->setText(tr("&Pause Design"));
+    }
+    refinePoseAction_->setEnabled(!running && session() && !doc_->designSetup().pins.empty());
+}
+
+void DesignDock::setCatalog(doc::ShapeCatalog* catalog) { animals_->setCatalog(catalog); }
+
+bool DesignDock::pauseDesign() { return designJob_->pause(); }
+
+bool DesignDock::resumeDesign() { return designJob_->resume(); }
+
+bool DesignDock::togglePause() { return designJob_->isPaused() ? resumeDesign() : pauseDesign(); }
+
+bool DesignDock::refineFromPose() {
+    const doc::DesignResult* r = doc_->result();
+    if (!session() || doc_->designSetup().pins.empty()) return false;
+    doc::DesignRequest request;
+    request.fromPose = true;
+    return startSessionJob(std::move(request), tr("Refining %1 + %2 from the pose (%n pinned handle(s))…", nullptr,
+                                                  static_cast<int>(doc_->designSetup().pins.size()))
+                                                   .arg(r->baseName, r->animalName));
 }
 
 bool DesignDock::refineFromSelection() {
@@ -519,25 +629,18 @@ bool DesignDock::runDesign() {
     request.proxyFaces = proxyFaces_->value();
     request.generations = generations_->value();
     request.seed = static_cast<std::uint64_t>(seed_->value());
-    applyRemovalOptions(request);
-    if (!designJob_->start(std::move(request))) return false;
-    runDesign_->setEnabled(false);
-    refineFrom_->setEnabled(false);
-    mergeControl_->setEnabled(false);
-    baseStiffness_->setEnabled(false);
-    cancelDesign_->setEnabled(true);
-    designProgress_->setValue(0);
-    designStatus_->setText(tr("Designing %1 + %2…")
-                               .arg(QString::fromStdString(doc_->base()->name), QString::fromStdString(doc_->animal()->name)));
-    doc::Log::info(designStatus_->text());
-    emit designStarted();
-    return true;
+    const int more = static_cast<int>(doc_->designSetup().moreAnimals.size());
+    QString what = tr("Designing %1 + %2…").arg(QString::fromStdString(doc_->base()->name), QString::fromStdString(doc_->animal()->name));
+    if (more > 0) what += QLatin1Char(' ') + tr("(and %n further animal(s))", nullptr, more);
+    return startJob(std::move(request), what);
 }
 
 void DesignDock::cancelDesign() { designJob_->cancel(); }
 
 void DesignDock::onDesignFinished(const doc::DesignJobResult& result) {
     cancelDesign_->setEnabled(false);
+    updateRunActions();
+    plugins_->retire(nullptr);  // sessions that died during the run, if the worker missed them
     runDesign_->setEnabled(doc_->base() && doc_->animal());
     for (const QString& p : result.pluginProblems) doc::Log::warning(tr("Plugin: %1").arg(p));
     switch (result.status) {
@@ -563,6 +666,9 @@ void DesignDock::onDesignFinished(const doc::DesignJobResult& result) {
                                .arg(r.mesh.faceCount()));
             for (const QString& p : r.problems) doc::Log::warning(tr("Result: %1").arg(p));
             for (const QString& line : r.removals) doc::Log::info(tr("Merge: %1").arg(line));
+            if (r.animals.size() > 1)
+                for (const doc::AnimalReport& a : r.animals)
+                    doc::Log::info(tr("Animal %1: E %2 → %3 (%4)").arg(a.name, number(a.searchedEnergy), number(a.refinedEnergy), a.correspondence));
             doc_->setResult(result.result);  // one undoable step; shows it
             break;
         }

@@ -15,7 +15,12 @@
 //    scales, the animal following) and shows the deformed proxies in the view; "Merge
 //    this shape" merges the controlled configuration into a new undoable result;
 //  * removal toggles: base segments to remove and the automatic removals of Sec. 7.3 for
-//    the next merge; the merge's decisions go to the Log.
+//    the next merge; the merge's decisions go to the Log;
+//  * pose (Sec. 9, PosePanel): handles pinned by dragging them in the view, "Refine from
+//    this pose" with the pins held;
+//  * several animals (Fig. 19a, AnimalsPanel), designed one after the other;
+//  * Pause / Resume (F8) of a running design: the worker waits at its next safe point
+//    and continues from the same state; Cancel works while paused.
 #include "document/DesignJob.h"
 #include "document/EnergyJob.h"
 
@@ -25,6 +30,7 @@
 #include <memory>
 #include <optional>
 
+class QAction;
 class QCheckBox;
 class QDoubleSpinBox;
 class QListWidget;
@@ -34,12 +40,17 @@ class QPushButton;
 class QSlider;
 class QSpinBox;
 class QTableWidget;
+class QTimer;
 
 namespace zm::doc {
 class ProjectDocument;
+class ShapeCatalog;
 }
 
 namespace zm::gui {
+
+class AnimalsPanel;
+class PosePanel;
 
 class DesignDock : public QDockWidget {
     Q_OBJECT
@@ -65,6 +76,15 @@ public:
     QPushButton* mergeControlButton() const { return mergeControl_; }
     QCheckBox* automaticRemovalsBox() const { return automaticRemovals_; }
     QListWidget* removeSegmentsList() const { return removeSegments_; }
+    QPushButton* pauseDesignButton() const { return pauseDesign_; }
+    /// The window's actions for pause/resume (F8), pose mode (Ctrl+Shift+H) and refine
+    /// from the pose (Ctrl+Shift+O); MainWindow puts them in its menu and toolbar.
+    QAction* pauseAction() const { return pauseAction_; }
+    QAction* poseModeAction() const { return poseAction_; }
+    QAction* refinePoseAction() const { return refinePoseAction_; }
+    PosePanel* posePanel() const { return pose_; }
+    AnimalsPanel* animalsPanel() const { return animals_; }
+    void setCatalog(doc::ShapeCatalog* catalog);
     /// The search node the current weights select from the result's cached search (-1:
     /// no session or no feasible node).
     int selectedNode() const { return selectedNode_; }
@@ -88,6 +108,13 @@ public:
     /// a design runs.
     bool runDesign();
     void cancelDesign();
+    /// Pauses a running design at its next safe point / resumes it; false when impossible.
+    bool pauseDesign();
+    bool resumeDesign();
+    bool togglePause();
+    /// Refines the result's configuration with the pinned handles held and merges; false
+    /// without a session or without pins.
+    bool refineFromPose();
     bool isBusy() const { return job_->isRunning() || designJob_->isRunning(); }
 
     static constexpr int kSliderSteps = 100;  ///< slider units per weight unit
@@ -101,6 +128,8 @@ signals:
     void designFinished(const zm::doc::DesignJobResult& result);
     /// The base-control preview to show in the view (null: show the document's result again).
     void controlPreviewChanged(const zm::TriangleMesh* mesh);
+    /// Pose mode switched (the window shows or hides the draggable handles).
+    void poseModeChanged(bool on);
     /// Something the window should show the user (failure): title, text.
     void problem(const QString& title, const QString& text);
 
@@ -116,6 +145,9 @@ private:
     void updateRemovalList();
     void applyRemovalOptions(doc::DesignRequest& request) const;
     bool startSessionJob(doc::DesignRequest request, const QString& what);
+    /// Adds the document's pins and further animals, then starts the job and shows it.
+    bool startJob(doc::DesignRequest request, const QString& what);
+    void updateRunActions();
     doc::DesignSession* session() const;
     EnergyWeights currentWeights() const;
 
@@ -149,6 +181,14 @@ private:
     QCheckBox* automaticRemovals_;
     QListWidget* removeSegments_;
     QString evaluatedPair_;
+    QPushButton* pauseDesign_;
+    QAction* pauseAction_;
+    QAction* poseAction_;
+    QAction* refinePoseAction_;
+    PosePanel* pose_;
+    AnimalsPanel* animals_;
+    int lastPercent_ = 0;
+    QTimer* pauseWatch_ = nullptr;
 };
 
 }  // namespace zm::gui

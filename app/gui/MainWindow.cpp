@@ -107,6 +107,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
     });
     controller_->showResult();
     connect(design_, &DesignDock::controlPreviewChanged, controller_, &SceneController::showControlPreview);
+    connect(design_, &DesignDock::poseModeChanged, controller_, &SceneController::setPoseMode);
+    design_->setCatalog(catalog_);
     // The monitor shows the document's result (after a run, an undo/redo, or opening a project).
     auto showHistory = [this] {
         if (design_->designJob()->isRunning()) return;
@@ -172,6 +174,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
 MainWindow::~MainWindow() {
     // Views first: they refer to the scene and the document.
     viewport_->setScene(nullptr);
+    delete controller_;  // its handle overlay lives in the scene (destroyed before the children)
+    controller_ = nullptr;
 }
 
 QAction* MainWindow::action(const QString& objectName) const { return findChild<QAction*>(objectName); }
@@ -356,6 +360,7 @@ void MainWindow::createMenus() {
         raiseDock(QStringLiteral("design"));
         design_->runDesign();
     });
+    for (QAction* a : {design_->pauseAction(), design_->poseModeAction(), design_->refinePoseAction()}) design->addAction(a);
     QAction* refineFrom = addAction(design, QStringLiteral("actionRefineFromSelection"), tr("Re&fine from Selected Node"),
                                     QKeySequence(tr("Ctrl+Shift+F")));
     refineFrom->setStatusTip(tr("Refine the correspondence the current weights select in the cached search, and merge it"));
@@ -403,7 +408,9 @@ void MainWindow::createMenus() {
     tools->addSeparator();
     tools->addAction(evaluate);
     tools->addAction(action(QStringLiteral("actionRunDesign")));
+    tools->addAction(design_->pauseAction());
     tools->addAction(action(QStringLiteral("actionCancel")));
+    tools->addAction(design_->poseModeAction());
 }
 
 void MainWindow::createStatusBar() {

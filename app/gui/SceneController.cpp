@@ -5,8 +5,14 @@
 #include "document/Commands.h"
 #include "document/EnergyJob.h"
 #include "document/ProjectDocument.h"
+#include "render/HandleDragger.h"
+#include "render/HandleOverlay.h"
 #include "render/ShapeScene.h"
 #include "render/Viewport.h"
+#include "render/VtkOpenGLWidget.h"
+
+#include "core/Error.h"
+#include "energy/Configuration.h"
 
 #include <QUndoStack>
 
@@ -16,7 +22,14 @@ namespace zm::gui {
 
 SceneController::SceneController(doc::ProjectDocument* document, render::ShapeScene* scene, render::Viewport* viewport,
                                  LabelsDock* labels, QObject* parent)
-    : QObject(parent), doc_(document), scene_(scene), viewport_(viewport), labels_(labels) {
+    : QObject(parent), doc_(document), scene_(scene), viewport_(viewport), labels_(labels),
+      handles_(std::make_unique<render::HandleOverlay>(scene)) {
+    if (viewport_->glWidget()) {
+        dragger_ = new render::HandleDragger(viewport_->glWidget(), scene_, handles_.get(), this);
+        connect(dragger_, &render::HandleDragger::handleDragged, this,
+                [this](int h, const render::HandleOverlay::Point&, const render::HandleOverlay::Point& to) { pinHandle(h, to); });
+    }
+    connect(doc_, &doc::ProjectDocument::designSetupChanged, this, &SceneController::updateHandles);
     connect(doc_, &doc::ProjectDocument::baseChanged, this, [this] {
         clearEvaluation();
         showSlot(render::BaseSlot);
@@ -56,6 +69,49 @@ SceneController::SceneController(doc::ProjectDocument* document, render::ShapeSc
     });
 }
 
+SceneController::~SceneController() = default;
+
+void SceneController::setPoseMode(bool on) {
+    poseMode_ = on;
+    if (dragger_) dragger_->setEnabled(on);
+    updateHandles();
+}
+
+bool SceneController::pinHandle(int handle, const std::array<double, 3>& position) {
+    if (!doc_->result() || handle < 0 || handle >= handles_->count()) return false;
+    doc::DesignSetup setup = doc_->designSetup();
+    setup.pins[handle] = Vec3(position[0], position[1], position[2]);
+    return doc_->setDesignSetup(setup, tr("Pin handle %1 of %2").arg(handle).arg(doc_->result()->animalName));
+}
+
+void SceneController::updateHandles() {
+    const doc::DesignResult* r = doc_->result();
+    std::vector<render::HandleOverlay::Point> points;
+    std::vector<std::pair<int, int>> bones;
+    if (poseMode_ && r && !preview_ && !r->configuration.isEmpty()) {
+        try {
+            const Configuration phi = parseConfigurationJson(r->configuration.toStdString(), "the design result");
+            for (const Vec3& h : phi.animalHandles) points.push_back({h.x(), h.y(), h.z()});
+        } catch (const Error&) {
+            points.clear();  // an unreadable configuration: nothing to pose
+        }
+        const zm::Shape* animal = doc_->shape(r->animalId);
+        if (animal && animal->annotations.lbs && animal->annotations.lbs->skeleton.jointCount() == static_cast<int>(points.size()))
+            for (const Bone& b : animal->annotations.lbs->skeleton.bones) bones.emplace_back(b.parent, b.child);
+    }
+    std::vector<int> pinned;
+    for (const auto& [h, p] : doc_->designSetup().pins)
+        if (h >= 0 && h < static_cast<int>(points.size())) {
+            points[static_cast<std::size_t>(h)] = {p.x(), p.y(), p.z()};
+            pinned.push_back(h);
+        }
+    const double radius = r ? 0.012 * r->mesh.bounds().diagonal().norm() : 0;
+    if (dragger_) dragger_->cancelDrag();
+    handles_->setHandles(std::move(points), std::move(bones), radius);
+    handles_->setPinned(pinned);
+    emit poseHandlesChanged(handles_->count());
+}
+
 void SceneController::showEvaluation(const doc::EnergyResult& result) {
     if (result.status != doc::EnergyResult::Status::Ok || !result.placedAnimal) return;
     scene_->setPlacement(result.placedAnimal.get(), result.animalZones);
@@ -72,6 +128,7 @@ void SceneController::showControlPreview(const zm::TriangleMesh* mesh) {
     preview_ = true;
     scene_->setResult(mesh);
     scene_->setResultVisible(true);
+    updateHandles();  // the preview is another configuration: no handles over it
     emit resultChanged(true);
 }
 
@@ -81,6 +138,7 @@ void SceneController::showResult() {
     const bool had = scene_->hasResult();
     scene_->setResult(r ? &r->mesh : nullptr);
     if (r || had) scene_->resetCamera();
+    updateHandles();
     emit resultChanged(r != nullptr);
 }
 
@@ -123,7 +181,6 @@ void SceneController::brushAt(const render::PickResult& pick) {
         return;
     }
     const int segment = labels_->paintSegment();
-
     bool change = false;
     for (int f : faces) change = change || !s->segmented() || s->faceSegments[static_cast<std::size_t>(f)] != segment;
     if (!change) return;

@@ -22,6 +22,11 @@ if(TARGET zm_studio)
   if(TARGET zm_translations)
     add_dependencies(test_studio_annotate zm_translations)
   endif()
+  # Pose handles dragged in the view, pause/resume, several animals, session lifetime.
+  zm_add_qtest(test_studio_pose SOURCES test_studio_pose.cpp LIBS zm_studio LABELS gui GUI TIMEOUT 1800)
+  if(TARGET zm_plugins)
+    add_dependencies(test_studio_pose zm_plugins)
+  endif()
   # Deliberately broken plugins from the plugin-host tests: the window must survive them.
   # (tests/pluginhost is configured after this folder: test for it by its source.)
   if(EXISTS ${CMAKE_SOURCE_DIR}/tests/pluginhost/CMakeLists.txt)
