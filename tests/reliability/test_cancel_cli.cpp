@@ -1,5 +1,5 @@
 // Long operations honour cancel (issue 8): each long operation of the CLI is started on
-// default-library shapes, interrupted with SIGINT (what Ctrl-C sends; the workstation's
+// default-library shapes (for indexing: the exported library), interrupted with SIGINT (what Ctrl-C sends; the workstation's
 // Cancel button sets the same engine flag) while it is in the stage under test, and must
 // stop with "cancelled" / "interrupted" and exit status 130 without writing its output.
 // The latency from the signal to the exit is printed (not asserted: the machine may be
@@ -113,11 +113,11 @@ void TestCancelCli::designStages() {
 void TestCancelCli::libraryIndex() {
     const QString lib = dir_.filePath(QStringLiteral("library"));
     QProcess exporter;
-    exporter.start(QStringLiteral(ZM_CLI), {"library", "export", lib, "--only", "chair,stool,table,mug,dog,horse,cow,bird"});
+    exporter.start(QStringLiteral(ZM_CLI), {"library", "export", lib});  // all 15 shapes: indexing takes seconds
     QVERIFY(exporter.waitForFinished(240000));
     QCOMPARE(exporter.exitCode(), 0);
     // Interrupt while the second shape is indexed.
-    const Run r = interrupt({"library", "index", lib}, QStringLiteral("[2/"), 200);
+    const Run r = interrupt({"library", "index", lib}, QStringLiteral("[2/"), 100);
     QVERIFY2(r.reachedStage, qPrintable(r.output.right(2000)));
     qInfo("library index: stopped %.3f s after SIGINT", r.latencySeconds);
     QVERIFY2(r.exitCode == 130, qPrintable(QStringLiteral("exit %1:\n%2").arg(r.exitCode).arg(r.output.right(2000))));
