@@ -91,10 +91,13 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
     radiusLabel_ = new QLabel(w);
     paintRow->addWidget(paint_);
     paintRow->addWidget(brush_);
-    paintRow->addWidget(segment_);
-    paintRow->addWidget(radius_, 1);
-    paintRow->addWidget(radiusLabel_);
+    paintRow->addWidget(segment_, 1);
     v->addLayout(paintRow);
+    auto* radiusRow = new QHBoxLayout;
+    radiusRow->addWidget(new QLabel(tr("Brush size:"), w));
+    radiusRow->addWidget(radius_, 1);
+    radiusRow->addWidget(radiusLabel_);
+    v->addLayout(radiusRow);
     auto* hint = new QLabel(tr("Click a face in the view to select its segment. Double-click a cell to edit it."), w);
     hint->setWordWrap(true);
     hint->setEnabled(false);

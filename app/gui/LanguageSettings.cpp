@@ -8,6 +8,7 @@
 #include <QSettings>
 #include <QTranslator>
 
+#include <cstring>
 #include <memory>
 
 namespace zm::gui {
@@ -24,10 +25,10 @@ public:
     QString translate(const char* context, const char* source, const char* disambiguation, int n) const override {
         QString t = QTranslator::translate(context, source, disambiguation, n);
         if (!t.isEmpty() || !context) return t;
-        const QByteArray c(context);
-        const qsizetype cut = c.lastIndexOf("::");
-        if (cut < 0) return t;
-        return QTranslator::translate(c.constData() + cut + 2, source, disambiguation, n);
+        // "zm::render::ShapeScene" -> "render::ShapeScene" -> "ShapeScene".
+        for (const char* c = std::strstr(context, "::"); c && t.isEmpty(); c = std::strstr(c + 2, "::"))
+            t = QTranslator::translate(c + 2, source, disambiguation, n);
+        return t;
     }
 };
 

@@ -31,6 +31,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
@@ -137,6 +138,8 @@ private slots:
         std::vector<std::string> names;
         std::vector<ShapeRole> roles;
         std::vector<ShapeGraph> graphs;
+        QElapsedTimer graphClock;
+        graphClock.start();
         for (int i = 0; i < cat->count(); ++i) {
             QVERIFY(lib->ranking()->graph(i));
             names.push_back(cat->entry(i).name.toStdString());
@@ -144,9 +147,14 @@ private slots:
             graphs.push_back(buildShapeGraph(*cat->entry(i).shape));
             QVERIFY(*lib->ranking()->graph(i) == graphs.back());
         }
+        qInfo("shape graphs of %d library shapes: %.2f s", cat->count(), graphClock.nsecsElapsed() / 1e9);
         const ScoreTable table = scoreTable(names, roles, graphs);
         const int chair = table.find("chair");
         QVERIFY(chair >= 0);
+        QElapsedTimer clock;
+        clock.start();
+        const std::vector<double> scores = lib->ranking()->scoresAgainst(cat->indexOf(doc::ShapeSource::library("chair")));
+        qInfo("scores of %zu shapes against chair on the GUI thread: %.2f ms", scores.size(), clock.nsecsElapsed() / 1e6);
 
         QVERIFY(lib->sortMode() == LibraryDock::SortMode::Name);
         const QStringList byName = viewOrder(lib);
