@@ -90,11 +90,11 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
     radius_->setToolTip(tr("Brush radius, in percent of the shape's size"));
     radiusLabel_ = new QLabel(w);
     paintRow->addWidget(paint_);
-    paintRow->addWidget(brush_);
     paintRow->addWidget(segment_, 1);
     v->addLayout(paintRow);
     auto* radiusRow = new QHBoxLayout;
-    radiusRow->addWidget(new QLabel(tr("Brush size:"), w));
+    radiusRow->addWidget(brush_);
+    radiusRow->addWidget(new QLabel(tr("size:"), w));
     radiusRow->addWidget(radius_, 1);
     radiusRow->addWidget(radiusLabel_);
     v->addLayout(radiusRow);
@@ -184,11 +184,18 @@ void LabelsDock::updateShapeInfo() {
         if (paint_->isChecked()) paint_->setChecked(false);
         return;
     }
-    info_->setText(tr("%1 — %2 faces, %3 segments, role %4")
+    QString text = tr("%1 — %2 faces, %3 segments, role %4")
                        .arg(QString::fromStdString(s->name))
                        .arg(s->mesh.faceCount())
                        .arg(model_->rowCount())
-                       .arg(s->annotations.role == ShapeRole::Animal ? tr("animal") : tr("base")));
+                       .arg(s->annotations.role == ShapeRole::Animal ? tr("animal") : tr("base"));
+    // Painted salience lives in per-face overrides, which the segment table does not show.
+    int salient = 0, plain = 0;
+    for (const auto& [face, o] : s->annotations.faceOverrides)
+        if (o.salient) ++(*o.salient ? salient : plain);
+    if (salient + plain > 0)
+        text += QLatin1Char('\n') + tr("Painted salience: %1 faces salient, %2 not salient").arg(salient).arg(plain);
+    info_->setText(text);
     const QSignalBlocker block(up_);
     up_->setCurrentIndex(up_->findData(QString::fromStdString(s->annotations.up.toString())));
 }

@@ -10,6 +10,7 @@
 #include <QLineEdit>
 #include <QListView>
 #include <QPushButton>
+#include <QSettings>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -215,7 +216,12 @@ LibraryDock::LibraryDock(doc::ShapeCatalog* catalog, QWidget* parent)
         updateStatus();
     });
     connect(catalog, &doc::ShapeCatalog::loadingFinished, this, &LibraryDock::updateStatus);
-    connect(sort_, &QComboBox::currentIndexChanged, this, &LibraryDock::updateScores);
+    // The sort is a setting: it survives restarts.
+    setSortMode(static_cast<SortMode>(QSettings().value(QStringLiteral("library/sort"), int(SortMode::Name)).toInt()));
+    connect(sort_, &QComboBox::currentIndexChanged, this, [this] {
+        QSettings().setValue(QStringLiteral("library/sort"), int(sortMode()));
+        updateScores();
+    });
     connect(ranking_, &LibraryRanking::graphsChanged, this, &LibraryDock::updateScores);
     updateStatus();
 }
