@@ -43,6 +43,20 @@ void writeSeeds(const QString& dir) {
     s.faceSegments[4] = 1;
     edited.shapes[0].segmentationEdited = true;
     edited.weights.insert(QStringLiteral("gash"), 0.0);
+    auto result = std::make_shared<zm::doc::DesignResult>(*edited.result);
+    result->origin = QStringLiteral("refine");
+    result->pins = {{2, zm::Vec3(0.1, 0.2, 0.3)}};
+    result->removals = {QStringLiteral("segment 1: removed")};
+    zm::doc::AnimalReport second;
+    second.id = QStringLiteral("s2");
+    second.name = QStringLiteral("dog");
+    second.searchedEnergy = 2.0;
+    second.refinedEnergy = std::numeric_limits<double>::infinity();
+    second.generations = 3;
+    second.correspondence = QStringLiteral("torso→seat");
+    second.configuration = QStringLiteral("{\"animalHandles\": []}");
+    result->animals = {second, second};
+    edited.result = result;
     const QByteArray rich = zm::doc::serializeProject(edited, QString());
     writeSeed(dir, QStringLiteral("edited_with_result.zoomorph"), rich);
 
