@@ -247,6 +247,8 @@ void LibraryDock::updateScores() {
         if (catalog_->entry(i).source.key() == key) reference = i;
     std::vector<double> scores = reference >= 0 ? ranking_->scoresAgainst(reference) : std::vector<double>{};
     const bool byScore = !scores.empty();
+    // Room for the score line under the name.
+    view_->setGridSize(QSize(144, byScore ? 144 : 124));
     model_->setScores(std::move(scores), reference);
     if (byScore != filter_->sortByScore()) filter_->setSortByScore(byScore);
     else filter_->invalidate();
