@@ -235,7 +235,8 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
         auto result = std::make_shared<DesignResult>();
         const QString firstId = request.animalId;
         result->animals.push_back(reportOf(*problem, firstId, refined, searchedEnergy, refinedEnergy, generations));
-        for (const auto& [h, position] : request.pinnedHandles) result->pins.emplace_back(h, position);
+        if (!request.mergeOnly)  // a controlled configuration is merged as it is: no pins held
+            for (const auto& [h, position] : request.pinnedHandles) result->pins.emplace_back(h, position);
 
         // Several animals (Fig. 19a): each later one against the base the earlier ones left.
         std::vector<int> taken;

@@ -34,6 +34,7 @@
 #include "render/VtkOpenGLWidget.h"
 
 #include <QAction>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
@@ -119,9 +120,12 @@ private slots:
         // Pause once the refinement runs (a few generations in), through the action (F8).
         QTRY_VERIFY_WITH_TIMEOUT(job->history().size() >= 2 || !job->isRunning(), 600000);
         QVERIFY2(job->isRunning(), "the run ended before it could be paused");
+        QElapsedTimer latency;
+        latency.start();
         pause->trigger();
         QVERIFY(job->isPaused());
         QTRY_VERIFY_WITH_TIMEOUT(job->isWaiting(), 60000);
+        qInfo("pause took effect after %lld ms (generation %zu)", latency.elapsed(), job->history().size());
         const long long steps = job->steps();
         const std::size_t generations = job->history().size();
         QTest::qWait(800);  // paused: no safe point passed, so no batch evaluated
