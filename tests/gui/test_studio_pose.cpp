@@ -2,7 +2,7 @@
 //  * pose editing: the result's handles drawn in the view, one dragged with real mouse
 //    events on the GL widget (the path a user's mouse takes) → pinned where it was
 //    dropped, one undo step; undo/redo; "Refine from this pose" keeps the pinned handle
-//    where it was put;
+//    where it was put; pins and the pose result survive the project file;
 //  * pause/resume: while paused the worker passes no safe point and evaluates nothing,
 //    the window says "Paused" and the monitor keeps its plot; resumed, the run finishes
 //    with exactly the design of an unpaused run with the same seed; cancel while paused;
@@ -260,6 +260,13 @@ private slots:
         // The overlay follows the new result: the pinned handle is still where it was put.
         const auto shown = w_->sceneController()->handleOverlay()->position(pinned_);
         QVERIFY((Vec3(shown[0], shown[1], shown[2]) - pin_).norm() < tolerance);
+        // The pins and the pose result survive the project file.
+        const QString path = tmp_.filePath(QStringLiteral("pose.zoomorph"));
+        doc::saveProject(doc()->contents(), path);
+        const doc::ProjectContents back = doc::loadProject(path);
+        QVERIFY(back.setup.pins == doc()->designSetup().pins);
+        QVERIFY(back.result && back.result->pins.size() == 1 && back.result->pins[0].second == pin_);
+        QCOMPARE(back.result->origin, QStringLiteral("pose"));
         // Unpin and clear are undoable steps of the Pose panel.
         PosePanel* pose = design()->posePanel();
         QVERIFY(pose->unpin(pinned_));
