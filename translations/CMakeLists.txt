@@ -16,4 +16,20 @@ set(ZM_TS_FILES
 set_source_files_properties(${ZM_TS_FILES} PROPERTIES OUTPUT_LOCATION "${ZM_TRANSLATIONS_OUTPUT_DIR}")
 qt6_add_translation(ZM_QM_FILES ${ZM_TS_FILES})
 add_custom_target(zm_translations ALL DEPENDS ${ZM_QM_FILES})
-install(FILES ${ZM_QM_FILES} DESTINATION share/zoomorph/translations)
+
+# Every context of the catalogues, one per line: the workstation looks a message up under
+# these when the context tr() asks for is not the one lupdate filed it under
+# (app/gui/LanguageSettings.cpp explains the cases).
+set(_zm_contexts "")
+foreach(_ts ${ZM_TS_FILES})
+  file(STRINGS ${_ts} _names REGEX "<name>[^<]+</name>")
+  foreach(_n ${_names})
+    string(REGEX REPLACE ".*<name>([^<]+)</name>.*" "\\1" _n "${_n}")
+    list(APPEND _zm_contexts "${_n}")
+  endforeach()
+endforeach()
+list(REMOVE_DUPLICATES _zm_contexts)
+list(JOIN _zm_contexts "\n" _zm_contexts_text)
+file(WRITE ${ZM_TRANSLATIONS_OUTPUT_DIR}/zoomorph_contexts.txt "${_zm_contexts_text}\n")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ZM_TS_FILES})
+install(FILES ${ZM_QM_FILES} ${ZM_TRANSLATIONS_OUTPUT_DIR}/zoomorph_contexts.txt DESTINATION share/zoomorph/translations)

@@ -9,6 +9,104 @@
     </message>
 </context>
 <context>
+    <name>AnimalsPanel</name>
+    <message>
+        <source>Several animals (Fig. 19a)</source>
+        <translation>Mehrere Tiere (Abb. 19a)</translation>
+    </message>
+    <message>
+        <source>Further animals are designed after the animal, one after the other, each against the base as the earlier ones left it.</source>
+        <translation>Weitere Tiere werden nach dem Tier nacheinander entworfen, jedes gegen die Basis, wie die früheren sie hinterlassen haben.</translation>
+    </message>
+    <message>
+        <source>The animals designed after the document&apos;s animal, in this order</source>
+        <translation>Die nach dem Tier des Dokuments entworfenen Tiere, in dieser Reihenfolge</translation>
+    </message>
+    <message>
+        <source>Add animal…</source>
+        <translation>Tier hinzufügen…</translation>
+    </message>
+    <message>
+        <source>Add a further animal from the project or the default library</source>
+        <translation>Ein weiteres Tier aus dem Projekt oder der Standardbibliothek hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Remove the selected further animal from the design</source>
+        <translation>Das ausgewählte weitere Tier aus dem Entwurf entfernen</translation>
+    </message>
+    <message>
+        <source>no such shape in the project</source>
+        <translation>keine solche Form im Projekt</translation>
+    </message>
+    <message>
+        <source>%1 has no deformer (it is not an animal)</source>
+        <translation>%1 hat keinen Deformierer (es ist kein Tier)</translation>
+    </message>
+    <message>
+        <source>%1 is the design&apos;s animal already</source>
+        <translation>%1 ist bereits das Tier des Entwurfs</translation>
+    </message>
+    <message>
+        <source>%1 is in the list already</source>
+        <translation>%1 steht bereits in der Liste</translation>
+    </message>
+    <message>
+        <source>Add animal: %1.</source>
+        <translation>Tier hinzufügen: %1.</translation>
+    </message>
+    <message>
+        <source>Add animal %1</source>
+        <translation>Tier %1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add animal: %1</source>
+        <translation>Tier hinzufügen: %1</translation>
+    </message>
+    <message>
+        <source>Add animal: %1 is not an animal.</source>
+        <translation>Tier hinzufügen: %1 ist kein Tier.</translation>
+    </message>
+    <message>
+        <source>Remove animal %1</source>
+        <translation>Tier %1 entfernen</translation>
+    </message>
+    <message>
+        <source>%1 (in the project)</source>
+        <translation>%1 (im Projekt)</translation>
+    </message>
+    <message>
+        <source>From the library</source>
+        <translation>Aus der Bibliothek</translation>
+    </message>
+    <message>
+        <source>No other animal available</source>
+        <translation>Kein anderes Tier verfügbar</translation>
+    </message>
+    <message>
+        <source>%1 (closed: skipped)</source>
+        <translation>%1 (geschlossen: übersprungen)</translation>
+    </message>
+    <message>
+        <source>The result has one animal (%1).</source>
+        <translation>Das Ergebnis hat ein Tier (%1).</translation>
+    </message>
+    <message>
+        <source>%1. %2: E %3 → %4 after %5 generations; %6</source>
+        <translation>%1. %2: E %3 → %4 nach %5 Generationen; %6</translation>
+    </message>
+    <message numerus="yes">
+        <source>The result has %n animal(s):</source>
+        <translation>
+            <numerusform>Das Ergebnis hat %n Tier:</numerusform>
+            <numerusform>Das Ergebnis hat %n Tiere:</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>DesignDock</name>
     <message>
         <source>Design</source>
@@ -326,6 +424,104 @@
         <source>Merge: %1</source>
         <translation>Verschmelzen: %1</translation>
     </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Pause the running design after the current batch, or resume it from there (F8)</source>
+        <translation>Den laufenden Entwurf nach dem aktuellen Stapel anhalten oder von dort fortsetzen (F8)</translation>
+    </message>
+    <message>
+        <source>&amp;Pause Design</source>
+        <translation>Entwurf &amp;anhalten</translation>
+    </message>
+    <message>
+        <source>F8</source>
+        <translation>F8</translation>
+    </message>
+    <message>
+        <source>Pause the running search or refinement; press again to resume from the same state</source>
+        <translation>Die laufende Suche oder Verfeinerung anhalten; erneut drücken, um im selben Zustand fortzufahren</translation>
+    </message>
+    <message>
+        <source>Pose &amp;Handles</source>
+        <translation>Posen-&amp;Griffe</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+H</source>
+        <translation>Ctrl+Shift+H</translation>
+    </message>
+    <message>
+        <source>Show the animal&apos;s handles over the result; drag one to pin it in the view plane</source>
+        <translation>Die Griffe des Tiers über dem Ergebnis zeigen; einen ziehen, um ihn in der Ansichtsebene festzuhalten</translation>
+    </message>
+    <message>
+        <source>Refine from This &amp;Pose</source>
+        <translation>Aus dieser &amp;Pose verfeinern</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>Refine the result with the pinned handles held where you dropped them, and merge</source>
+        <translation>Das Ergebnis verfeinern, wobei die festgehaltenen Griffe dort bleiben, wo Sie sie abgelegt haben, und verschmelzen</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+    <message>
+        <source>&amp;Resume Design</source>
+        <translation>Entwurf &amp;fortsetzen</translation>
+    </message>
+    <message>
+        <source>Paused — Resume (F8) continues from here; Cancel stops.</source>
+        <translation>Angehalten — Fortsetzen (F8) macht hier weiter; Abbrechen beendet.</translation>
+    </message>
+    <message>
+        <source>Resuming…</source>
+        <translation>Wird fortgesetzt…</translation>
+    </message>
+    <message>
+        <source>Design paused.</source>
+        <translation>Entwurf angehalten.</translation>
+    </message>
+    <message>
+        <source>Design resumed.</source>
+        <translation>Entwurf fortgesetzt.</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
+        <source>The pinned handles belong to another base or animal: this run ignores them.</source>
+        <translation>Die festgehaltenen Griffe gehören zu einer anderen Basis oder einem anderen Tier: dieser Lauf ignoriert sie.</translation>
+    </message>
+    <message>
+        <source>Further animal %1 is no longer in the project: skipped.</source>
+        <translation>Das weitere Tier %1 ist nicht mehr im Projekt: übersprungen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Refining %1 + %2 from the pose (%n pinned handle(s))…</source>
+        <translation>
+            <numerusform>%1 + %2 wird aus der Pose verfeinert (%n festgehaltener Griff)…</numerusform>
+            <numerusform>%1 + %2 wird aus der Pose verfeinert (%n festgehaltene Griffe)…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>(and %n further animal(s))</source>
+        <translation>
+            <numerusform>(und %n weiteres Tier)</numerusform>
+            <numerusform>(und %n weitere Tiere)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Animal %1: E %2 → %3 (%4)</source>
+        <translation>Tier %1: E %2 → %3 (%4)</translation>
+    </message>
 </context>
 <context>
     <name>DesignSession</name>
@@ -347,6 +543,24 @@
     <message>
         <source>generation (1 – %1), best E(φ, w)</source>
         <translation>Generation (1 – %1), bestes E(φ, w)</translation>
+    </message>
+</context>
+<context>
+    <name>GashOverlay</name>
+    <message>
+        <source>Gash curves need the design run behind the result: run the design again (a reopened project keeps only the merged object).</source>
+        <translation>Schnittwunden-Kurven brauchen den Entwurfslauf hinter dem Ergebnis: den Entwurf erneut ausführen (ein wieder geöffnetes Projekt behält nur das verschmolzene Objekt).</translation>
+    </message>
+    <message>
+        <source>Gash curves could not be computed: %1</source>
+        <translation>Schnittwunden-Kurven konnten nicht berechnet werden: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Gash curves: %n segment(s), total length %1 (%2 s)</source>
+        <translation>
+            <numerusform>Schnittwunden-Kurven: %n Abschnitt, Gesamtlänge %1 (%2 s)</numerusform>
+            <numerusform>Schnittwunden-Kurven: %n Abschnitte, Gesamtlänge %1 (%2 s)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -427,6 +641,30 @@
         <source>base</source>
         <translation>Basis</translation>
     </message>
+    <message>
+        <source>Segment</source>
+        <translation>Segment</translation>
+    </message>
+    <message>
+        <source>Salient</source>
+        <translation>Salient</translation>
+    </message>
+    <message>
+        <source>Not salient</source>
+        <translation>Nicht salient</translation>
+    </message>
+    <message>
+        <source>What the brush paints: faces into a segment, or visual salience (Section 6.3) — salient faces should stay visible in the design</source>
+        <translation>Was der Pinsel malt: Flächen in ein Segment oder visuelle Salienz (Abschnitt 6.3) — saliente Flächen sollen im Entwurf sichtbar bleiben</translation>
+    </message>
+    <message>
+        <source>size:</source>
+        <translation>Größe:</translation>
+    </message>
+    <message>
+        <source>Painted salience: %1 faces salient, %2 not salient</source>
+        <translation>Gemalte Salienz: %1 Flächen salient, %2 nicht salient</translation>
+    </message>
 </context>
 <context>
     <name>LibraryDock</name>
@@ -481,6 +719,45 @@
             <numerusform>%n Formen</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Sort by name</source>
+        <translation>Nach Name sortieren</translation>
+    </message>
+    <message>
+        <source>Most similar to the base</source>
+        <translation>Der Basis am ähnlichsten</translation>
+    </message>
+    <message>
+        <source>Most similar to the animal</source>
+        <translation>Dem Tier am ähnlichsten</translation>
+    </message>
+    <message>
+        <source>Order the shapes by name, or by the graph-kernel similarity of their part structure to the shape chosen as base or animal (Section 5.1: similar pairs make good designs)</source>
+        <translation>Die Formen nach Name ordnen oder nach der Graph-Kernel-Ähnlichkeit ihrer Teilstruktur zur als Basis oder Tier gewählten Form (Abschnitt 5.1: ähnliche Paare ergeben gute Entwürfe)</translation>
+    </message>
+    <message>
+        <source>Sorted by graph-kernel score against %1.</source>
+        <translation>Nach Graph-Kernel-Wert gegenüber %1 sortiert.</translation>
+    </message>
+    <message>
+        <source>Choose a base to sort by similarity to it.</source>
+        <translation>Eine Basis wählen, um nach Ähnlichkeit zu ihr zu sortieren.</translation>
+    </message>
+    <message>
+        <source>Choose an animal to sort by similarity to it.</source>
+        <translation>Ein Tier wählen, um nach Ähnlichkeit zu ihm zu sortieren.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Computing shape graphs… (%n left)</source>
+        <translation>
+            <numerusform>Formgraphen werden berechnet… (%n übrig)</numerusform>
+            <numerusform>Formgraphen werden berechnet… (%n übrig)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The chosen shape has no graph in the library: sorted by name.</source>
+        <translation>Die gewählte Form hat keinen Graphen in der Bibliothek: nach Name sortiert.</translation>
+    </message>
 </context>
 <context>
     <name>LibraryModel</name>
@@ -503,6 +780,33 @@
     <message>
         <source>&lt;br&gt;tags: %1</source>
         <translation>&lt;br&gt;Schlagwörter: %1</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>Referenz</translation>
+    </message>
+    <message>
+        <source>no score</source>
+        <translation>kein Wert</translation>
+    </message>
+    <message>
+        <source>score %1</source>
+        <translation>Wert %1</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;graph-kernel score against %1: %2</source>
+        <translation>&lt;br&gt;Graph-Kernel-Wert gegenüber %1: %2</translation>
+    </message>
+    <message>
+        <source>not available</source>
+        <translation>nicht verfügbar</translation>
+    </message>
+</context>
+<context>
+    <name>LibraryRanking</name>
+    <message>
+        <source>No shape graph for %1 (it is left out of similarity sorting): %2</source>
+        <translation>Kein Formgraph für %1 (bleibt beim Ähnlichkeitssortieren außen vor): %2</translation>
     </message>
 </context>
 <context>
@@ -1032,6 +1336,26 @@
         <source>Merge the animal into the base shape set with the base-stiffness slider</source>
         <translation>Das Tier mit der über den Steifigkeitsregler eingestellten Basisform verschmelzen</translation>
     </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Einstellungen…</translation>
+    </message>
+    <message>
+        <source>Ctrl+,</source>
+        <translation>Ctrl+,</translation>
+    </message>
+    <message>
+        <source>Show &amp;Gash Curves</source>
+        <translation>&amp;Schnittwunden-Kurven anzeigen</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+G</source>
+        <translation>Ctrl+Shift+G</translation>
+    </message>
+    <message>
+        <source>Over the design result: the curves where the base surface cuts the animal, in red</source>
+        <translation>Über dem Entwurfsergebnis: die Kurven, an denen die Basisoberfläche das Tier schneidet, in Rot</translation>
+    </message>
 </context>
 <context>
     <name>MonitorDock</name>
@@ -1053,6 +1377,98 @@
     <message>
         <source>Paint %1 faces of %2 into segment %3</source>
         <translation>%1 Flächen von %2 in Segment %3 malen</translation>
+    </message>
+</context>
+<context>
+    <name>PaintSalienceCommand</name>
+    <message>
+        <source>Paint 1 face of %1 salient</source>
+        <translation>1 Fläche von %1 als salient malen</translation>
+    </message>
+    <message>
+        <source>Paint %1 faces of %2 salient</source>
+        <translation>%1 Flächen von %2 als salient malen</translation>
+    </message>
+    <message>
+        <source>Paint 1 face of %1 not salient</source>
+        <translation>1 Fläche von %1 als nicht salient malen</translation>
+    </message>
+    <message>
+        <source>Paint %1 faces of %2 not salient</source>
+        <translation>%1 Flächen von %2 als nicht salient malen</translation>
+    </message>
+</context>
+<context>
+    <name>PosePanel</name>
+    <message>
+        <source>Pose: pinned handles (Sec. 9)</source>
+        <translation>Pose: festgehaltene Griffe (Abschn. 9)</translation>
+    </message>
+    <message>
+        <source>Handles held where you dropped them (base frame coordinates)</source>
+        <translation>Griffe, die dort bleiben, wo Sie sie abgelegt haben (Koordinaten im Basisrahmen)</translation>
+    </message>
+    <message>
+        <source>Unpin</source>
+        <translation>Lösen</translation>
+    </message>
+    <message>
+        <source>Release the selected handle: the refinement may move it again</source>
+        <translation>Den ausgewählten Griff freigeben: die Verfeinerung darf ihn wieder bewegen</translation>
+    </message>
+    <message>
+        <source>Clear all</source>
+        <translation>Alle lösen</translation>
+    </message>
+    <message>
+        <source>Release every pinned handle</source>
+        <translation>Alle festgehaltenen Griffe freigeben</translation>
+    </message>
+    <message>
+        <source>Unpin handle %1</source>
+        <translation>Griff %1 lösen</translation>
+    </message>
+    <message>
+        <source>Clear the pinned handles</source>
+        <translation>Festgehaltene Griffe lösen</translation>
+    </message>
+    <message>
+        <source>Handle %1 at (%2, %3, %4)</source>
+        <translation>Griff %1 bei (%2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>After a design: turn on Pose handles (Ctrl+Shift+H) and drag a handle in the view to pin it.</source>
+        <translation>Nach einem Entwurf: Posen-Griffe einschalten (Ctrl+Shift+H) und einen Griff in der Ansicht ziehen, um ihn festzuhalten.</translation>
+    </message>
+    <message>
+        <source>Drag a handle in the view to pin it there (Ctrl+Shift+H shows the handles).</source>
+        <translation>Einen Griff in der Ansicht ziehen, um ihn dort festzuhalten (Ctrl+Shift+H zeigt die Griffe).</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n handle(s) pinned: Refine from this pose holds them there.</source>
+        <translation>
+            <numerusform>%n Griff festgehalten: „Aus dieser Pose verfeinern“ hält ihn dort.</numerusform>
+            <numerusform>%n Griffe festgehalten: „Aus dieser Pose verfeinern“ hält sie dort.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Language of menus, docks and messages</source>
+        <translation>Sprache der Menüs, Andockfenster und Meldungen</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>&amp;Sprache:</translation>
+    </message>
+    <message>
+        <source>The new language applies when Zoomorph Studio is started again.</source>
+        <translation>Die neue Sprache gilt nach dem nächsten Start von Zoomorph Studio.</translation>
     </message>
 </context>
 <context>
@@ -1117,6 +1533,18 @@
     <message>
         <source>Paint faces of %1 into segment %2</source>
         <translation>Flächen von %1 in Segment %2 malen</translation>
+    </message>
+    <message>
+        <source>Pin handle %1 of %2</source>
+        <translation>Griff %1 von %2 festhalten</translation>
+    </message>
+    <message>
+        <source>Paint salience onto %1</source>
+        <translation>Salienz auf %1 malen</translation>
+    </message>
+    <message>
+        <source>Erase salience from %1</source>
+        <translation>Salienz von %1 entfernen</translation>
     </message>
 </context>
 <context>
@@ -1218,6 +1646,10 @@
         <source>Merge the controlled base shape of %1 + %2</source>
         <translation>Gesteuerte Basisform von %1 + %2 verschmelzen</translation>
     </message>
+    <message>
+        <source>Refine %1 + %2 from the pose</source>
+        <translation>%1 + %2 aus der Pose verfeinern</translation>
+    </message>
 </context>
 <context>
     <name>SetUpAxisCommand</name>
@@ -1265,6 +1697,10 @@
     <message>
         <source>Evaluated placement: the animal on the base; magenta = inside a restricted zone</source>
         <translation>Ausgewertete Platzierung: das Tier auf der Basis; magenta = in einer Sperrzone</translation>
+    </message>
+    <message>
+        <source>Red: gash curves, where the base surface cuts the animal</source>
+        <translation>Rot: Schnittwunden-Kurven, an denen die Basisoberfläche das Tier schneidet</translation>
     </message>
 </context>
 <context>
@@ -1316,11 +1752,11 @@
     </message>
     <message>
         <source>Refining: generation %1 of at most %2, E = %3</source>
-        <translation>Verfeinerung: Generation %1 von höchstens %2, E = %3</translation>
+        <translation type="vanished">Verfeinerung: Generation %1 von höchstens %2, E = %3</translation>
     </message>
     <message>
         <source>Searching: %1 of %2 candidates</source>
-        <translation>Suche: %1 von %2 Kandidaten</translation>
+        <translation type="vanished">Suche: %1 von %2 Kandidaten</translation>
     </message>
     <message>
         <source>Deforming the full-resolution shapes…</source>
@@ -1550,6 +1986,26 @@
         <source>Keeps the animal attached to the base so the merged object is one piece</source>
         <translation>Hält das Tier mit der Basis verbunden, damit das verschmolzene Objekt aus einem Stück besteht</translation>
     </message>
+    <message>
+        <source>Refining%4: generation %1 of at most %2, E = %3</source>
+        <translation>Verfeinerung%4: Generation %1 von höchstens %2, E = %3</translation>
+    </message>
+    <message>
+        <source>Searching%3: %1 of %2 candidates</source>
+        <translation>Suche%3: %1 von %2 Kandidaten</translation>
+    </message>
+    <message>
+        <source>Designing animal %1 of %2 (%3) against the deformed base…</source>
+        <translation>Tier %1 von %2 (%3) wird gegen die verformte Basis entworfen…</translation>
+    </message>
+    <message>
+        <source>expected three numbers</source>
+        <translation>drei Zahlen erwartet</translation>
+    </message>
+    <message>
+        <source>expected finite numbers</source>
+        <translation>endliche Zahlen erwartet</translation>
+    </message>
 </context>
 <context>
     <name>zm::doc::Log</name>
@@ -1753,6 +2209,25 @@
     <message>
         <source>--base-stiffness and --weight need --design</source>
         <translation>--base-stiffness und --weight benötigen --design</translation>
+    </message>
+    <message>
+        <source>User-interface language: system, en, de or zh_CN.</source>
+        <translation>Sprache der Benutzeroberfläche: system, en, de oder zh_CN.</translation>
+    </message>
+    <message>
+        <source>code</source>
+        <translation>Code</translation>
+    </message>
+</context>
+<context>
+    <name>zm::gui::LanguageSettings</name>
+    <message>
+        <source>System (%1)</source>
+        <translation>System (%1)</translation>
+    </message>
+    <message>
+        <source>The translation %1 could not be loaded (%2).</source>
+        <translation>Die Übersetzung %1 konnte nicht geladen werden (%2).</translation>
     </message>
 </context>
 <context>

@@ -9,6 +9,103 @@
     </message>
 </context>
 <context>
+    <name>AnimalsPanel</name>
+    <message>
+        <source>Several animals (Fig. 19a)</source>
+        <translation>多个动物（图 19a）</translation>
+    </message>
+    <message>
+        <source>Further animals are designed after the animal, one after the other, each against the base as the earlier ones left it.</source>
+        <translation>其他动物在该动物之后依次设计，每个都针对前面动物留下的基础形状。</translation>
+    </message>
+    <message>
+        <source>The animals designed after the document&apos;s animal, in this order</source>
+        <translation>在文档动物之后设计的动物，按此顺序</translation>
+    </message>
+    <message>
+        <source>Add animal…</source>
+        <translation>添加动物…</translation>
+    </message>
+    <message>
+        <source>Add a further animal from the project or the default library</source>
+        <translation>从项目或默认库中添加另一个动物</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>移除</translation>
+    </message>
+    <message>
+        <source>Remove the selected further animal from the design</source>
+        <translation>从设计中移除所选的其他动物</translation>
+    </message>
+    <message>
+        <source>no such shape in the project</source>
+        <translation>项目中没有此形状</translation>
+    </message>
+    <message>
+        <source>%1 has no deformer (it is not an animal)</source>
+        <translation>%1 没有变形器（它不是动物）</translation>
+    </message>
+    <message>
+        <source>%1 is the design&apos;s animal already</source>
+        <translation>%1 已经是设计中的动物</translation>
+    </message>
+    <message>
+        <source>%1 is in the list already</source>
+        <translation>%1 已在列表中</translation>
+    </message>
+    <message>
+        <source>Add animal: %1.</source>
+        <translation>添加动物：%1。</translation>
+    </message>
+    <message>
+        <source>Add animal %1</source>
+        <translation>添加动物 %1</translation>
+    </message>
+    <message>
+        <source>Add animal: %1</source>
+        <translation>添加动物：%1</translation>
+    </message>
+    <message>
+        <source>Add animal: %1 is not an animal.</source>
+        <translation>添加动物：%1 不是动物。</translation>
+    </message>
+    <message>
+        <source>Remove animal %1</source>
+        <translation>移除动物 %1</translation>
+    </message>
+    <message>
+        <source>%1 (in the project)</source>
+        <translation>%1（在项目中）</translation>
+    </message>
+    <message>
+        <source>From the library</source>
+        <translation>来自库</translation>
+    </message>
+    <message>
+        <source>No other animal available</source>
+        <translation>没有其他可用的动物</translation>
+    </message>
+    <message>
+        <source>%1 (closed: skipped)</source>
+        <translation>%1（已关闭：跳过）</translation>
+    </message>
+    <message>
+        <source>The result has one animal (%1).</source>
+        <translation>结果包含一个动物（%1）。</translation>
+    </message>
+    <message>
+        <source>%1. %2: E %3 → %4 after %5 generations; %6</source>
+        <translation>%1. %2：E %3 → %4，经过 %5 代；%6</translation>
+    </message>
+    <message numerus="yes">
+        <source>The result has %n animal(s):</source>
+        <translation>
+            <numerusform>结果包含 %n 个动物：</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>DesignDock</name>
     <message>
         <source>Design</source>
@@ -326,6 +423,102 @@
         <source>Merge: %1</source>
         <translation>合并：%1</translation>
     </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Pause the running design after the current batch, or resume it from there (F8)</source>
+        <translation>在当前批次之后暂停正在运行的设计，或从该处继续（F8）</translation>
+    </message>
+    <message>
+        <source>&amp;Pause Design</source>
+        <translation>暂停设计(&amp;P)</translation>
+    </message>
+    <message>
+        <source>F8</source>
+        <translation>F8</translation>
+    </message>
+    <message>
+        <source>Pause the running search or refinement; press again to resume from the same state</source>
+        <translation>暂停正在运行的搜索或优化；再次按下可从同一状态继续</translation>
+    </message>
+    <message>
+        <source>Pose &amp;Handles</source>
+        <translation>姿态控制点(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+H</source>
+        <translation>Ctrl+Shift+H</translation>
+    </message>
+    <message>
+        <source>Show the animal&apos;s handles over the result; drag one to pin it in the view plane</source>
+        <translation>在结果上显示动物的控制点；拖动一个可将其固定在视图平面中</translation>
+    </message>
+    <message>
+        <source>Refine from This &amp;Pose</source>
+        <translation>从此姿态优化(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>Refine the result with the pinned handles held where you dropped them, and merge</source>
+        <translation>在固定的控制点保持在放置位置的情况下优化结果，然后合并</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>继续</translation>
+    </message>
+    <message>
+        <source>&amp;Resume Design</source>
+        <translation>继续设计(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Paused — Resume (F8) continues from here; Cancel stops.</source>
+        <translation>已暂停 — 继续（F8）从此处继续；取消则停止。</translation>
+    </message>
+    <message>
+        <source>Resuming…</source>
+        <translation>正在继续…</translation>
+    </message>
+    <message>
+        <source>Design paused.</source>
+        <translation>设计已暂停。</translation>
+    </message>
+    <message>
+        <source>Design resumed.</source>
+        <translation>设计已继续。</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>已暂停</translation>
+    </message>
+    <message>
+        <source>The pinned handles belong to another base or animal: this run ignores them.</source>
+        <translation>固定的控制点属于另一个基础形状或动物：本次运行将忽略它们。</translation>
+    </message>
+    <message>
+        <source>Further animal %1 is no longer in the project: skipped.</source>
+        <translation>其他动物 %1 已不在项目中：已跳过。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Refining %1 + %2 from the pose (%n pinned handle(s))…</source>
+        <translation>
+            <numerusform>正在从姿态优化 %1 + %2（%n 个固定控制点）…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>(and %n further animal(s))</source>
+        <translation>
+            <numerusform>（以及另外 %n 个动物）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Animal %1: E %2 → %3 (%4)</source>
+        <translation>动物 %1：E %2 → %3（%4）</translation>
+    </message>
 </context>
 <context>
     <name>DesignSession</name>
@@ -347,6 +540,23 @@
     <message>
         <source>generation (1 – %1), best E(φ, w)</source>
         <translation>代数（1 – %1），最佳 E(φ, w)</translation>
+    </message>
+</context>
+<context>
+    <name>GashOverlay</name>
+    <message>
+        <source>Gash curves need the design run behind the result: run the design again (a reopened project keeps only the merged object).</source>
+        <translation>切口曲线需要产生该结果的设计运行：请重新运行设计（重新打开的项目只保留合并后的物体）。</translation>
+    </message>
+    <message>
+        <source>Gash curves could not be computed: %1</source>
+        <translation>无法计算切口曲线：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Gash curves: %n segment(s), total length %1 (%2 s)</source>
+        <translation>
+            <numerusform>切口曲线：%n 段，总长度 %1（%2 秒）</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -427,6 +637,30 @@
         <source>base</source>
         <translation>基座</translation>
     </message>
+    <message>
+        <source>Segment</source>
+        <translation>分段</translation>
+    </message>
+    <message>
+        <source>Salient</source>
+        <translation>显著</translation>
+    </message>
+    <message>
+        <source>Not salient</source>
+        <translation>不显著</translation>
+    </message>
+    <message>
+        <source>What the brush paints: faces into a segment, or visual salience (Section 6.3) — salient faces should stay visible in the design</source>
+        <translation>画笔绘制的内容：将面绘制到某个分段，或视觉显著性（第 6.3 节）— 显著的面应在设计中保持可见</translation>
+    </message>
+    <message>
+        <source>size:</source>
+        <translation>大小：</translation>
+    </message>
+    <message>
+        <source>Painted salience: %1 faces salient, %2 not salient</source>
+        <translation>已绘制的显著性：%1 个面显著，%2 个面不显著</translation>
+    </message>
 </context>
 <context>
     <name>LibraryDock</name>
@@ -480,6 +714,44 @@
             <numerusform>%n 个形状</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Sort by name</source>
+        <translation>按名称排序</translation>
+    </message>
+    <message>
+        <source>Most similar to the base</source>
+        <translation>与基础形状最相似</translation>
+    </message>
+    <message>
+        <source>Most similar to the animal</source>
+        <translation>与动物最相似</translation>
+    </message>
+    <message>
+        <source>Order the shapes by name, or by the graph-kernel similarity of their part structure to the shape chosen as base or animal (Section 5.1: similar pairs make good designs)</source>
+        <translation>按名称排序形状，或按其部件结构与所选基础形状或动物的图核相似度排序（第 5.1 节：相似的组合能产生好的设计）</translation>
+    </message>
+    <message>
+        <source>Sorted by graph-kernel score against %1.</source>
+        <translation>已按与 %1 的图核得分排序。</translation>
+    </message>
+    <message>
+        <source>Choose a base to sort by similarity to it.</source>
+        <translation>选择一个基础形状以按与其相似度排序。</translation>
+    </message>
+    <message>
+        <source>Choose an animal to sort by similarity to it.</source>
+        <translation>选择一个动物以按与其相似度排序。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Computing shape graphs… (%n left)</source>
+        <translation>
+            <numerusform>正在计算形状图…（剩余 %n 个）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The chosen shape has no graph in the library: sorted by name.</source>
+        <translation>所选形状在库中没有图：已按名称排序。</translation>
+    </message>
 </context>
 <context>
     <name>LibraryModel</name>
@@ -502,6 +774,33 @@
     <message>
         <source>&lt;br&gt;tags: %1</source>
         <translation>&lt;br&gt;标签：%1</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>参考</translation>
+    </message>
+    <message>
+        <source>no score</source>
+        <translation>无得分</translation>
+    </message>
+    <message>
+        <source>score %1</source>
+        <translation>得分 %1</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;graph-kernel score against %1: %2</source>
+        <translation>&lt;br&gt;与 %1 的图核得分：%2</translation>
+    </message>
+    <message>
+        <source>not available</source>
+        <translation>不可用</translation>
+    </message>
+</context>
+<context>
+    <name>LibraryRanking</name>
+    <message>
+        <source>No shape graph for %1 (it is left out of similarity sorting): %2</source>
+        <translation>%1 没有形状图（不参与相似度排序）：%2</translation>
     </message>
 </context>
 <context>
@@ -1029,6 +1328,26 @@
         <source>Merge the animal into the base shape set with the base-stiffness slider</source>
         <translation>将动物与通过基础刚度滑块设置的基础形状合并</translation>
     </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>首选项(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+,</source>
+        <translation>Ctrl+,</translation>
+    </message>
+    <message>
+        <source>Show &amp;Gash Curves</source>
+        <translation>显示切口曲线(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+G</source>
+        <translation>Ctrl+Shift+G</translation>
+    </message>
+    <message>
+        <source>Over the design result: the curves where the base surface cuts the animal, in red</source>
+        <translation>在设计结果上以红色显示基础形状表面切过动物的曲线</translation>
+    </message>
 </context>
 <context>
     <name>MonitorDock</name>
@@ -1050,6 +1369,97 @@
     <message>
         <source>Paint %1 faces of %2 into segment %3</source>
         <translation>将 %2 的 %1 个面绘制到分段 %3</translation>
+    </message>
+</context>
+<context>
+    <name>PaintSalienceCommand</name>
+    <message>
+        <source>Paint 1 face of %1 salient</source>
+        <translation>将 %1 的 1 个面绘制为显著</translation>
+    </message>
+    <message>
+        <source>Paint %1 faces of %2 salient</source>
+        <translation>将 %2 的 %1 个面绘制为显著</translation>
+    </message>
+    <message>
+        <source>Paint 1 face of %1 not salient</source>
+        <translation>将 %1 的 1 个面绘制为不显著</translation>
+    </message>
+    <message>
+        <source>Paint %1 faces of %2 not salient</source>
+        <translation>将 %2 的 %1 个面绘制为不显著</translation>
+    </message>
+</context>
+<context>
+    <name>PosePanel</name>
+    <message>
+        <source>Pose: pinned handles (Sec. 9)</source>
+        <translation>姿态：固定的控制点（第 9 节）</translation>
+    </message>
+    <message>
+        <source>Handles held where you dropped them (base frame coordinates)</source>
+        <translation>保持在放置位置的控制点（基础坐标系）</translation>
+    </message>
+    <message>
+        <source>Unpin</source>
+        <translation>取消固定</translation>
+    </message>
+    <message>
+        <source>Release the selected handle: the refinement may move it again</source>
+        <translation>释放所选控制点：优化可以再次移动它</translation>
+    </message>
+    <message>
+        <source>Clear all</source>
+        <translation>全部清除</translation>
+    </message>
+    <message>
+        <source>Release every pinned handle</source>
+        <translation>释放所有固定的控制点</translation>
+    </message>
+    <message>
+        <source>Unpin handle %1</source>
+        <translation>取消固定控制点 %1</translation>
+    </message>
+    <message>
+        <source>Clear the pinned handles</source>
+        <translation>清除固定的控制点</translation>
+    </message>
+    <message>
+        <source>Handle %1 at (%2, %3, %4)</source>
+        <translation>控制点 %1 位于 (%2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>After a design: turn on Pose handles (Ctrl+Shift+H) and drag a handle in the view to pin it.</source>
+        <translation>设计完成后：打开姿态控制点（Ctrl+Shift+H），在视图中拖动控制点即可将其固定。</translation>
+    </message>
+    <message>
+        <source>Drag a handle in the view to pin it there (Ctrl+Shift+H shows the handles).</source>
+        <translation>在视图中拖动控制点即可将其固定在该处（Ctrl+Shift+H 显示控制点）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n handle(s) pinned: Refine from this pose holds them there.</source>
+        <translation>
+            <numerusform>已固定 %n 个控制点：“从此姿态优化”会将其保持在原处。</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>首选项</translation>
+    </message>
+    <message>
+        <source>Language of menus, docks and messages</source>
+        <translation>菜单、停靠窗口和消息的语言</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>语言(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>The new language applies when Zoomorph Studio is started again.</source>
+        <translation>新语言将在下次启动 Zoomorph Studio 时生效。</translation>
     </message>
 </context>
 <context>
@@ -1114,6 +1524,18 @@
     <message>
         <source>Paint faces of %1 into segment %2</source>
         <translation>将 %1 的面绘制到分段 %2</translation>
+    </message>
+    <message>
+        <source>Pin handle %1 of %2</source>
+        <translation>固定 %2 的控制点 %1</translation>
+    </message>
+    <message>
+        <source>Paint salience onto %1</source>
+        <translation>在 %1 上绘制显著性</translation>
+    </message>
+    <message>
+        <source>Erase salience from %1</source>
+        <translation>清除 %1 上的显著性</translation>
     </message>
 </context>
 <context>
@@ -1215,6 +1637,10 @@
         <source>Merge the controlled base shape of %1 + %2</source>
         <translation>合并 %1 + %2 的受控基础形状</translation>
     </message>
+    <message>
+        <source>Refine %1 + %2 from the pose</source>
+        <translation>从姿态优化 %1 + %2</translation>
+    </message>
 </context>
 <context>
     <name>SetUpAxisCommand</name>
@@ -1262,6 +1688,10 @@
     <message>
         <source>Evaluated placement: the animal on the base; magenta = inside a restricted zone</source>
         <translation>已评估的摆放：动物位于基座上；洋红色 = 位于受限区域内</translation>
+    </message>
+    <message>
+        <source>Red: gash curves, where the base surface cuts the animal</source>
+        <translation>红色：切口曲线，即基础形状表面切过动物之处</translation>
     </message>
 </context>
 <context>
@@ -1313,11 +1743,11 @@
     </message>
     <message>
         <source>Refining: generation %1 of at most %2, E = %3</source>
-        <translation>优化中：第 %1 代（最多 %2 代），E = %3</translation>
+        <translation type="vanished">优化中：第 %1 代（最多 %2 代），E = %3</translation>
     </message>
     <message>
         <source>Searching: %1 of %2 candidates</source>
-        <translation>搜索中：%2 个候选中的第 %1 个</translation>
+        <translation type="vanished">搜索中：%2 个候选中的第 %1 个</translation>
     </message>
     <message>
         <source>Deforming the full-resolution shapes…</source>
@@ -1547,6 +1977,26 @@
         <source>Keeps the animal attached to the base so the merged object is one piece</source>
         <translation>使动物与基础形状保持连接，让合并后的物体成为一个整体</translation>
     </message>
+    <message>
+        <source>Refining%4: generation %1 of at most %2, E = %3</source>
+        <translation>正在优化%4：第 %1 代，最多 %2 代，E = %3</translation>
+    </message>
+    <message>
+        <source>Searching%3: %1 of %2 candidates</source>
+        <translation>正在搜索%3：%2 个候选中的第 %1 个</translation>
+    </message>
+    <message>
+        <source>Designing animal %1 of %2 (%3) against the deformed base…</source>
+        <translation>正在针对变形后的基础形状设计第 %1 个动物（共 %2 个，%3）…</translation>
+    </message>
+    <message>
+        <source>expected three numbers</source>
+        <translation>应为三个数字</translation>
+    </message>
+    <message>
+        <source>expected finite numbers</source>
+        <translation>应为有限数字</translation>
+    </message>
 </context>
 <context>
     <name>zm::doc::Log</name>
@@ -1750,6 +2200,25 @@
     <message>
         <source>--base-stiffness and --weight need --design</source>
         <translation>--base-stiffness 和 --weight 需要与 --design 一起使用</translation>
+    </message>
+    <message>
+        <source>User-interface language: system, en, de or zh_CN.</source>
+        <translation>用户界面语言：system、en、de 或 zh_CN。</translation>
+    </message>
+    <message>
+        <source>code</source>
+        <translation>代码</translation>
+    </message>
+</context>
+<context>
+    <name>zm::gui::LanguageSettings</name>
+    <message>
+        <source>System (%1)</source>
+        <translation>系统（%1）</translation>
+    </message>
+    <message>
+        <source>The translation %1 could not be loaded (%2).</source>
+        <translation>无法加载翻译 %1（%2）。</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QLibraryInfo>
 #include <QLocale>
@@ -16,21 +17,45 @@ namespace zm::gui {
 namespace {
 const char* kSettingsKey = "ui/language";
 
-// tr() in a Q_OBJECT class asks for the context of its qualified class name
-// ("zm::gui::MainWindow"), while lupdate 6.4 files messages of classes declared in a
-// C++17 nested namespace (`namespace zm::gui {`) under the bare name ("MainWindow").
-// Looking the bare name up too makes both spellings of a catalogue work.
-class QualifiedContextTranslator : public QTranslator {
+// The context tr() asks for at run time is not always the one lupdate filed a message
+// under: a Q_OBJECT class asks for its qualified name ("zm::gui::MainWindow") while
+// lupdate 6.4 files classes defined in a C++17 nested namespace under the bare name
+// ("MainWindow"); the files' own tr() helpers ask for "zm::doc::ProjectFile" while
+// lupdate files each call under the scope it sits in ("zm::doc", "zm::doc::Reader",
+// "ShapeScene::Impl" ...). So a miss is looked up again under the shorter spellings of
+// the context and then under every context of the catalogue, which the build lists in
+// zoomorph_contexts.txt beside the .qm files (translations/CMakeLists.txt). An English
+// source text is unique enough in this program for the first match to be the right one.
+class ContextTolerantTranslator : public QTranslator {
 public:
+    explicit ContextTolerantTranslator(QList<QByteArray> contexts) : contexts_(std::move(contexts)) {}
+
     QString translate(const char* context, const char* source, const char* disambiguation, int n) const override {
         QString t = QTranslator::translate(context, source, disambiguation, n);
         if (!t.isEmpty() || !context) return t;
         // "zm::render::ShapeScene" -> "render::ShapeScene" -> "ShapeScene".
         for (const char* c = std::strstr(context, "::"); c && t.isEmpty(); c = std::strstr(c + 2, "::"))
             t = QTranslator::translate(c + 2, source, disambiguation, n);
+        for (const QByteArray& c : contexts_) {
+            if (!t.isEmpty()) break;
+            t = QTranslator::translate(c.constData(), source, disambiguation, n);
+        }
         return t;
     }
+
+private:
+    QList<QByteArray> contexts_;
 };
+
+/// The context names listed in zoomorph_contexts.txt (one per line); empty when absent.
+QList<QByteArray> catalogueContexts(const QString& directory) {
+    QFile f(QDir(directory).filePath(QStringLiteral("zoomorph_contexts.txt")));
+    QList<QByteArray> out;
+    if (!f.open(QIODevice::ReadOnly)) return out;
+    for (const QByteArray& line : f.readAll().split('\n'))
+        if (!line.trimmed().isEmpty()) out.push_back(line.trimmed());
+    return out;
+}
 
 // The translators installed now (owned here: QCoreApplication only keeps pointers).
 std::unique_ptr<QTranslator>& appTranslator() {
@@ -100,7 +125,7 @@ bool installLanguage(const QString& requested, QString* error) {
     const QString code = requested.isEmpty() ? systemLanguage() : requested;
     removeInstalled();
     if (code == QLatin1String("en")) return true;
-    std::unique_ptr<QTranslator> t = std::make_unique<QualifiedContextTranslator>();
+    std::unique_ptr<QTranslator> t = std::make_unique<ContextTolerantTranslator>(catalogueContexts(translationsDirectory()));
     const QString file = catalogueFile(code);
     if (!t->load(file)) {
         if (error)

@@ -361,6 +361,14 @@ private slots:
             LabelsDock dock(doc());
             QCOMPARE(dock.windowTitle(), QStringLiteral("Beschriftungen"));
         }
+        // The files' own tr() helpers ask for "zm::doc::DesignJob", "zm::doc::ProjectFile",
+        // "zm::render::ShapeScene"; lupdate filed those strings under the scope of each call
+        // ("zm::doc", "zm::doc::Reader", "ShapeScene::Impl"). zoomorph_contexts.txt finds them.
+        QCOMPARE(QCoreApplication::translate("zm::doc::DesignJob",
+                                             "Preparing the design problem (placement, proxies, deformation model)…"),
+                 QStringLiteral("Entwurfsproblem wird vorbereitet (Platzierung, Stellvertreter, Verformungsmodell) …"));
+        QCOMPARE(QCoreApplication::translate("zm::doc::ProjectFile", "expected an object"), QStringLiteral("Objekt erwartet"));
+        QCOMPARE(QCoreApplication::translate("zm::render::ShapeScene", "Colours: segments"), QStringLiteral("Farben: Segmente"));
         QVERIFY(!installLanguage(QStringLiteral("xx"), &error));
         QVERIFY(error.contains(QStringLiteral("zoomorph_xx.qm")));
         QCOMPARE(installedLanguage(), QStringLiteral("en"));
