@@ -665,6 +665,18 @@
         <source>Painted salience: %1 faces salient, %2 not salient</source>
         <translation>Gemalte Salienz: %1 Flächen salient, %2 nicht salient</translation>
     </message>
+    <message>
+        <source>Brush</source>
+        <translation>Pinsel</translation>
+    </message>
+    <message>
+        <source>Fill</source>
+        <translation>Füllen</translation>
+    </message>
+    <message>
+        <source>Brush: the faces within the brush size. Fill: one click paints the connected region of the clicked face&apos;s segment</source>
+        <translation>Pinsel: die Flächen innerhalb der Pinselgröße. Füllen: ein Klick malt den zusammenhängenden Bereich des Segments der angeklickten Fläche</translation>
+    </message>
 </context>
 <context>
     <name>LibraryDock</name>

@@ -661,6 +661,18 @@
         <source>Painted salience: %1 faces salient, %2 not salient</source>
         <translation>已绘制的显著性：%1 个面显著，%2 个面不显著</translation>
     </message>
+    <message>
+        <source>Brush</source>
+        <translation>画笔</translation>
+    </message>
+    <message>
+        <source>Fill</source>
+        <translation>填充</translation>
+    </message>
+    <message>
+        <source>Brush: the faces within the brush size. Fill: one click paints the connected region of the clicked face&apos;s segment</source>
+        <translation>画笔：画笔大小范围内的面。填充：单击即绘制所点击面所在分段的连通区域</translation>
+    </message>
 </context>
 <context>
     <name>LibraryDock</name>

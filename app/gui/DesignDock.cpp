@@ -31,7 +31,9 @@
 #include "pluginhost/PluginHost.h"
 
 #include <algorithm>
+#include <chrono>
 #include <mutex>
+#include <thread>
 #include <cmath>
 
 namespace zm::gui {
@@ -419,7 +421,14 @@ bool DesignDock::setBaseStiffness(double value) {
         const QSignalBlocker b(baseStiffness_);
         baseStiffness_->setValue(static_cast<int>(std::lround(value * kSliderSteps)));
     }
+    // Besides a design run (refused above), the plugins are held only briefly: the gash
+    // curves of a new result, an energy evaluation. Wait for those (bounded) rather than
+    // refuse a slider move made right after a design.
     std::unique_lock lock(plugins_->mutex(), std::try_to_lock);
+    for (int waited = 0; !lock.owns_lock() && waited < 2000; waited += 5) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        lock.try_lock();
+    }
     if (!lock.owns_lock()) {
         controlStatus_->setText(tr("Busy: another computation uses the plugins; try again when it has finished."));
         return false;

@@ -89,11 +89,21 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
     radius_->setValue(4);
     radius_->setToolTip(tr("Brush radius, in percent of the shape's size"));
     radiusLabel_ = new QLabel(w);
+    tool_ = new QComboBox(w);
+    tool_->setObjectName(QStringLiteral("paintTool"));
+    tool_->addItem(tr("Brush"), false);
+    tool_->addItem(tr("Fill"), true);
+    tool_->setToolTip(tr("Brush: the faces within the brush size. Fill: one click paints the connected region of the "
+                         "clicked face's segment"));
+    connect(tool_, &QComboBox::currentIndexChanged, this, [this] { radius_->setEnabled(!fillTool()); });
     paintRow->addWidget(paint_);
     paintRow->addWidget(segment_, 1);
     v->addLayout(paintRow);
+    auto* toolRow = new QHBoxLayout;  // its own row: the dock must stay narrow
+    toolRow->addWidget(tool_);
+    toolRow->addWidget(brush_, 1);
+    v->addLayout(toolRow);
     auto* radiusRow = new QHBoxLayout;
-    radiusRow->addWidget(brush_);
     radiusRow->addWidget(new QLabel(tr("size:"), w));
     radiusRow->addWidget(radius_, 1);
     radiusRow->addWidget(radiusLabel_);
@@ -155,6 +165,8 @@ QString LabelsDock::targetShapeId() const {
 LabelsDock::BrushTarget LabelsDock::brushTarget() const { return static_cast<BrushTarget>(brush_->currentData().toInt()); }
 void LabelsDock::setBrushTarget(BrushTarget target) { brush_->setCurrentIndex(std::max(0, brush_->findData(int(target)))); }
 
+bool LabelsDock::fillTool() const { return tool_->currentData().toBool(); }
+void LabelsDock::setFillTool(bool on) { tool_->setCurrentIndex(on ? 1 : 0); }
 bool LabelsDock::paintMode() const { return paint_->isChecked(); }
 void LabelsDock::setPaintMode(bool on) { paint_->setChecked(on); }
 int LabelsDock::paintSegment() const { return segment_->value(); }

@@ -45,9 +45,15 @@ public:
     void setBrushTarget(BrushTarget target);
     QComboBox* brushTargetBox() const { return brush_; }
 
+    /// The tool: the brush (faces within its radius) or fill (the connected region of the
+    /// clicked face's segment, gui/FaceFill.h).
+    bool fillTool() const;
+    void setFillTool(bool on);
+
     bool paintMode() const;
     void setPaintMode(bool on);
     int paintSegment() const;
+    QSpinBox* segmentBox() const { return segment_; }
     /// Brush radius as a fraction of the shape's bounding-box diagonal.
     double brushRadius() const;
 
@@ -73,6 +79,7 @@ private:
     SegmentTableModel* model_;
     QToolButton* paint_;
     QComboBox* brush_;
+    QComboBox* tool_;
     QSpinBox* segment_;
     QSlider* radius_;
     QLabel* radiusLabel_;

@@ -1,5 +1,6 @@
 #include "gui/SceneController.h"
 
+#include "gui/FaceFill.h"
 #include "gui/LabelsDock.h"
 
 #include "document/Commands.h"
@@ -60,7 +61,7 @@ SceneController::SceneController(doc::ProjectDocument* document, render::ShapeSc
         brushAt(pick);
     });
     connect(viewport_, &render::Viewport::brushMoved, this, [this](const render::PickResult& pick) {
-        if (stroke_) brushAt(pick);
+        if (stroke_ && !labels_->fillTool()) brushAt(pick);
     });
     connect(viewport_, &render::Viewport::brushReleased, this, [this] {
         stroke_ = false;
@@ -175,7 +176,8 @@ void SceneController::brushAt(const render::PickResult& pick) {
     const QString id = idOf(pick.slot);
     const zm::Shape* s = doc_->shape(id);
     if (!s) return;
-    const QVector<int> faces = facesUnderBrush(pick, labels_->brushRadius());
+    const QVector<int> faces = labels_->fillTool() ? fillRegion(s->mesh, s->faceSegments, pick.face)
+                                                   : facesUnderBrush(pick, labels_->brushRadius());
     if (labels_->brushTarget() != LabelsDock::BrushTarget::Segment) {
         brushSalience(id, faces, labels_->brushTarget() == LabelsDock::BrushTarget::Salient);
         return;

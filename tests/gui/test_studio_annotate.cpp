@@ -7,6 +7,7 @@
 //  * the gash curves of a design lie on the base surface (within rounding) and are drawn
 //    red over the result, with the View toggle hiding them;
 //  * the German catalogue loads and translates the window's strings.
+#include "gui/FaceFill.h"
 #include "gui/GashCurves.h"
 #include "gui/GashOverlay.h"
 #include "gui/LabelsDock.h"
@@ -31,6 +32,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QSpinBox>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
@@ -272,6 +274,62 @@ private slots:
         };
         qInfo("salient proxy area: %.5f before, %.5f after the stroke", salientArea(was), salientArea(now));
         QVERIFY(salientArea(now) > salientArea(was));
+    }
+
+    // The fill tool's region (gui/FaceFill.h) on a hand-made strip of four triangles:
+    // 0-1 share an edge, 1-2 share one, 2-3 share one; segments 0 0 1 0.
+    void fillRegionStaysInsideTheClickedSegment() {
+        TriangleMesh m;
+        m.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0), Vec3(2, 0, 0), Vec3(2, 1, 0)};
+        m.faces = {Tri(0, 1, 2), Tri(1, 3, 2), Tri(1, 4, 3), Tri(4, 5, 3)};
+        const std::vector<int> segments{0, 0, 1, 0};
+        QCOMPARE(fillRegion(m, segments, 0), (QVector<int>{0, 1}));  // face 3 is segment 0 but not connected within it
+        QCOMPARE(fillRegion(m, segments, 2), (QVector<int>{2}));
+        QCOMPARE(fillRegion(m, {}, 3), (QVector<int>{0, 1, 2, 3}));  // unsegmented: the connected component
+        QVERIFY(fillRegion(m, segments, 4).isEmpty());
+    }
+
+    // One click with the fill tool moves a whole segment of the chair into a new segment.
+    void fillToolPaintsOneSegmentInOneStep() {
+        LabelsDock* labels = w_->labelsDock();
+        QVERIFY(doc()->base());
+        const Shape before = *doc()->base();
+        QVERIFY(before.segmented());
+        labels->setTargetSlot(render::BaseSlot);
+        labels->setBrushTarget(LabelsDock::BrushTarget::Segment);
+        labels->setFillTool(true);
+        labels->setPaintMode(true);
+        const int seed = before.mesh.faceCount() / 3;
+        const int from = before.faceSegments[static_cast<std::size_t>(seed)];
+        const int into = *std::max_element(before.faceSegments.begin(), before.faceSegments.end()) + 1;
+        labels->segmentBox()->setValue(into);
+        render::PickResult pick;
+        pick.slot = render::BaseSlot;
+        pick.face = seed;
+        const Vec3 c = before.mesh.faceCentroid(seed);
+        const auto off = w_->scene()->slotOffset(render::BaseSlot);
+        const double sc = w_->scene()->slotScale(render::BaseSlot);
+        pick.position = {sc * c.x() + off[0], sc * c.y() + off[1], sc * c.z() + off[2]};
+        const int steps = doc()->undoStack()->index();
+        emit w_->viewport()->brushPressed(pick);
+        emit w_->viewport()->brushMoved(pick);  // moving does nothing with the fill tool
+        emit w_->viewport()->brushReleased();
+        QCOMPARE(doc()->undoStack()->index(), steps + 1);
+        const Shape filled = *doc()->base();
+        const QVector<int> region = fillRegion(before.mesh, before.faceSegments, seed);
+        int moved = 0;
+        for (int f = 0; f < filled.mesh.faceCount(); ++f) {
+            const bool inRegion = std::binary_search(region.begin(), region.end(), f);
+            QCOMPARE(filled.faceSegments[static_cast<std::size_t>(f)], inRegion ? into : before.faceSegments[static_cast<std::size_t>(f)]);
+            if (inRegion) ++moved;
+        }
+        const auto total = std::count(before.faceSegments.begin(), before.faceSegments.end(), from);
+        qInfo("fill: %d of the %d faces of segment %d moved into segment %d", moved, int(total), from, into);
+        QVERIFY(moved > 1 && moved <= total);
+        doc()->undoStack()->undo();
+        QVERIFY(doc()->base()->faceSegments == before.faceSegments);
+        labels->setPaintMode(false);
+        labels->setFillTool(false);
     }
 
     void gashCurvesLieOnTheBaseSurface() {
