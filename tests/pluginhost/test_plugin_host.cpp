@@ -5,6 +5,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace zm;
@@ -53,6 +54,16 @@ class TestPluginHost : public QObject {
 
 private slots:
     void initTestCase() { host_.loadFrom({ZM_TEST_PLUGIN_DIR, "/nonexistent/folder"}); }
+
+    // A plugin installed by zoomorph_add_plugin under the application's prefix is found.
+    void searchPathsCoverTheInstallLayout() {
+        qputenv("ZOOMORPH_PLUGIN_PATH", "/a:/b");
+        const std::vector<std::string> p = PluginHost::defaultSearchPaths("/opt/zoomorph/bin");
+        qunsetenv("ZOOMORPH_PLUGIN_PATH");
+        for (const char* expected : {"/opt/zoomorph/bin/plugins", "/opt/zoomorph/lib/zoomorph/plugins",
+                                     "/opt/zoomorph/share/zoomorph/plugins", "/a", "/b"})
+            QVERIFY2(std::find(p.begin(), p.end(), std::string(expected)) != p.end(), expected);
+    }
 
     void goodPluginLoads() {
         const PluginRecord* r = find(host_, "test.good");

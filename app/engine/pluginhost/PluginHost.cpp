@@ -81,8 +81,12 @@ std::string PluginHost::executableDir() {
 }
 
 std::vector<std::string> PluginHost::defaultSearchPaths(const std::string& exeDir) {
+    // <exe>/plugins (build tree), <prefix>/lib/zoomorph/plugins (the product's own),
+    // <prefix>/share/zoomorph/plugins (where zoomorph_add_plugin installs third-party
+    // plugins under the same prefix, ZoomorphPluginHelpers.cmake).
     std::vector<std::string> paths{(fs::path(exeDir) / "plugins").string(),
-                                   (fs::path(exeDir) / ".." / "lib" / "zoomorph" / "plugins").lexically_normal().string()};
+                                   (fs::path(exeDir) / ".." / "lib" / "zoomorph" / "plugins").lexically_normal().string(),
+                                   (fs::path(exeDir) / ".." / "share" / "zoomorph" / "plugins").lexically_normal().string()};
     if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg)
         paths.push_back((fs::path(xdg) / "zoomorph" / "plugins").string());
     else if (const char* home = std::getenv("HOME"); home && *home)
