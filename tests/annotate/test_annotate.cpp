@@ -225,6 +225,37 @@ private slots:
         }
     }
 
+    // Above maxDirectFaces the annotation runs on a decimated proxy and is carried back
+    // (issue 8: a 2 M-face mesh must not take unbounded time). The dog at a low threshold
+    // stands in for a huge mesh: every face gets a segment, the weights cover every vertex,
+    // and the segmentation agrees with the direct one (Rand Index error, RandIndex.h).
+    void annotatesALargeMeshThroughAProxy() {
+        Shape direct = makeDefaultShape("dog");
+        direct.faceSegments.clear();
+        direct.annotations = ShapeAnnotations{};
+        direct.annotations.role = ShapeRole::Animal;
+        Shape viaProxy = direct;
+        annotateShape(direct);
+        AnnotateOptions o;
+        o.maxDirectFaces = direct.mesh.faceCount() / 4;
+        o.proxyFaces = direct.mesh.faceCount() / 6;
+        const AnnotateReport r = annotateShape(viaProxy, o);
+        QVERIFY(r.proxyFaces > 0 && r.proxyFaces <= o.proxyFaces + 10);
+        QCOMPARE(static_cast<int>(viaProxy.faceSegments.size()), viaProxy.mesh.faceCount());
+        QVERIFY(r.segments >= 2);
+        QCOMPARE(static_cast<int>(viaProxy.segmentIds().size()), r.segments);
+        const double error = randIndexError(direct.faceSegments, viaProxy.faceSegments);
+        qInfo("dog %d faces via a %d-face proxy: %d segments (direct %d), Rand Index error %.3f, proxy %.2f s",
+              viaProxy.mesh.faceCount(), r.proxyFaces, r.segments, static_cast<int>(direct.segmentIds().size()), error,
+              r.proxySeconds);
+        QVERIFY2(error < 0.25, qPrintable(QString::number(error)));
+        if (r.rigged) {
+            const auto& W = viaProxy.annotations.lbs->weights;
+            QCOMPARE(W.rows(), static_cast<Eigen::Index>(viaProxy.mesh.vertexCount()));
+            for (Eigen::Index i = 0; i < W.rows(); ++i) QVERIFY(std::abs(W.row(i).sum() - 1) < 1e-9);
+        }
+    }
+
     void openMeshGetsAClearMessage() {
         Shape s;
         s.name = "open";

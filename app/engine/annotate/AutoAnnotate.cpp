@@ -4,7 +4,10 @@
 #include "deform/SegmentAdjacency.h"
 #include "geometry/MeshTopology.h"
 #include "graph/SurfaceMoments.h"
+#include "proxy/AttributeTransfer.h"
+#include "proxy/MeshDecimation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -68,8 +71,20 @@ std::vector<int> mergeSmallSegments(const TriangleMesh& mesh, const std::vector<
 
 AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     AnnotateReport r;
-    const TriangleMesh& mesh = shape.mesh;
-    if (mesh.empty() || !(mesh.surfaceArea() > 0)) throw InputError(shape.name, "annotate: the mesh has no faces or no area");
+    const TriangleMesh& full = shape.mesh;
+    if (full.empty() || !(full.surfaceArea() > 0)) throw InputError(shape.name, "annotate: the mesh has no faces or no area");
+    // Very large meshes: annotate a proxy, carry the result back below.
+    TriangleMesh proxy;
+    const bool viaProxy = options.maxDirectFaces > 0 && full.faceCount() > options.maxDirectFaces;
+    if (viaProxy) {
+        const auto t = std::chrono::steady_clock::now();
+        proxy = decimateMesh(full, std::max(1000, options.proxyFaces));
+        r.proxyFaces = proxy.faceCount();
+        r.proxySeconds = since(t);
+        r.messages.push_back("the mesh has " + std::to_string(full.faceCount()) + " faces: segmented and rigged on a " +
+                             std::to_string(proxy.faceCount()) + "-face proxy, the result carried back to every face");
+    }
+    const TriangleMesh& mesh = viaProxy ? proxy : full;
     ShapeAnnotations& a = shape.annotations;
     if (options.role) a.role = *options.role;
     if (a.name.empty()) a.name = shape.name;
@@ -120,6 +135,11 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
         if (sdf.facesNotInCgalMesh > 0)
             r.messages.push_back(std::to_string(sdf.facesNotInCgalMesh) +
                                  " non-manifold faces were segmented with a neighbouring face");
+        if (viaProxy) {
+            const auto t = std::chrono::steady_clock::now();
+            merged = mergeSmallSegments(full, transferFaceValues(mesh, merged, full), options.minSegmentArea);
+            r.proxySeconds += since(t);
+        }
         shape.faceSegments = std::move(merged);
         r.segmentSeconds = since(t0);
         a.segments.clear();
@@ -152,6 +172,7 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
                 LbsDeformerSpec lbs;
                 lbs.skeleton = sk;
                 lbs.weights = boneHeatWeights(mesh, sk, [&](const Vec3& p, const Vec3& q) { return occlusion.blocked(p, q); });
+                if (viaProxy) lbs.weights = transferVertexRows(mesh, lbs.weights, full, true);
                 r.weightsSeconds = since(t1);
                 r.joints = sk.jointCount();
                 r.bones = sk.boneCount();

@@ -16,6 +16,11 @@
 //     message saying why (the segmentation and upright are still produced).
 //  4. Annotations: name, role, up, one SegmentInfo per segment ("part-K"; bases: VDR
 //     label free/∞, the default; salience off — both for the user to refine).
+//
+// Very large meshes (more than maxDirectFaces): steps 1–3 run on a decimated proxy of
+// proxyFaces faces (proxy/MeshDecimation.h), and the segmentation and skinning weights
+// are carried back to the full mesh through closest points (proxy/AttributeTransfer.h),
+// so time and memory stay bounded (a 2 M-face mesh did not finish in 15 minutes before).
 #include "annotate/BoneHeat.h"
 #include "annotate/CgalBackend.h"
 #include "annotate/SkeletonFromCurve.h"
@@ -38,6 +43,8 @@ struct AnnotateOptions {
     int minSegments = 2;            ///< fewer after merging: retry with half the smoothing
     int smoothingRetries = 3;
     SkeletonFromCurveOptions skeleton;
+    int maxDirectFaces = 250000;  ///< above: annotate a decimated proxy (0: never)
+    int proxyFaces = 100000;
 };
 
 struct AnnotateReport {
@@ -52,6 +59,8 @@ struct AnnotateReport {
     std::string rigMessage;          ///< why rigging was skipped (empty when rigged or not asked)
     int joints = 0, bones = 0;
     double segmentSeconds = 0, skeletonSeconds = 0, weightsSeconds = 0;
+    int proxyFaces = 0;              ///< faces of the proxy annotated instead of the mesh (0: none)
+    double proxySeconds = 0;         ///< decimation + transfer back
     std::vector<std::string> messages;
 };
 
