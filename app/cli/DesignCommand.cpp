@@ -51,7 +51,7 @@ int runDesign(const Args& args) {
         }
     }
 
-    installInterruptHandler();
+    installInterruptHandler("design");
     const auto t0 = std::chrono::steady_clock::now();
     DesignSetup setup = prepareDesign(p, true);
     const LoadedShape& base = setup.base;
@@ -132,6 +132,7 @@ int runDesign(const Args& args) {
     const PrintabilityReport printability = printabilityReport(merged.mesh);
     if (gInterrupted) throw CancelledError();
 
+    markWritingOutputs();
     writeMesh(output, merged.mesh);
     for (const RemovalDecision& d : merged.stats.removals)
         if (d.removed) std::cerr << "[merge] removed base segment " << d.baseSegment << " (replaced by animal segment " << d.animalSegment << ")\n";

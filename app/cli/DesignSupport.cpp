@@ -10,14 +10,43 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
+
+#include <unistd.h>  // write, alarm, _exit (async-signal-safe)
 
 namespace zm::cli {
 
 std::atomic<bool> gInterrupted{false};
 
 namespace {
-void onInterrupt(int) { gInterrupted = true; }
+// Ctrl-C (docs/reliability.md, "Cancel"): the steps that poll gInterrupted stop well
+// within a second and the command ends with "cancelled; nothing was written". A step that
+// does not poll (problem preparation, the full-resolution deformation, a CGAL call) is
+// ended by the alarm one second later with the same message — or, once the outputs are
+// being written, a message saying so: every output is written atomically (a temporary
+// file renamed into place), so each is complete or absent. A second Ctrl-C ends at once.
+// Only async-signal-safe calls in the handlers: write, alarm, _exit.
+char gCommandLine[64] = "zoomorph";
+std::atomic<bool> gWritingOutputs{false};
+
+void say(const char* text) {
+    std::size_t n = 0;
+    while (text[n]) ++n;
+    (void)!::write(STDERR_FILENO, text, n);
+}
+
+void endNow(int) {
+    say(gCommandLine);
+    say(gWritingOutputs ? ": cancelled while writing; each output file is complete or absent\n"
+                        : ": cancelled; nothing was written\n");
+    ::_exit(130);
+}
+
+void onInterrupt(int) {
+    if (gInterrupted.exchange(true)) endNow(0);
+    ::alarm(1);
+}
 
 std::string segmentName(const Shape& s, int id) {
     auto it = s.annotations.segments.find(id);
@@ -29,7 +58,16 @@ nlohmann::ordered_json number(double v) {
 }
 }  // namespace
 
-void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
+void installInterruptHandler(const char* command) {
+    std::snprintf(gCommandLine, sizeof gCommandLine, "zoomorph %s", command);
+    std::signal(SIGALRM, endNow);
+    std::signal(SIGINT, onInterrupt);
+}
+
+void markWritingOutputs() {
+    if (gInterrupted) throw CancelledError();
+    gWritingOutputs = true;
+}
 
 void declareDesignOptions(ArgParser& p) {
     p.option("base").option("animal", true).option("weights").option("seed").option("threads").option("generations")

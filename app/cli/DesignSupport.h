@@ -33,9 +33,13 @@ struct DesignSetup {
 /// Several --animal values are accepted only with allowSeveralAnimals.
 DesignSetup prepareDesign(const ArgParser& p, bool allowSeveralAnimals = false);
 
-/// Set by Ctrl-C after installInterruptHandler(); long work polls it.
+/// Set by Ctrl-C after installInterruptHandler(); long work polls it. A step that does not
+/// poll is ended one second after Ctrl-C (exit 130, "zoomorph COMMAND: cancelled; ...").
 extern std::atomic<bool> gInterrupted;
-void installInterruptHandler();
+void installInterruptHandler(const char* command);
+/// Call before writing the first output: throws CancelledError when Ctrl-C came already;
+/// afterwards an interrupted command says that it stopped while writing.
+void markWritingOutputs();
 
 /// Prints search and refinement progress on stderr.
 void printOptimizerProgress(const OptimizerProgress& progress);

@@ -24,7 +24,7 @@ int runSearch(const Args& args) {
     OptimizerOptions options = optimizerOptionsFrom(p);
     options.placementRoots = !p.has("no-placements");
     const int top = static_cast<int>(p.number("top", 10, 0, 1e6));
-    installInterruptHandler();
+    installInterruptHandler("search");
     DesignSetup setup = prepareDesign(p);
     applyPose(p, *setup.problem, options);
     DesignOptimizer optimizer(*setup.problem, *setup.host, options);
@@ -33,6 +33,7 @@ int runSearch(const Args& args) {
     if (r.best < 0)
         throw InputError(setup.animal.meshPath, "no feasible configuration: every correspondence has infinite energy");
     const CorrespondenceNode& best = r.bestNode();
+    markWritingOutputs();
     writeConfiguration(p.value("output"), best.phi);
     std::cerr << "[search] " << r.nodes.size() << " nodes (" << r.pruned << " pruned) in " << r.seconds << " s; best E = "
               << best.total(options.weights) << "\n";
@@ -61,7 +62,7 @@ int runRefine(const Args& args) {
         throw UsageError("", "usage: zoomorph refine --base SHAPE --animal SHAPE --configuration PHI.json -o REFINED.json "
                              "[--report R.json] [--seed N] [--generations N] [--weights T=W,...]");
     const OptimizerOptions options = optimizerOptionsFrom(p);
-    installInterruptHandler();
+    installInterruptHandler("refine");
     DesignSetup setup = prepareDesign(p);
     const Configuration start = readConfigurationFor(p.value("configuration"), *setup.problem);
     DesignOptimizer optimizer(*setup.problem, *setup.host, options);
@@ -76,6 +77,7 @@ int runRefine(const Args& args) {
             return x;
         }());
         const BaseControlUpdate u = control.update(w, options.weights, 50);
+        markWritingOutputs();
         writeConfiguration(p.value("output"), u.phi);
         std::cerr << "[base control] w_df^b = " << w << ": deformation energy " << before.total << " -> " << u.energy.total
                   << " in " << u.iterations << " steps, " << 1000 * u.seconds << " ms\nwrote " << p.value("output") << "\n";
@@ -99,6 +101,7 @@ int runRefine(const Args& args) {
     r.refined = optimizer.refine(start, r, printOptimizerProgress, &gInterrupted);
     r.refineSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.refinedEnergy = optimizer.pool()[0].evaluate(r.refined, options.weights);
+    markWritingOutputs();
     writeConfiguration(p.value("output"), r.refined);
     std::cerr << "\n[refine] E " << r.searchedEnergy.total << " -> " << r.refinedEnergy.total << " in " << r.generations
               << " generations, " << r.refineSeconds << " s\nwrote " << p.value("output") << "\n";

@@ -81,6 +81,8 @@ void TestCancelCli::designStages_data() {
     QTest::addColumn<int>("delayMs");
     // A search that would run for minutes; a refinement of 1000 generations; a merge and
     // a smoothing after a minimal search and refinement.
+    // Does not poll the flag (proxies, deformation model): ended by the one-second alarm.
+    QTest::newRow("problem preparation") << QStringList{} << "[prepare]" << 0;
     QTest::newRow("correspondence search") << QStringList{"--search-nodes", "100000", "--search-seconds", "1000"}
                                            << "[search]" << 500;
     QTest::newRow("CMA-ES refinement") << QStringList{"--search-nodes", "2", "--generations", "1000"}
