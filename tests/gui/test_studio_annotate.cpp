@@ -28,6 +28,7 @@
 #include "render/OpenGL.h"
 #include "render/ShapeScene.h"
 #include "render/Viewport.h"
+#include "vdr/TriangleClosestPoint.h"
 
 #include <QAction>
 #include <QApplication>
@@ -51,25 +52,9 @@ using namespace zm::gui;
 
 namespace {
 
-/// Distance from p to triangle (a, b, c) (closest point by region, Ericson 5.1.5).
+/// Distance from p to triangle (a, b, c) (vdr/TriangleClosestPoint.h).
 double pointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0) return (p - a).norm();
-    const Vec3 bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3) return (p - b).norm();
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
-    const Vec3 cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6) return (p - c).norm();
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
-    const double denom = 1.0 / (va + vb + vc);
-    return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+    return (p - closestPointOnTriangle(p, a, b, c).point).norm();
 }
 
 double distanceToMesh(const Vec3& p, const TriangleMesh& m) {
@@ -105,6 +90,18 @@ class TestStudioAnnotate : public QObject {
     std::unique_ptr<MainWindow> w_;
 
     doc::ProjectDocument* doc() const { return w_->document(); }
+
+    /// What a click on the centroid of `face` of `shape` (shown in `slot`) picks.
+    render::PickResult pickOnFace(int slot, const Shape& shape, int face) const {
+        render::PickResult p;
+        p.slot = slot;
+        p.face = face;
+        const Vec3 c = shape.mesh.faceCentroid(face);
+        const auto off = w_->scene()->slotOffset(slot);
+        const double s = w_->scene()->slotScale(slot);
+        p.position = {s * c.x() + off[0], s * c.y() + off[1], s * c.z() + off[2]};
+        return p;
+    }
 
     void use(const char* name) {
         QVERIFY(w_->libraryDock()->select(doc::ShapeSource::library(QString::fromLatin1(name))));
@@ -210,16 +207,7 @@ private slots:
         for (int f = 0; f < before.mesh.faceCount() && targets.size() < 2; f += 97)
             if (!before.faceSalient(f)) targets.push_back(f);
         QCOMPARE(targets.size(), std::size_t(2));
-        auto pickAt = [&](int f) {
-            render::PickResult p;
-            p.slot = render::AnimalSlot;
-            p.face = f;
-            const Vec3 c = before.mesh.faceCentroid(f);
-            const auto off = w_->scene()->slotOffset(render::AnimalSlot);
-            const double s = w_->scene()->slotScale(render::AnimalSlot);
-            p.position = {s * c.x() + off[0], s * c.y() + off[1], s * c.z() + off[2]};
-            return p;
-        };
+        auto pickAt = [&](int f) { return pickOnFace(render::AnimalSlot, before, f); };
         const int steps = doc()->undoStack()->index();
         emit w_->viewport()->brushPressed(pickAt(targets[0]));
         emit w_->viewport()->brushMoved(pickAt(targets[1]));
@@ -303,13 +291,7 @@ private slots:
         const int from = before.faceSegments[static_cast<std::size_t>(seed)];
         const int into = *std::max_element(before.faceSegments.begin(), before.faceSegments.end()) + 1;
         labels->segmentBox()->setValue(into);
-        render::PickResult pick;
-        pick.slot = render::BaseSlot;
-        pick.face = seed;
-        const Vec3 c = before.mesh.faceCentroid(seed);
-        const auto off = w_->scene()->slotOffset(render::BaseSlot);
-        const double sc = w_->scene()->slotScale(render::BaseSlot);
-        pick.position = {sc * c.x() + off[0], sc * c.y() + off[1], sc * c.z() + off[2]};
+        const render::PickResult pick = pickOnFace(render::BaseSlot, before, seed);
         const int steps = doc()->undoStack()->index();
         emit w_->viewport()->brushPressed(pick);
         emit w_->viewport()->brushMoved(pick);  // moving does nothing with the fill tool

@@ -1,3 +1,3 @@
 zm_add_qtest(test_default_library
   SOURCES test_default_library.cpp
-  LIBS zm_library)
+  LIBS zm_library zm_vdr)

@@ -4,6 +4,7 @@
 #include "geometry/MeshTopology.h"
 #include "geometry/MeshValidation.h"
 #include "library/DefaultLibrary.h"
+#include "vdr/TriangleClosestPoint.h"
 #include "volume/SdfMesher.h"
 
 #include <QElapsedTimer>
@@ -61,26 +62,9 @@ int rayCrossings(const TriangleMesh& mesh, const Vec3& origin, const Vec3& dir) 
     return count;
 }
 
-/// Distance from p to triangle (a, b, c), by the closest-point regions.
+/// Distance from p to triangle (a, b, c) (vdr/TriangleClosestPoint.h).
 double pointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0) return (p - a).norm();
-    const Vec3 bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3) return (p - b).norm();
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
-    const Vec3 cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6) return (p - c).norm();
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-        return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
-    const double denom = 1.0 / (va + vb + vc);
-    return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+    return (p - zm::closestPointOnTriangle(p, a, b, c).point).norm();
 }
 
 /// Whether the skeleton has legs on the left and the right (by joint names).
