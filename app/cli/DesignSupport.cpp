@@ -160,6 +160,7 @@ nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const Des
         o["node"] = order[k];
         o["kind"] = n.placement ? "placement" : (n.pairs.empty() ? "root" : "correspondence");
         o["turn"] = n.turn;
+        o["animalScale"] = n.phi.animalScale;
         o["total"] = number(n.total(weights));
         for (const TermValue& t : n.terms) o["terms"][t.id] = number(t.value);
         o["correspondence"] = correspondenceJson(n.pairs, problem);

@@ -319,7 +319,21 @@ bool SkinningArapSolver::fit(const std::vector<int>& vertexIds, const std::vecto
     const Eigen::MatrixXd Ndata = MsZ.transpose() * MsZ;
     const double trE = ZtKZ_.trace(), trD = Ndata.trace();
     const double beta = trD > 0 ? options_.fitTargetWeight * trE / trD : 0.0;
-    Eigen::MatrixXd N = ZtKZ_ + beta * Ndata;
+    // Bone lengths (issue 14, point 1): γ Σ_b ‖(J_child − J_parent) − ℓ_b d_b‖² with d_b the
+    // bone's current direction (updated in each local step, like the ARAP rotations), so a
+    // bone turns freely but resists stretching; without it inconsistent targets (legs
+    // spread wider than the animal's) were met by stretching bones many times their length.
+    const int nb = boneCount();
+    Eigen::MatrixXd incidence = Eigen::MatrixXd::Zero(nb, nj);
+    Eigen::VectorXd restLength(nb);
+    for (int b = 0; b < nb; ++b) {
+        incidence(b, bones_[b][0]) = -1.0;
+        incidence(b, bones_[b][1]) = 1.0;
+        restLength[b] = (joints_[bones_[b][1]] - joints_[bones_[b][0]]).norm();
+    }
+    const Eigen::MatrixXd BtB = incidence.transpose() * incidence;
+    const double gamma = options_.fitBoneWeight * trE / std::max(BtB.trace(), 1e-12);
+    Eigen::MatrixXd N = ZtKZ_ + beta * Ndata + gamma * BtB;
     const double mu = 1e-10 * N.trace() / nj;
     N.diagonal().array() += mu;
 
@@ -340,8 +354,15 @@ bool SkinningArapSolver::fit(const std::vector<int>& vertexIds, const std::vecto
         localStep(T);
         const Eigen::Matrix<double, Eigen::Dynamic, 3> b = W2t_ * rot_;
         const Eigen::Matrix<double, Eigen::Dynamic, 3> T0 = P_ * rot_;
-        const Eigen::Matrix<double, Eigen::Dynamic, 3> rhs =
-            Z_.transpose() * b - ZtK * T0 + beta * MsZ.transpose() * (Y - Ms * T0) + mu * J;
+        Eigen::Matrix<double, Eigen::Dynamic, 3> boneVectors(nb, 3);
+        for (int k = 0; k < nb; ++k) {
+            const Eigen::Vector3d d = (J.row(bones_[k][1]) - J.row(bones_[k][0])).transpose();
+            const Eigen::Vector3d rest = joints_[bones_[k][1]] - joints_[bones_[k][0]];
+            boneVectors.row(k) = (restLength[k] * (d.norm() > 1e-12 ? d.normalized() : rest.normalized())).transpose();
+        }
+        const Eigen::Matrix<double, Eigen::Dynamic, 3> rhs = Z_.transpose() * b - ZtK * T0 +
+                                                             beta * MsZ.transpose() * (Y - Ms * T0) +
+                                                             gamma * incidence.transpose() * boneVectors + mu * J;
         Eigen::Matrix<double, Eigen::Dynamic, 3> rf(nf, 3);
         for (int a = 0; a < nf; ++a) rf.row(a) = rhs.row(freeJ[a]);
         if (np > 0) rf -= Nfp * Jp;

@@ -51,6 +51,7 @@ public:
         int rotationClusters = 100;  ///< k; >= #V means one rotation per vertex
         double boneRigidity = 1e-2;  ///< relative weight of ρ Σ‖L_b − R_b‖²
         double fitTargetWeight = 1e4;  ///< fit(): weight of the targets relative to the energy
+        double fitBoneWeight = 0;      ///< fit(): weight of the bones' rest lengths relative to the energy
         int fitIterations = 60;        ///< fit(): local–global iterations (at most)
     };
 
@@ -96,11 +97,14 @@ public:
     double energy(const Transforms& T);
 
     /// Fit. Minimises over the free joints J
-    ///     F(J) = f(T(J)) + β/2 Σ_k ‖v'_{id_k}(T(J)) − y_k‖² (+ a 1e-10 relative Tikhonov term)
+    ///     F(J) = f(T(J)) + β/2 Σ_k ‖v'_{id_k}(T(J)) − y_k‖² + γ Σ_b ‖J_c − J_p − ℓ_b d_b‖²
+    ///            (+ a 1e-10 relative Tikhonov term)
     /// where T(J) is the constrained global-step solution for joints J (so the result is what
     /// solve() produces for the returned joints) and β = fitTargetWeight · tr(∂²f/∂J²) /
-    /// tr(∂²data/∂J²). Alternates: local step (rotations at T) → linear solve for J with the
-    /// rotations fixed → T = T(J). Pinned joints keep initial[j]. `T` receives the final
+    /// tr(∂²data/∂J²). The bone term keeps each bone b (joints p → c) near its rest length
+    /// ℓ_b along its current direction d_b; γ = fitBoneWeight · tr(∂²f/∂J²) / tr(BᵀB).
+    /// Alternates: local step (rotations at T, bone directions at J) → linear solve for J
+    /// with them fixed → T = T(J). Pinned joints keep initial[j]. `T` receives the final
     /// transforms. Returns false when the problem is underdetermined (no targets and no pinned
     /// joint) or a size is wrong.
     bool fit(const std::vector<int>& vertexIds, const std::vector<Eigen::Vector3d>& targets,

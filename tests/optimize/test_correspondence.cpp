@@ -2,6 +2,7 @@
 // segment alignment against a hand-made transform, bilateral symmetry of default-library
 // shapes, the planted correspondence (an animal searched against a base that is the same
 // shape), pruning, and re-selection under new weights from the cached per-term energies.
+#include "energy/AnimalPlacement.h"
 #include "library/DefaultLibrary.h"
 #include "optimize/CorrespondenceSearch.h"
 #include "optimize/DesignOptimizer.h"
@@ -11,7 +12,9 @@
 
 #include "core/Error.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 using namespace zm;
@@ -154,6 +157,158 @@ private slots:
         QVERIFY(r.search.nodes.size() > 1);
     }
 
+    // ---- issue 14: the fixes of the design-quality issue, each with a check that failed before
+
+    void turnedRootsAndSimilarityPairsDeformNothing() {
+        // Point 2: the turn is applied outside the deformer (AnimalPlacement.h), so the rest
+        // pose under every allowed turn — the half turn included — and every single
+        // on-plane pair (a similarity map: a pure translation in the deformer's frame)
+        // deform nothing. Before, the half turn went through the LBS solver, whose
+        // shortest-arc start flipped bones: E_df^a ≈ 1.03–1.10 instead of 0.
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        po.deformerParameters["warm-start"] = 0;
+        DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("horse"), po);
+        EvaluatorPool pool(problem, host_, 1);
+        CorrespondenceSearch search(problem, pool, CorrespondenceSearchOptions{});
+        QVERIFY(std::find(search.turns().begin(), search.turns().end(), 2) != search.turns().end());
+        int checked = 0;
+        for (int turn : search.turns()) {
+            Configuration c;
+            QVERIFY(search.configurationFor({}, turn, pool[0], c));
+            QCOMPARE(c.animalTurn, turn * std::numbers::pi / 2);
+            QVERIFY(std::abs(pool[0].evaluate(c).term("animal-deformation")) < 1e-9);
+            for (const auto& g : search.pairGroups(turn)) {
+                if (g.size() != 1) continue;
+                const auto [a, b] = g[0];
+                const double pairScale = std::cbrt(search.alignment(turn, a, b).map.scale.prod());
+                if (std::abs(search.scaleFor(g, turn) - pairScale) > 1e-9) continue;  // σ clamped: not a similarity
+                QVERIFY(search.configurationFor(g, turn, pool[0], c));
+                const double e = pool[0].evaluate(c).term("animal-deformation");
+                QVERIFY2(std::abs(e) < 1e-6, qPrintable(QString("turn %1, pair (%2, %3): E_df^a = %4").arg(turn).arg(a).arg(b).arg(e)));
+                ++checked;
+            }
+        }
+        qInfo("%d single-pair nodes checked at zero deformation", checked);
+        QVERIFY(checked >= 8);
+    }
+
+    void aTwoLegCorrespondenceFitsWithoutStretchingBones() {
+        // Point 1: the horse's front legs on the chair's front legs. The fit poses the whole
+        // animal (ARAP in the skinning subspace with a pull of the bones towards their rest
+        // length): every bone within C's ±50 % and the legs brought much closer to their
+        // targets than the rigid start. (Before, fitHandles stretched bones 7–25×.)
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        po.deformerParameters["warm-start"] = 0;
+        const Shape chair = makeDefaultShape("chair"), horse = makeDefaultShape("horse");
+        DesignProblem problem(chair, horse, po);
+        EvaluatorPool pool(problem, host_, 1);
+        CorrespondenceSearch search(problem, pool, CorrespondenceSearchOptions{});
+        const int fl = segmentByName(horse, "leg-front-left"), fr = segmentByName(horse, "leg-front-right");
+        const int bl = segmentByName(chair, "leg-front-left"), br = segmentByName(chair, "leg-front-right");
+        int fitted = 0;
+        for (int turn : search.turns())
+            for (const auto& g : search.pairGroups(turn)) {
+                const bool legsOnLegs = g.size() == 2 && std::all_of(g.begin(), g.end(), [&](const auto& p) {
+                    return (p.first == fl || p.first == fr) && (p.second == bl || p.second == br);
+                });
+                if (!legsOnLegs) continue;
+                Configuration c;
+                QVERIFY(search.configurationFor(g, turn, pool[0], c));
+                const std::vector<Vec3> u = unplacedHandles(c, problem.animalCentre(), problem.up());
+                const auto& skeleton = problem.animal().annotations.lbs->skeleton;
+                double worst = 0;
+                for (const Bone& bone : skeleton.bones) {
+                    const double rest = (skeleton.joints[bone.child] - skeleton.joints[bone.parent]).norm();
+                    worst = std::max(worst, std::abs((u[bone.child] - u[bone.parent]).norm() / rest - 1.0));
+                }
+                const EnergyBreakdown e = pool[0].evaluate(c);
+                qInfo("turn %d: worst bone stretch %.3f, E_df^a %.4g, E %.4f", turn, worst, e.term("animal-deformation"), e.total);
+                QVERIFY2(worst <= 0.5, qPrintable(QString("a bone stretched by %1").arg(worst)));
+                QVERIFY(e.valid());
+                ++fitted;
+            }
+        QVERIFY(fitted >= 1);
+    }
+
+    void tentaclesPairManyToOneWithAMugBody() {
+        // Point 4: a mirrored pair of tentacles onto the mug's body (on the mirror plane) is a
+        // pair group, and its φ(c) is feasible. Before, off-plane animal parts could only
+        // pair with off-plane base parts, so no tentacle could ever touch the body.
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        po.deformerParameters["warm-start"] = 0;
+        const Shape mug = makeDefaultShape("mug"), octopus = makeDefaultShape("octopus");
+        DesignProblem problem(mug, octopus, po);
+        EvaluatorPool pool(problem, host_, 1);
+        CorrespondenceSearch search(problem, pool, CorrespondenceSearchOptions{});
+        const int body = segmentByName(mug, "body");
+        std::set<int> tentacles;
+        for (int i = 1; i <= 8; ++i) tentacles.insert(segmentByName(octopus, "tentacle-" + std::to_string(i)));
+        int groups = 0, feasible = 0;
+        for (int turn : search.turns())
+            for (const auto& g : search.pairGroups(turn)) {
+                if (g.size() != 2 || g[0].second != body || g[1].second != body) continue;
+                if (!tentacles.count(g[0].first) || !tentacles.count(g[1].first)) continue;
+                QVERIFY(g[0].first != g[1].first);
+                ++groups;
+                Configuration c;
+                QVERIFY(search.configurationFor(g, turn, pool[0], c));
+                feasible += pool[0].evaluate(c).valid();
+            }
+        qInfo("%d tentacle-pair groups on the mug body, %d feasible", groups, feasible);
+        QVERIFY(groups >= 4);  // the four mirrored tentacle pairs, at least under one turn
+        QVERIFY(feasible >= 1);
+    }
+
+    void deformationNormalizerIsTheMedianOverTheSearch() {
+        // Point 5: D_m (Eq. 3) is the median of the raw deformation energies met during the
+        // whole search (not of its first level only): after normalisation the median
+        // E_df^a over the deforming nodes is 1.
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        po.deformerParameters["warm-start"] = 0;
+        DesignProblem problem(makeDefaultShape("stool"), makeDefaultShape("dog"), po);
+        EvaluatorPool pool(problem, host_, 2);
+        CorrespondenceSearchOptions o;
+        o.nodeBudget = 120;
+        const CorrespondenceSearchResult r = CorrespondenceSearch(problem, pool, o).run();
+        std::vector<double> values;
+        int deeper = 0;
+        for (const CorrespondenceNode& n : r.nodes) {
+            if (n.placement || n.depth == 0) continue;
+            deeper += n.depth >= 2;
+            for (const TermValue& t : n.terms)
+                if (t.id == "animal-deformation" && std::isfinite(t.value) && t.value > 0) values.push_back(t.value);
+        }
+        QVERIFY(deeper > 0);  // the median is over more than the first level
+        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+        QVERIFY2(std::abs(values[values.size() / 2] - 1.0) < 1e-9, qPrintable(QString::number(values[values.size() / 2])));
+        QVERIFY(r.deformationNormalizer > 0);
+    }
+
+    void baseScalesMoveInRefinement() {
+        // Point 6: each kind of variable has its own CMA-ES step, so the base can adapt to the
+        // animal (paper Figs. 12b, 15). Before, one step of 0.5 % froze the base scales.
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        po.deformerParameters["warm-start"] = 0;
+        DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("horse"), po);
+        OptimizerOptions o;
+        o.searchNodeBudget = 40;
+        o.maxGenerations = 12;
+        o.stallWindow = 100;
+        DesignOptimizer optimizer(problem, host_, o);
+        const OptimizerResult r = optimizer.run();
+        double largest = 0;
+        for (std::size_t k = 0; k < r.refined.baseScales.size(); ++k)
+            largest = std::max(largest, std::abs(std::log(r.refined.baseScales[k] / r.searched.baseScales[k])));
+        qInfo("largest base-scale change in refinement: %.2f %%", 100 * largest);
+        QVERIFY(r.refinedEnergy.total <= r.searchedEnergy.total + 1e-12);
+        QVERIFY(largest > 0.01);
+    }
+
     void prunedNodesAreNeverExpandedAndWeightsReselect() {
         ProblemOptions po;
         po.baseProxyFaces = po.animalProxyFaces = 1500;
@@ -169,9 +324,9 @@ private slots:
             infeasible += !n.feasible();
             if (n.parent >= 0) QVERIFY2(r.nodes[n.parent].feasible(), "a child of a pruned node was created");
             if (!n.feasible()) QVERIFY(!n.expanded || n.parent < 0);
-            // Every correspondence is symmetric: one-to-one, at most one pair per segment.
-            std::set<int> as, bs;
-            for (const auto& [a, b] : n.pairs) QVERIFY(as.insert(a).second && bs.insert(b).second);
+            // Every animal segment is paired at most once (a base segment may take several).
+            std::set<int> as;
+            for (const auto& [a, b] : n.pairs) QVERIFY(as.insert(a).second);
         }
         QCOMPARE(r.pruned, infeasible);
         // Re-selection from the cache equals a brute-force argmin for new weights.

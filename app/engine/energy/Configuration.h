@@ -15,8 +15,11 @@ struct Configuration {
     /// φ_a: positions of the animal deformer's handles (LBS: joints; FFD: lattice points),
     /// in the base's coordinate frame.
     std::vector<Vec3> animalHandles;
-    /// Uniform scale σ of the animal about its placed centre (energy/AnimalScale.h).
+    /// Uniform scale σ of the animal about its placed centre (energy/AnimalPlacement.h).
     double animalScale = 1;
+    /// Turn θ (radians) of the animal about the base's up axis through its placed centre,
+    /// applied outside the deformer like σ (energy/AnimalPlacement.h).
+    double animalTurn = 0;
     /// φ_b: the base deformation model's free scale variables (all 1 = undeformed).
     std::vector<double> baseScales;
     /// The correspondence c of Section 7.1: (animal segment id, base segment id) pairs.

@@ -34,6 +34,7 @@ std::string configurationToJson(const Configuration& c) {
     auto& handles = j["animalHandles"] = nlohmann::ordered_json::array();
     for (const Vec3& h : c.animalHandles) handles.push_back({h.x(), h.y(), h.z()});
     if (c.animalScale != 1.0) j["animalScale"] = c.animalScale;
+    if (c.animalTurn != 0.0) j["animalTurn"] = c.animalTurn;
     j["baseScales"] = c.baseScales;
     auto& corr = j["correspondence"] = nlohmann::ordered_json::array();
     for (const auto& [a, b] : c.correspondence) corr.push_back({{"animal", a}, {"base", b}});
@@ -56,7 +57,7 @@ Configuration parseConfigurationJson(const std::string& text, const std::string&
     if (!j.is_object()) throw InputError(name, "a configuration must be a JSON object");
     static const std::set<std::string> known{"format", "version", "base", "animal", "deformer", "animalHandles",
                                              "baseScales", "correspondence", "pinnedHandles",
-                                             "deformationNormalizer", "animalScale"};
+                                             "deformationNormalizer", "animalScale", "animalTurn"};
     for (auto it = j.begin(); it != j.end(); ++it)
         if (!known.count(it.key()) && it.key().rfind("x-", 0) != 0)
             fail(quote(it.key()), "unknown key");
@@ -115,6 +116,12 @@ Configuration parseConfigurationJson(const std::string& text, const std::string&
         if (!d.is_number() || !(d.get<double>() > 0) || !std::isfinite(d.get<double>()))
             fail("animalScale", "expected a positive number");
         c.animalScale = d.get<double>();
+    }
+    if (j.contains("animalTurn")) {
+        const json& d = j["animalTurn"];
+        if (!d.is_number() || !std::isfinite(d.get<double>()) || std::abs(d.get<double>()) > 64)
+            fail("animalTurn", "expected an angle in radians");
+        c.animalTurn = d.get<double>();
     }
     if (j.contains("deformationNormalizer")) {
         const json& d = j["deformationNormalizer"];

@@ -109,6 +109,12 @@ sdk::AnimalRig DesignProblem::rigFor(const Shape& shape, const Eigen::MatrixXd* 
     return rig;
 }
 
+Vec3 DesignProblem::up() const {
+    Vec3 u = Vec3::Zero();
+    u[base_.annotations.up.axis] = base_.annotations.up.sign;
+    return u;
+}
+
 sdk::AnimalRig DesignProblem::proxyRig() const { return rigFor(*animalProxy_, &proxyWeights_); }
 
 sdk::AnimalRig DesignProblem::fullRig() const {

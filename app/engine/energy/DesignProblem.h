@@ -67,6 +67,9 @@ public:
     /// The centre about which Configuration::animalScale scales the animal (its placed
     /// bounding-box centre, which is the base's bounding-box centre).
     const Vec3& animalCentre() const { return animalCentre_; }
+    /// The base's up direction (unit vector along its annotated up axis): the axis of
+    /// Configuration::animalTurn.
+    Vec3 up() const;
 
 private:
     sdk::AnimalRig rigFor(const Shape& shape, const Eigen::MatrixXd* weights) const;

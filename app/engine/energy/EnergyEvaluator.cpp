@@ -1,7 +1,7 @@
 #include "energy/EnergyEvaluator.h"
 
 #include "core/Error.h"
-#include "energy/AnimalScale.h"
+#include "energy/AnimalPlacement.h"
 #include "energy/SalienceViews.h"
 #include "vdr/ZoneField.h"
 
@@ -46,14 +46,19 @@ public:
         haveAnimal_ = haveBase_ = haveZones_ = haveNormals_ = haveVisibility_ = haveValid_ = haveScales_ = false;
         if (!(phi.animalScale > 0) || !std::isfinite(phi.animalScale))
             throw UsageError("", "the configuration's animal scale must be a positive number");
-        unscaled_ = unscaledHandles(phi, problem_.animalCentre());
-        if (phi.animalScale != restScale_) {
-            // The rest the deformation energy compares against, scaled like the animal.
-            scaledRest_ = animalRest_;
-            scaleAbout(scaledRest_, phi.animalScale, problem_.animalCentre());
+        unscaled_ = unplacedHandles(phi, problem_.animalCentre(), problem_.up());
+        if (phi.animalScale != restScale_ || phi.animalTurn != restTurn_) {
+            // The rest the deformation energy compares against, scaled like the animal (ARAP
+            // does not see the turn, so the mesh is only scaled; the rest handles are
+            // positions in the base's frame and are placed fully).
+            if (phi.animalScale != restScale_) {
+                scaledRest_ = animalRest_;
+                scaleAbout(scaledRest_, phi.animalScale, problem_.animalCentre());
+            }
             scaledRestHandles_ = restHandles_;
-            scaleAbout(scaledRestHandles_, phi.animalScale, problem_.animalCentre());
+            applyAnimalPlacement(scaledRestHandles_, phi, problem_.animalCentre(), problem_.up());
             restScale_ = phi.animalScale;
+            restTurn_ = phi.animalTurn;
         }
     }
 
@@ -79,7 +84,7 @@ public:
         return {problem_.animalFaceSalient().data(), problem_.animalFaceSalient().size()};
     }
     sdk::ArrayView<Eigen::Vector3d> animalRestHandles() override {
-        const std::vector<Vec3>& h = restScale_ == 1.0 ? restHandles_ : scaledRestHandles_;
+        const std::vector<Vec3>& h = restScale_ == 1.0 && restTurn_ == 0.0 ? restHandles_ : scaledRestHandles_;
         return {h.data(), h.size()};
     }
     sdk::ArrayView<Eigen::Vector3d> animalHandles() override {
@@ -174,7 +179,7 @@ private:
     void ensureAnimal() {
         if (haveAnimal_) return;
         deformer_.deform({unscaled_.data(), unscaled_.size()}, animalDeformed_);
-        if (phi_->animalScale != 1.0) scaleAbout(animalDeformed_, phi_->animalScale, problem_.animalCentre());
+        applyAnimalPlacement(animalDeformed_, *phi_, problem_.animalCentre(), problem_.up());
         haveAnimal_ = true;
     }
     void ensureBase() {
@@ -198,8 +203,8 @@ private:
     SalienceViews views_;
     const Configuration* phi_ = nullptr;
     std::vector<Vec3> animalRest_, animalDeformed_, baseDeformed_, normals_, restHandles_, scales_;
-    std::vector<Vec3> unscaled_, scaledRest_, scaledRestHandles_;  // see AnimalScale.h
-    double restScale_ = 1;
+    std::vector<Vec3> unscaled_, scaledRest_, scaledRestHandles_;  // see AnimalPlacement.h
+    double restScale_ = 1, restTurn_ = 0;
     std::vector<Tri> baseFaces_, animalFaces_;
     ZoneQueryResult result_;
     std::vector<std::uint8_t> drawn_;

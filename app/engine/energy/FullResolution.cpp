@@ -1,6 +1,6 @@
 #include "energy/FullResolution.h"
 
-#include "energy/AnimalScale.h"
+#include "energy/AnimalPlacement.h"
 
 namespace zm {
 
@@ -10,9 +10,9 @@ TriangleMesh deformedFullAnimal(const DesignProblem& problem, PluginHost& host, 
     for (const auto& [name, value] : problem.options().deformerParameters) params.set(name, value);
     deformer->bind(problem.fullRig(), params);
     TriangleMesh animal = problem.animal().mesh;
-    const std::vector<Vec3> handles = unscaledHandles(phi, problem.animalCentre());
+    const std::vector<Vec3> handles = unplacedHandles(phi, problem.animalCentre(), problem.up());
     deformer->deform({handles.data(), handles.size()}, animal.vertices);
-    if (phi.animalScale != 1.0) scaleAbout(animal.vertices, phi.animalScale, problem.animalCentre());
+    applyAnimalPlacement(animal.vertices, phi, problem.animalCentre(), problem.up());
     return animal;
 }
 

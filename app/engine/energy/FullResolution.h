@@ -7,7 +7,7 @@
 
 namespace zm {
 
-/// The placed full-resolution animal deformed by φ_a (handles and scale, AnimalScale.h).
+/// The placed full-resolution animal deformed by φ_a (handles and scale, AnimalPlacement.h).
 /// Throws PluginError when the deformer fails.
 TriangleMesh deformedFullAnimal(const DesignProblem& problem, PluginHost& host, const Configuration& phi);
 /// The full-resolution base deformed by φ_b, with its segmentation and annotations.

@@ -1,7 +1,8 @@
 #include "optimize/CorrespondenceSearch.h"
 
 #include "core/Error.h"
-#include "energy/AnimalScale.h"
+#include "energy/AnimalPlacement.h"
+#include "energy/DesignProblem.h"
 
 #include <Eigen/Geometry>
 
@@ -20,6 +21,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The index (into `points`) of the point among `ids` nearest to p.
+int nearestOf(const Vec3& p, const std::vector<int>& ids, const std::vector<Vec3>& points) {
+    int best = ids.front();
+    double bestD = std::numeric_limits<double>::infinity();
+    for (int i : ids)
+        if (const double d = (points[i] - p).squaredNorm(); d < bestD) bestD = d, best = i;
+    return best;
 }
 
 const SegmentPoints* findSegment(const std::vector<SegmentPoints>& segments, int id) {
@@ -66,21 +76,6 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
     animalSegments_ = segmentPoints(animal.mesh, animal.faceSegments, problem.animal().name);
     baseSegments_ = segmentPoints(base.mesh, base.faceSegments, problem.base().name);
     rest_ = pool_[0].restConfiguration();
-    // Each handle belongs to the segment of the rest vertex nearest to it.
-    for (const Vec3& h : rest_.animalHandles) {
-        int nearest = 0;
-        double best = std::numeric_limits<double>::infinity();
-        for (int v = 0; v < animal.mesh.vertexCount(); ++v)
-            if (const double d = (animal.mesh.vertices[v] - h).squaredNorm(); d < best) best = d, nearest = v;
-        int segment = -1;
-        for (const SegmentPoints& s : animalSegments_)
-            if (std::binary_search(s.vertices.begin(), s.vertices.end(), nearest)) {
-                segment = s.id;
-                break;
-            }
-        handleSegment_.push_back(segment);
-    }
-
     const auto box = problem.base().mesh.bounds();
     centre_ = box.center();
     const int upAxis = problem.base().annotations.up.axis;
@@ -139,6 +134,13 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
                     Pairs g{{a.id, b.id}, {animalSymmetry_.mirrorOf(a.id), baseSymmetry_.mirrorOf(b.id)}};
                     std::sort(g.begin(), g.end());
                     groups.push_back(g);
+                } else if (sa > 0 && sb == 0) {
+                    // Many-to-one (issue 14, point 4): a mirrored pair of animal segments onto
+                    // one base segment on the plane (two tentacles around a mug's body, a
+                    // pair of legs along a central post).
+                    Pairs g{{a.id, b.id}, {animalSymmetry_.mirrorOf(a.id), b.id}};
+                    std::sort(g.begin(), g.end());
+                    groups.push_back(g);
                 }
             }
         for (const Pairs& g : groups)
@@ -171,7 +173,8 @@ const SegmentAlignment& CorrespondenceSearch::alignment(int turn, int animalSegm
 bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, EnergyEvaluator& evaluator,
                                             Configuration& out) const {
     out = rest_;
-    for (Vec3& h : out.animalHandles) h = turned(h, turn);
+    out.animalTurn = turn * std::numbers::pi / 2;
+    for (Vec3& h : out.animalHandles) h = turned(h, turn);  // the turn is outside the deformer (AnimalPlacement.h)
     out.correspondence = pairs;
     for (const auto& [h, position] : options_.pinnedHandles) {
         if (h < 0 || h >= static_cast<int>(out.animalHandles.size())) continue;
@@ -180,110 +183,95 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     }
     if (pairs.empty()) return true;
     const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
-    // One scale σ for the whole animal: the geometric mean of the pairs' alignment scales
-    // (within the allowed range). Each paired segment is then placed by its alignment's
-    // centroid motion at that common scale, so the targets are similar copies of the
-    // segments and only their relative positions differ — which the ARAP fill-in absorbs
-    // by bending the unpaired parts. (Per-pair scales would ask a skeleton to grow one leg
-    // and shrink another, which no valid pose can do.)
-    double logScale = 0;
-    for (const auto& [a, b] : pairs) logScale += std::log(alignment(turn, a, b).map.scale.prod()) / 3.0;
-    double sigma = std::exp(logScale / pairs.size());
-    if (pairs.size() >= 2) {
-        // Several pairs: the scale that best matches the spread of the paired segments'
-        // centroids to the spread of their landing points (a horse's legs as far apart as
-        // the chair's), averaged with the segments' own scale in log space.
-        std::vector<Vec3> from, to;
-        for (const auto& [a, b] : pairs) {
-            from.push_back(turned(findSegment(animalSegments_, a)->centroid, turn));
-            to.push_back(alignment(turn, a, b).map.apply(from.back()));
-        }
-        Vec3 mf = Vec3::Zero(), mto = Vec3::Zero();
-        for (std::size_t k = 0; k < from.size(); ++k) mf += from[k], mto += to[k];
-        mf /= static_cast<double>(from.size()), mto /= static_cast<double>(from.size());
-        double sxy = 0, sxx = 0;
-        for (std::size_t k = 0; k < from.size(); ++k) sxy += (from[k] - mf).dot(to[k] - mto), sxx += (from[k] - mf).squaredNorm();
-        if (sxx > 0 && sxy > 0) sigma = std::sqrt(sigma * sxy / sxx);
-    }
-    sigma = std::clamp(sigma, options_.minGlobalScale, options_.maxGlobalScale);
+    const double sigma = scaleFor(pairs, turn);
+    out.animalScale = sigma;
+
+    // The fit works in the deformer's frame u (unturned, unscaled: AnimalPlacement.h). Each
+    // paired segment's vertices get the target its local transform gives them (Section 7.1:
+    // "local transformations that align each animal shape segment a_i to b_i"), brought
+    // into that frame; the deformer's fit (ARAP over the whole animal, Sorkine & Alexa
+    // 2007, in the skinning subspace for LBS) then poses the rest of the animal.
+    const Vec3& c = problem_.animalCentre();
+    const Eigen::Matrix3d R = animalTurnRotation(out, problem_.up());
+    auto toDeformerFrame = [&](const Vec3& p) { return Vec3(c + R.transpose() * (p - c) / sigma); };
+    auto fromDeformerFrame = [&](const Vec3& u) { return Vec3(c + sigma * (R * (u - c))); };
     std::vector<int> ids;
     std::vector<Vec3> sources, targets;
+    const std::vector<Vec3>& baseVertices = problem_.baseProxy().mesh.vertices;
     for (const auto& [a, b] : pairs) {
         const AxisAffineMap& map = alignment(turn, a, b).map;
-        const std::vector<int> subset = evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment);
-        Vec3 centroid = Vec3::Zero();
-        for (int v : subset) centroid += turned(rest[v], turn);
-        centroid /= static_cast<double>(subset.size());
-        const Vec3 landing = map.apply(centroid);
-        for (int v : subset) {
+        const std::vector<int>& onB = findSegment(baseSegments_, b)->vertices;
+        for (int v : evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment)) {
             ids.push_back(v);
-            sources.push_back(turned(rest[v], turn));
-            targets.push_back(landing + sigma * (sources.back() - centroid));
+            sources.push_back(rest[v]);
+            // The non-rigid step of the alignment (the paper's non-rigid ICP): each point of
+            // the aligned segment is pulled a fraction of the way onto the nearest point of
+            // the base segment, so that the fit wraps a leg around a chair leg or a tentacle
+            // around a mug's body instead of leaving it beside it.
+            const Vec3 aligned = map.apply(turned(rest[v], turn));
+            const Vec3 nearest = baseVertices[nearestOf(aligned, onB, baseVertices)];
+            targets.push_back(toDeformerFrame(aligned + options_.surfacePull * (nearest - aligned)));
         }
     }
-    // The whole animal follows the best similarity at scale σ (the mean motion of the
-    // paired points); σ becomes the animal's scale (AnimalScale.h). Handles of paired
-    // segments move rigidly with their segment's target; the other handles take the
-    // inverse-distance-weighted mean of the paired handles' departures from that
-    // similarity, so the unpaired parts bend smoothly between the fixed ones. The
-    // deformer's own ARAP solve (deform) then shapes the mesh with those handles.
-    Vec3 ms = Vec3::Zero(), mt = Vec3::Zero();
-    for (std::size_t k = 0; k < sources.size(); ++k) ms += sources[k], mt += targets[k];
-    ms /= static_cast<double>(sources.size()), mt /= static_cast<double>(sources.size());
-    std::map<int, std::pair<Vec3, Vec3>> segmentMotion;  // animal segment → (centroid, landing)
-    {
-        std::size_t k = 0;
-        for (const auto& [a, b] : pairs) {
-            const std::size_t n = evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment).size();
-            Vec3 centroid = Vec3::Zero(), landing = Vec3::Zero();
-            for (std::size_t i = 0; i < n; ++i, ++k) centroid += sources[k], landing += targets[k];
-            segmentMotion[a] = {centroid / static_cast<double>(n), landing / static_cast<double>(n)};
-        }
-    }
-    const std::vector<Vec3> restHandles = out.animalHandles;  // turned
-    auto similarity = [&](const Vec3& p) { return Vec3(mt + sigma * (p - ms)); };
-    // Paired segments whose targets are far apart (a chair's legs spread wider than a
-    // horse's) can only be reached by breaking the skeleton (C(φ_a) = ∞). Then the paired
-    // handles move only a fraction λ of the way from the similarity to their targets; the
-    // largest λ in {1, ¾, ½, ¼} with a valid skeleton is kept, and a correspondence that is
-    // invalid even at ¼ is infeasible (pruned).
-    std::vector<Vec3> target(restHandles.size());
-    std::vector<bool> paired(restHandles.size(), false);
-    for (std::size_t h = 0; h < restHandles.size(); ++h) {
-        target[h] = similarity(restHandles[h]);
-        if (auto it = segmentMotion.find(handleSegment_[h]); it != segmentMotion.end()) {
-            target[h] = it->second.second + sigma * (restHandles[h] - it->second.first);
-            paired[h] = true;
-        }
-    }
-    const double eps = 1e-6 * problem_.base().mesh.bounds().diagonal().squaredNorm();
-    Configuration trial = out;
-    trial.animalScale = sigma;
+    // The rigid start: the rest animal translated by the mean motion of the paired points.
+    Vec3 shift = Vec3::Zero();
+    for (std::size_t k = 0; k < sources.size(); ++k) shift += targets[k] - sources[k];
+    shift /= static_cast<double>(sources.size());
+    const std::vector<Vec3> restHandles = evaluator.deformer().restHandles();
+    std::vector<Vec3> initial = restHandles;
+    std::vector<bool> pinned(initial.size(), false);
+    for (Vec3& u : initial) u += shift;
+    for (const auto& [h, position] : options_.pinnedHandles)
+        if (h >= 0 && h < static_cast<int>(initial.size())) initial[h] = toDeformerFrame(position), pinned[h] = true;
+
+    // Targets that cannot be reached without breaking the skeleton (C(φ_a) = ∞: a chair's
+    // legs spread wider than a horse's can bend them) are blended towards the rigid start:
+    // the largest λ in {1, ¾, ½, ¼} whose fit is valid is kept; a correspondence invalid
+    // even at ¼ keeps that pose and has infinite energy (pruned).
+    std::vector<Vec3> blended(targets.size()), handles = initial;
+    bool fitted = false;
     for (double lambda : {1.0, 0.75, 0.5, 0.25}) {
-        for (std::size_t h = 0; h < restHandles.size(); ++h) {
-            if (!paired[h]) continue;
-            trial.animalHandles[h] = similarity(restHandles[h]) + lambda * (target[h] - similarity(restHandles[h]));
+        for (std::size_t k = 0; k < targets.size(); ++k) {
+            const Vec3 start = sources[k] + shift;
+            blended[k] = start + lambda * (targets[k] - start);
         }
-        for (std::size_t h = 0; h < restHandles.size(); ++h) {
-            if (paired[h]) continue;
-            Vec3 d = Vec3::Zero();
-            double wsum = 0;
-            for (std::size_t k = 0; k < restHandles.size(); ++k) {
-                if (!paired[k]) continue;
-                const double w = 1.0 / ((restHandles[h] - restHandles[k]).squaredNorm() + eps);
-                d += w * (trial.animalHandles[k] - similarity(restHandles[k]));
-                wsum += w;
-            }
-            trial.animalHandles[h] = similarity(restHandles[h]) + (wsum > 0 ? Vec3(d / wsum) : Vec3::Zero());
-        }
-        for (const auto& [h, position] : options_.pinnedHandles)
-            if (h >= 0 && h < static_cast<int>(trial.animalHandles.size())) trial.animalHandles[h] = position;
-        const std::vector<Vec3> u = unscaledHandles(trial, problem_.animalCentre());
-        if (evaluator.deformer().valid({u.data(), u.size()})) break;
+        std::vector<Vec3> trial;
+        if (!evaluator.deformer().fitHandles(ids, blended, initial, pinned, trial)) break;
+        fitted = true;
+        handles = trial;
+        if (evaluator.deformer().valid({handles.data(), handles.size()})) break;
     }
-    out.animalHandles = trial.animalHandles;
-    out.animalScale = sigma;
+    if (!fitted) handles = initial;  // a deformer without fitting: the rigid start
+    for (std::size_t h = 0; h < handles.size(); ++h) out.animalHandles[h] = fromDeformerFrame(handles[h]);
+    for (const auto& [h, position] : options_.pinnedHandles)
+        if (h >= 0 && h < static_cast<int>(out.animalHandles.size())) out.animalHandles[h] = position;
     return true;
+}
+
+double CorrespondenceSearch::scaleFor(const Pairs& pairs, int turn) const {
+    // One scale σ for the whole animal, from the correspondence (issue 14, point 3): the
+    // least-squares scale of the similarity (scale and translation; the turn is the node's)
+    // that takes the paired segments' points onto where their local transforms put them.
+    // With one pair that is the pair's own scale; with several it weighs each segment's size
+    // against its target's and the segments' spread against the targets' spread (a horse's
+    // legs as far apart as the chair's). Per-pair scales would ask a skeleton to grow one
+    // leg and shrink another, which no valid pose can do; what is left the fit absorbs.
+    const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
+    std::vector<Vec3> from, to;
+    for (const auto& [a, b] : pairs) {
+        const AxisAffineMap& map = alignment(turn, a, b).map;
+        for (int v : evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment)) {
+            from.push_back(turned(rest[v], turn));
+            to.push_back(map.apply(from.back()));
+        }
+    }
+    Vec3 mf = Vec3::Zero(), mt = Vec3::Zero();
+    for (std::size_t k = 0; k < from.size(); ++k) mf += from[k], mt += to[k];
+    mf /= static_cast<double>(from.size()), mt /= static_cast<double>(from.size());
+    double sxy = 0, sxx = 0;
+    for (std::size_t k = 0; k < from.size(); ++k) sxy += (from[k] - mf).dot(to[k] - mt), sxx += (from[k] - mf).squaredNorm();
+    const double sigma = sxx > 0 && sxy > 0 ? sxy / sxx : 1.0;
+    return std::clamp(sigma, options_.minGlobalScale, options_.maxGlobalScale);
 }
 
 CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configuration>& extraRoots,
@@ -357,9 +345,11 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
 
     // D_m (Eq. 3): the median raw animal deformation energy of this first level.
     std::vector<double> raw;
-    for (const CorrespondenceNode& n : r.nodes)
+    for (const CorrespondenceNode& n : r.nodes) {
+        if (n.placement || n.depth == 0) continue;
         for (const TermValue& t : n.terms)
             if (t.id == "animal-deformation" && !t.disabled && std::isfinite(t.value) && t.value > 0) raw.push_back(t.value);
+    }
     if (!raw.empty()) {
         std::nth_element(raw.begin(), raw.begin() + raw.size() / 2, raw.end());
         r.deformationNormalizer = raw[raw.size() / 2];
@@ -388,13 +378,15 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         r.nodes[pick].expanded = true;
         ++r.expanded;
         const CorrespondenceNode parent = r.nodes[pick];
-        std::set<int> usedA, usedB;
-        for (const auto& [a, b] : parent.pairs) usedA.insert(a), usedB.insert(b);
+        // Each animal segment is paired at most once; a base segment may take several
+        // animal segments (many-to-one groups, and e.g. four tentacle pairs on one body).
+        std::set<int> usedA;
+        for (const auto& [a, b] : parent.pairs) usedA.insert(a);
         const std::size_t from = r.nodes.size();
         for (const Pairs& g : groups_.at(parent.turn)) {
             if (static_cast<int>(r.nodes.size()) >= options_.nodeBudget) break;
             bool clash = false;
-            for (const auto& [a, b] : g) clash |= usedA.count(a) || usedB.count(b);
+            for (const auto& [a, b] : g) clash |= usedA.count(a) > 0;
             if (clash) continue;
             Pairs merged = parent.pairs;
             merged.insert(merged.end(), g.begin(), g.end());
@@ -408,6 +400,26 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
             r.nodes.push_back(std::move(child));
         }
         if (r.nodes.size() > from) evaluateNodes(from);
+    }
+    // D_m (Eq. 3) is "the median of the energies encountered during the correspondence
+    // search": the level-1 median above only orders the expansion; the final D_m is the
+    // median raw deformation over every deforming node of the search (roots and rigid
+    // placements deform nothing and are left out), and every node is rescaled to it.
+    const double provisional = r.deformationNormalizer;
+    raw.clear();
+    for (const CorrespondenceNode& n : r.nodes) {
+        if (n.placement || n.depth == 0) continue;
+        for (const TermValue& t : n.terms)
+            if (t.id == "animal-deformation" && !t.disabled && std::isfinite(t.value) && t.value > 0)
+                raw.push_back(t.value * provisional);
+    }
+    if (!raw.empty()) {
+        std::nth_element(raw.begin(), raw.begin() + raw.size() / 2, raw.end());
+        r.deformationNormalizer = raw[raw.size() / 2];
+        for (CorrespondenceNode& n : r.nodes)
+            for (TermValue& t : n.terms)
+                if (t.id == "animal-deformation") t.value *= provisional / r.deformationNormalizer;
+        pool_.setDeformationNormalizer(r.deformationNormalizer);
     }
     for (CorrespondenceNode& n : r.nodes) n.phi.deformationNormalizer = r.deformationNormalizer;
     r.best = selectBestNode(r, options_.weights);

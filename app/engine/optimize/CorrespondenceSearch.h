@@ -4,33 +4,37 @@
 //
 //  * Roots: the animal at its placed rest pose (DesignProblem), turned about the base's up
 //    axis by each quarter turn that is allowed (with bilateral symmetry on both shapes,
-//    only the turns that map the animal's mirror plane onto the base's). Extra rigid
-//    placements (DesignOptimizer's standing/lifted/scaled poses) may be given as further
-//    roots; they are scored but not expanded.
+//    only the turns that map the animal's mirror plane onto the base's). The turn is the
+//    configuration's animalTurn, applied outside the deformer (AnimalPlacement.h), so a
+//    turned rest pose deforms nothing. Extra rigid placements (DesignOptimizer's
+//    standing/lifted/scaled poses) may be given as further roots; they are scored but not
+//    expanded.
 //  * A child adds one *pair group* to its parent's correspondence: (a, b) for an animal
-//    segment and a base segment that both lie on their mirror planes, or {(a, b), (a', b')}
+//    segment and a base segment that both lie on their mirror planes; {(a, b), (a', b')}
 //    for mirrored segments on the same side (a horse's front legs on a chair's front
-//    legs). So every correspondence is bilaterally symmetric. Without symmetry on either
-//    shape every (a, b) is a group and all four turns are roots.
+//    legs); or {(a, b), (a', b)} for a mirrored pair onto one base segment on the plane
+//    (many-to-one: two tentacles around a mug's body, a pair of legs along a central post).
+//    So every correspondence is bilaterally symmetric. Each animal segment is paired at
+//    most once; a base segment may take several. Without symmetry on either shape every
+//    (a, b) is a group and all four turns are roots.
 //  * φ(c): each paired animal segment has a local transform onto its base segment
 //    (SegmentAlignment.h, computed once per (turn, a, b)). The animal gets one uniform
-//    scale σ (AnimalScale.h; the segments' own alignment scales, and with several pairs
-//    the spread of their centroids against the spread of their targets); each paired
-//    segment's handles then move rigidly (at scale σ) to where its alignment puts it, the
-//    other handles follow by inverse-distance weighting of the paired handles' motion, and
-//    the deformer's ARAP solve shapes the mesh (Sorkine & Alexa 2007 in the skinning
-//    subspace for LBS). When the targets cannot be reached without breaking the skeleton,
-//    the paired handles go only a fraction λ ∈ {¾, ½, ¼} of the way; a correspondence
-//    still invalid at ¼ has infinite energy. The base stays at rest.
-//    (The deformers' fitHandles() — an ARAP fit to vertex targets — was tried first: for
-//    targets on two or more segments it returned poses with bones stretched many times
-//    their length, so every multi-pair node was pruned.)
+//    scale σ from the correspondence (scaleFor: the alignments' scales and the spread of
+//    the paired segments against their targets). The paired segments' vertices are given
+//    the targets of their local transforms, and the deformer's fitHandles() poses the
+//    whole animal: for LBS an ARAP fit in the skinning subspace (Jacobson et al. 2012)
+//    with a soft pull of the targets and a pull of every bone towards its rest length, so
+//    bones stretch only as far as the targets demand (and C of Eq. 3 allows). When the
+//    fit is invalid, the targets are blended towards the rigid start by λ ∈ {¾, ½, ¼}; a
+//    correspondence still invalid at ¼ has infinite energy. The base stays at rest.
 //  * Every node is evaluated with the full energy; a node with infinite energy (invalid
 //    deformation) is pruned: its subtree is never expanded. Expansion is best-first by
 //    energy, within a node budget and a time budget; each batch of children is fitted and
 //    evaluated in parallel on the EvaluatorPool (deterministic: child i on evaluator i mod N).
-//  * D_m of Eq. (3) is the median raw animal deformation energy of the roots and their
-//    children (the first level of the search); the search goes on with that D_m.
+//  * D_m of Eq. (3) is the median of the raw animal deformation energies met during the
+//    search (every node that deforms: not the roots, not the rigid placements). The
+//    median of the first level orders the expansion; at the end every node is rescaled to
+//    the median over the whole search.
 //  * Every node keeps its per-term energies, so new weights re-select φ̂ at once
 //    (selectBestNode; Section 8, "Correspondence Search").
 #include "energy/Configuration.h"
@@ -70,8 +74,11 @@ struct CorrespondenceSearchOptions {
     double timeBudgetSeconds = 60;   ///< stop expanding after this long
     int maxDepth = 4;                ///< pair groups in one correspondence
     int pointsPerSegment = 40;       ///< vertices of each paired segment given to fitHandles
-    double minGlobalScale = 0.5;     ///< limits of the animal's scale σ in φ(c)
-    double maxGlobalScale = 2.0;
+    /// Non-rigid step of the alignment: the fraction of the way each aligned point is
+    /// pulled onto the nearest point of its base segment (0: the local transform only).
+    double surfacePull = 0.6;
+    double minGlobalScale = 0.3;     ///< limits of the animal's scale σ in φ(c)
+    double maxGlobalScale = 3.0;
     EnergyWeights weights;
     std::vector<int> excludedBaseSegments;  ///< never paired (taken by another animal)
     /// Pose constraints (Section 9): handles held at these positions in every φ(c).
@@ -116,6 +123,8 @@ public:
     /// Returns false when the deformer cannot fit.
     bool configurationFor(const std::vector<std::pair<int, int>>& pairs, int turn, EnergyEvaluator& evaluator,
                           Configuration& out) const;
+    /// The animal's scale σ for a correspondence (see the .cpp), within the allowed range.
+    double scaleFor(const std::vector<std::pair<int, int>>& pairs, int turn) const;
     /// The local transform of (animal segment a, base segment b) under a turn.
     const SegmentAlignment& alignment(int turn, int animalSegment, int baseSegment) const;
     /// The pair groups allowed under a turn (see the header comment).
@@ -134,7 +143,6 @@ private:
     std::map<int, std::vector<std::vector<std::pair<int, int>>>> groups_;
     std::map<std::tuple<int, int, int>, SegmentAlignment> alignments_;
     Configuration rest_;
-    std::vector<int> handleSegment_;  ///< animal segment of each handle (nearest rest vertex)
     Vec3 centre_ = Vec3::Zero(), up_ = Vec3::UnitY();
 };
 

@@ -45,23 +45,24 @@ std::vector<Configuration> DesignOptimizer::placementCandidates() {
     const double restHeight = problem_.animal().mesh.bounds().sizes()[upAxis];
     double floor = std::numeric_limits<double>::infinity();
     for (const Vec3& v : problem_.base().mesh.vertices) floor = std::min(floor, up.dot(v - centre));
+    // Scale and turn are the configuration's σ and θ, applied outside the deformer
+    // (AnimalPlacement.h), so a placement deforms nothing.
+    auto place = [&](int turn, double scale, double lift) {
+        Configuration c = rest;
+        c.animalTurn = turn * std::numbers::pi / 2;
+        c.animalScale = scale;
+        const Eigen::Matrix3d R = Eigen::AngleAxisd(c.animalTurn, up).toRotationMatrix();
+        for (Vec3& h : c.animalHandles) h = centre + scale * (R * (h - centre)) + lift * up;
+        return c;
+    };
     for (int turn = 0; turn < 4; ++turn)
         for (double relative : {0.5, 0.65, 0.8, 1.0}) {
-            const double scale = relative * height / restHeight;
-            const Eigen::Matrix3d R = Eigen::AngleAxisd(turn * std::numbers::pi / 2, up).toRotationMatrix();
-            Configuration c = rest;
-            const double lift = floor - scale * restMin;
-            for (Vec3& h : c.animalHandles) h = centre + scale * (R * (h - centre)) + lift * up;
-            candidates.push_back(c);
+            const double scale = std::clamp(relative * height / restHeight, options_.minAnimalScale, options_.maxAnimalScale);
+            candidates.push_back(place(turn, scale, floor - scale * restMin));
         }
     for (int turn = 0; turn < 4; ++turn)
         for (double scale : {0.8, 1.0, 1.2})
-            for (double lift : {-0.2, 0.0, 0.2}) {
-                const Eigen::Matrix3d R = Eigen::AngleAxisd(turn * std::numbers::pi / 2, up).toRotationMatrix();
-                Configuration c = rest;
-                for (Vec3& h : c.animalHandles) h = centre + scale * (R * (h - centre)) + lift * height * up;
-                candidates.push_back(c);
-            }
+            for (double lift : {-0.2, 0.0, 0.2}) candidates.push_back(place(turn, scale, lift * height));
     return candidates;
 }
 
@@ -96,24 +97,31 @@ Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResul
         if (!pinned[h]) free.push_back(h);
     const int nHandles = static_cast<int>(free.size()) * 3;
     const int nScales = options_.freezeBaseScales ? 0 : static_cast<int>(start.baseScales.size());
-    // x = [handle offsets / diagonal, log base scales, log animal-scale change]; x = 0 is
-    // the start. A change of the animal's scale carries the handles with it (about the
-    // animal's centre), so it costs no deformation by itself.
+    // x = [handle offsets, log base scales, log animal-scale change], each in units of its
+    // own step (issue 14, point 6): one σ₀ for all would freeze the base scales, whose
+    // natural steps are ~10× larger than a handle's 0.5 % of the diagonal. x = 0 is the
+    // start. A change of the animal's scale carries the handles with it (about the animal's
+    // centre), so it costs no deformation by itself; it stays within a band around the
+    // scale the correspondence search chose.
     const Vec3& centre = problem_.animalCentre();
+    const double minScale = std::max(options_.minAnimalScale, start.animalScale / options_.refineScaleBand);
+    const double maxScale = std::min(options_.maxAnimalScale, start.animalScale * options_.refineScaleBand);
+    const double handleStep = diagonal * options_.initialStep;
     auto toConfiguration = [&](const Eigen::VectorXd& x) {
         Configuration c = start;
-        const double ratio = std::clamp(std::exp(x[nHandles + nScales]), options_.minAnimalScale / start.animalScale,
-                                        options_.maxAnimalScale / start.animalScale);
+        const double ratio = std::clamp(std::exp(options_.animalScaleStep * x[nHandles + nScales]),
+                                        minScale / start.animalScale, maxScale / start.animalScale);
         c.animalScale = start.animalScale * ratio;
         for (int h = 0; h < static_cast<int>(c.animalHandles.size()); ++h)
             if (!pinned[h]) c.animalHandles[h] = centre + ratio * (start.animalHandles[h] - centre);
         for (std::size_t k = 0; k < free.size(); ++k)
-            c.animalHandles[free[k]] += diagonal * Vec3(x[3 * k], x[3 * k + 1], x[3 * k + 2]);
-        for (int s = 0; s < nScales; ++s) c.baseScales[s] = start.baseScales[s] * std::exp(x[nHandles + s]);
+            c.animalHandles[free[k]] += handleStep * Vec3(x[3 * k], x[3 * k + 1], x[3 * k + 2]);
+        for (int s = 0; s < nScales; ++s)
+            c.baseScales[s] = start.baseScales[s] * std::exp(options_.baseScaleStep * x[nHandles + s]);
         return c;
     };
     const int dimension = nHandles + nScales + 1;
-    CmaEs cma(Eigen::VectorXd::Zero(dimension), options_.initialStep, options_.seed);
+    CmaEs cma(Eigen::VectorXd::Zero(dimension), 1.0, options_.seed);
     double startEnergy = pool_.evaluate({start}, options_.weights)[0];
     Eigen::VectorXd bestX = Eigen::VectorXd::Zero(dimension);
     double bestEnergy = startEnergy;

@@ -29,7 +29,11 @@ struct OptimizerOptions {
     int maxGenerations = 150;
     int stallWindow = 25;
     double stallFraction = 0.10;
-    double initialStep = 0.005;  ///< CMA-ES σ₀ as a fraction of the base diagonal
+    double initialStep = 0.005;  ///< CMA-ES step of a handle offset, as a fraction of the base diagonal
+    double baseScaleStep = 0.05;   ///< CMA-ES step of a log base scale (5 %)
+    double animalScaleStep = 0.03; ///< CMA-ES step of the log animal scale (3 %)
+    /// The refinement keeps σ within this factor of the searched σ (and within the range below).
+    double refineScaleBand = 1.25;
     EnergyWeights weights;
     /// The energy terms of the design (plugin ids); a third-party term such as the
     /// example "stability" takes part when listed here (CLI --terms +stability).
@@ -38,10 +42,12 @@ struct OptimizerOptions {
     double searchSeconds = 60;
     int searchMaxDepth = 4;
     bool placementRoots = true;  ///< score the rigid placements alongside the tree
-    /// Range of the animal's scale σ (relative to its placement, AnimalScale.h) in the
-    /// search and the refinement: without a bound the energy favours an animal shrunk
-    /// into a corner of the base, which hides gashes but is no zoomorphic design.
-    double minAnimalScale = 0.8, maxAnimalScale = 1.25;
+    /// Range of the animal's scale σ (relative to its placement: the animal's diagonal
+    /// equal to the base's, AnimalPlacement.h). The search takes σ from the correspondence
+    /// within it (a dog on a stool, an octopus around a mug); the refinement stays within
+    /// refineScaleBand of that: without a bound the energy favours an animal shrunk into a
+    /// corner of the base, which hides gashes but is no zoomorphic design.
+    double minAnimalScale = 0.3, maxAnimalScale = 3.0;
     /// Several animals (Fig. 19a): the second and later animals keep the base as the
     /// first one left it (no base scales in their refinement) and are not paired with
     /// base segments an earlier animal already took.
