@@ -16,11 +16,11 @@ namespace zm::cli {
 int runSearch(const Args& args) {
     ArgParser p;
     declareDesignOptions(p);
-    p.option("output").option("report").option("top").flag("no-placements");
+    p.option("output").option("report").option("top").option("node").flag("no-placements");
     p.parse(args);
     if (!p.has("base") || !p.has("animal") || !p.has("output") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph search --base SHAPE --animal SHAPE -o PHI.json [--report R.json] [--weights T=W,...] "
-                             "[--search-nodes N] [--search-seconds S] [--search-depth D] [--top K]");
+                             "[--search-nodes N] [--search-seconds S] [--search-depth D] [--top K] [--node N]");
     OptimizerOptions options = optimizerOptionsFrom(p);
     options.placementRoots = !p.has("no-placements");
     const int top = static_cast<int>(p.number("top", 10, 0, 1e6));
@@ -32,7 +32,18 @@ int runSearch(const Args& args) {
     std::cerr << "\n";
     if (r.best < 0)
         throw InputError(setup.animal.meshPath, "no feasible configuration: every correspondence has infinite energy");
-    const CorrespondenceNode& best = r.bestNode();
+    // --node N (a node number of the report's "best" list): write that node's φ instead of
+    // the best one, to explore other correspondences (Section 8) or refine from one.
+    int chosen = r.best;
+    if (p.has("node")) {
+        chosen = static_cast<int>(p.number("node", 0, 0, 1e9));
+        if (chosen >= static_cast<int>(r.nodes.size()))
+            throw UsageError("", "option --node: the search has " + std::to_string(r.nodes.size()) + " nodes (0.." +
+                                     std::to_string(r.nodes.size() - 1) + ")");
+        if (!r.nodes[chosen].feasible())
+            std::cerr << "warning: node " << chosen << " is infeasible (infinite energy)\n";
+    }
+    const CorrespondenceNode& best = r.nodes[chosen];
     markWritingOutputs();
     writeConfiguration(p.value("output"), best.phi);
     std::cerr << "[search] " << r.nodes.size() << " nodes (" << r.pruned << " pruned) in " << r.seconds << " s; best E = "

@@ -32,7 +32,10 @@ QList<DesignTerm> designTerms() {
             t.description = tr("Penalty for cuts through the animal where base parts leave it (E_gash, Eq. 7)");
         } else if (q == QLatin1String("attachment")) {
             t.label = tr("Attachment");
-            t.description = tr("Keeps the animal attached to the base so the merged object is one piece");
+            t.description = tr("Keeps the animal attached to the base so the merged object is one piece, and shown rather than buried in the base");
+        } else if (q == QLatin1String("coincidence")) {
+            t.label = tr("Coincidence");
+            t.description = tr("Rewards the animal's parts lying on the base's parts (the implicit correspondence of Section 7.1)");
         }
         terms.append(t);
     }

@@ -12,8 +12,8 @@ struct DesignTerm {
     QString description;  ///< translated one-liner for tooltips
 };
 
-/// The terms a design uses (engine designEnergyTerms(), same order): the paper's five
-/// and "attachment".
+/// The terms a design uses (engine designEnergyTerms(), same order): the paper's five,
+/// "attachment" and "coincidence".
 QList<DesignTerm> designTerms();
 /// Label for a term id; the id itself for unknown terms.
 QString termLabel(const QString& id);

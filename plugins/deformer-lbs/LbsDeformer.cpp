@@ -37,11 +37,11 @@ sdk::ParameterSchema LbsDeformer::parameters() const {
         {"fit-target-weight", "Fit target weight",
          "Handle fitting: weight of matching the target vertices relative to the deformation energy "
          "(high: the targeted segment is placed as closely as the handles allow).",
-         ParameterSpec::Type::Real, 100.0, 1e-3, 1e8, {}},
+         ParameterSpec::Type::Real, 1e3, 1e-3, 1e8, {}},
         {"fit-bone-weight", "Fit bone-length weight",
          "Handle fitting: weight of keeping every bone at its rest length relative to the deformation "
          "energy (high: targets that would need stretched bones are met by bending instead).",
-         ParameterSpec::Type::Real, 10.0, 0.0, 1e8, {}},
+         ParameterSpec::Type::Real, 1e5, 0.0, 1e8, {}},
         {"fit-iterations", "Fit iterations", "Handle fitting: local–global iterations (at most).",
          ParameterSpec::Type::Integer, 60, 1, 1000, {}},
     };

@@ -15,6 +15,10 @@ sdk::ParameterSchema AttachmentTerm::parameters() const {
         {"min-kept", "Minimum kept fraction",
          "Below this fraction of the animal's vertices in free zones, the animal counts as vanished.",
          Type::Real, 0.1, 0.0, 1.0, {}},
+        {"hidden-weight", "Hidden animal weight",
+         "Weight of the fraction of the animal's surface that the result will not show: carved away by "
+         "a restricted zone or buried inside the base.",
+         Type::Real, 1.0, 0.0, 100.0, {}},
     };
 }
 
@@ -29,7 +33,8 @@ double AttachmentTerm::evaluate(sdk::EvaluationContext& context, const sdk::Para
     if (n == 0) return 0;
     std::vector<int> component(n, -1);
     std::vector<int> stack;
-    std::size_t freeCount = 0, detached = 0;
+    std::size_t freeCount = 0, detached = 0, shown = 0;
+    for (std::size_t v = 0; v < n; ++v) shown += zones[v] >= 0 && !inside[v];
     for (std::size_t seed = 0; seed < n; ++seed) {
         if (zones[seed] < 0 || component[seed] >= 0) continue;
         // Flood fill one free component, noting whether it touches the base.
@@ -53,8 +58,9 @@ double AttachmentTerm::evaluate(sdk::EvaluationContext& context, const sdk::Para
         freeCount += size;
         if (!attached) detached += size;
     }
-    if (static_cast<double>(freeCount) < params.get("min-kept", 0.1) * static_cast<double>(n)) return penalty;
-    return penalty * static_cast<double>(detached) / static_cast<double>(n);
+    const double hidden = params.get("hidden-weight", 1.0) * (1.0 - static_cast<double>(shown) / static_cast<double>(n));
+    if (static_cast<double>(freeCount) < params.get("min-kept", 0.1) * static_cast<double>(n)) return penalty + hidden;
+    return penalty * static_cast<double>(detached) / static_cast<double>(n) + hidden;
 }
 
 }  // namespace zm::plugins

@@ -9,7 +9,12 @@
 // within `contact-distance` (a fraction of the scene diagonal) of its surface. Then
 //   E_at = penalty · (free vertices in detached components) / (all animal vertices)
 // and, when less than `min-kept` of the animal is in free zones (the animal has all but
-// vanished), E_at = penalty. Values lie in [0, penalty].
+// vanished), E_at = penalty. To that is added
+//   hidden-weight · (1 − shown / all animal vertices),   shown: free and outside the base,
+// the part of the animal the result will not show (issue 14: with a scale taken from the
+// correspondence, the rest of the energy favoured an animal shrunk into the seat, where it
+// has no gash and full registration, but is no zoomorphic design). Values lie in
+// [0, penalty + hidden-weight].
 #include <zoomorph/sdk/EnergyTerm.h>
 
 namespace zm::plugins {
@@ -17,7 +22,7 @@ namespace zm::plugins {
 class AttachmentTerm final : public sdk::EnergyTerm {
 public:
     std::string id() const override { return "attachment"; }
-    std::string label() const override { return "Attachment (one piece)"; }
+    std::string label() const override { return "Attachment (one piece, animal shown)"; }
     sdk::ParameterSchema parameters() const override;
     double evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) override;
 };

@@ -11,6 +11,8 @@ class MockContext final : public zm::sdk::EvaluationContext {
 public:
     std::vector<Eigen::Vector3d> restVertices, deformedVertices, normals, restHandles, handles, scales, gradient;
     std::vector<Eigen::Vector3i> faces;
+    std::vector<Eigen::Vector3d> baseVertices;  ///< deformed base (coincidence)
+    std::vector<Eigen::Vector3i> baseFaces;
     std::vector<int> offsets{0}, neighbours, samples;
     std::vector<std::uint8_t> salient, inside;
     std::vector<std::int8_t> zones;
@@ -48,7 +50,7 @@ public:
     double animalGeodesicDiameter() override { return geodesicDiameter; }
     double deformationNormalizer() override { return normalizer; }
     zm::sdk::MeshView baseRest() override { return {}; }
-    zm::sdk::MeshView baseDeformed() override { return {}; }
+    zm::sdk::MeshView baseDeformed() override { return {v(baseVertices), v(baseFaces)}; }
     zm::sdk::ArrayView<Eigen::Vector3d> baseSegmentScales() override { return v(scales); }
     zm::sdk::ArrayView<std::int8_t> animalVertexZones() override { return v(zones); }
     zm::sdk::ArrayView<std::uint8_t> animalVertexInsideBase() override { return v(inside); }

@@ -3,6 +3,7 @@
 #include "MockContext.h"
 
 #include "energy-attachment/AttachmentTerm.h"
+#include "energy-coincidence/CoincidenceTerm.h"
 #include "energy-base-deformation/BaseDeformationTerm.h"
 #include "energy-gash/GashTerm.h"
 #include "energy-registration/RegistrationTerm.h"
@@ -90,7 +91,13 @@ private slots:
         c.distance = {0, 1, 1, 1, 1, 1};
         sdk::ParameterValues p;
         p.set("penalty", 4.0);
+        p.set("hidden-weight", 0.0);
         QCOMPARE(t.evaluate(c, p), 4.0 * 3 / 6);
+        // The hidden part: vertex 0 is buried in the base and vertex 2 carved away, so 4 of
+        // the 6 vertices show: + hidden-weight · 2/6.
+        p.set("hidden-weight", 1.5);
+        QVERIFY(std::abs(t.evaluate(c, p) - (4.0 * 3 / 6 + 1.5 * 2 / 6)) < 1e-12);
+        p.set("hidden-weight", 0.0);
         // Vertex 5 within the contact distance (0.005 × scene diagonal) attaches the rest.
         c.distance[5] = 0.001 * c.sceneDiagonal();
         QCOMPARE(t.evaluate(c, p), 0.0);
@@ -103,6 +110,28 @@ private slots:
         c.distance.assign(60, 0);
         c.setEdges(60, {});
         QCOMPARE(t.evaluate(c, p), 4.0);
+    }
+
+    void coincidenceMeasuresTheBaseCoveredByFreeAnimal() {
+        // A base of two triangles forming the unit square (vertex areas 1/6, 1/3, 1/6, 1/3 for
+        // the corners (0,0), (1,0), (1,1), (0,1) with the diagonal (1,0)–(0,1)). One free
+        // animal vertex sits on corner (1,0) and one 0.1 above corner (0,1): with τ = 0.1,
+        // covered = 1/3 · 1 + 1/3 · e⁻¹, E_co = 1 − (1 + e⁻¹)/3.
+        MockContext c;
+        plugins::CoincidenceTerm t;
+        c.baseVertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+        c.baseFaces = {{0, 1, 3}, {1, 2, 3}};
+        c.deformedVertices = {{1, 0, 0}, {0, 1, 0.1}, {5, 5, 5}};
+        c.zones = {1, 1, 1};
+        sdk::ParameterValues p;
+        p.set("reach", 0.1 / c.sceneDiagonal());
+        QVERIFY(std::abs(t.evaluate(c, p) - (1.0 - (1.0 + std::exp(-1.0)) / 3.0)) < 1e-12);
+        // Animal geometry in a restricted zone will be carved away: it covers nothing.
+        c.zones = {-1, 1, 1};
+        QVERIFY(std::abs(t.evaluate(c, p) - (1.0 - std::exp(-1.0) / 3.0)) < 1e-12);
+        // No animal near the base at all.
+        c.zones = {-1, -1, 1};
+        QCOMPARE(t.evaluate(c, p), 1.0);
     }
 };
 

@@ -16,6 +16,7 @@ std::vector<std::string> paperEnergyTerms() {
 std::vector<std::string> designEnergyTerms() {
     std::vector<std::string> terms = paperEnergyTerms();
     terms.push_back("attachment");
+    terms.push_back("coincidence");
     return terms;
 }
 

@@ -36,8 +36,9 @@ struct EnergyBreakdown {
 
 /// The five terms of the paper, in the order of Eq. (2).
 std::vector<std::string> paperEnergyTerms();
-/// The terms a design uses by default: the paper's five and "attachment" (one-piece
-/// results; plugins/energy-attachment/AttachmentTerm.h).
+/// The terms a design uses by default: the paper's five, "attachment" (one-piece results,
+/// the animal shown; plugins/energy-attachment/AttachmentTerm.h) and "coincidence" (parts of
+/// the animal on parts of the base; plugins/energy-coincidence/CoincidenceTerm.h).
 std::vector<std::string> designEnergyTerms();
 
 class EnergyEvaluator {

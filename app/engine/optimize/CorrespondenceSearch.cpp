@@ -149,10 +149,22 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
                 if (alignments_.count(key)) continue;
                 const SegmentPoints* sa = findSegment(animalSegments_, a);
                 const SegmentPoints* sb = findSegment(baseSegments_, b);
+                // An off-plane animal segment on an on-plane base segment (many-to-one) aligns
+                // with the half of it on its own side, so that a mirrored pair lands on the two
+                // halves (a tentacle on each side of the mug) rather than on one spot.
+                std::vector<int> onB = sb->vertices;
+                const int side = animalSide(*sa);
+                if (symmetric && side != 0 && baseSide(*sb) == 0) {
+                    std::vector<int> half;
+                    for (int v : onB)
+                        if (side * (base.mesh.vertices[v][baseSymmetry_.normalAxis] - baseSymmetry_.planeOffset) > 0) half.push_back(v);
+                    if (!half.empty()) onB = std::move(half);
+                }
                 std::vector<Vec3> source, target;
                 for (int v : sa->vertices) source.push_back(turned(animal.mesh.vertices[v], turn));
-                for (int v : sb->vertices) target.push_back(base.mesh.vertices[v]);
+                for (int v : onB) target.push_back(base.mesh.vertices[v]);
                 alignments_[key] = alignSegment(source, target, options_.alignment);
+                alignmentTargets_[key] = std::move(onB);
             }
     }
 }
@@ -200,7 +212,7 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     const std::vector<Vec3>& baseVertices = problem_.baseProxy().mesh.vertices;
     for (const auto& [a, b] : pairs) {
         const AxisAffineMap& map = alignment(turn, a, b).map;
-        const std::vector<int>& onB = findSegment(baseSegments_, b)->vertices;
+        const std::vector<int>& onB = alignmentTargets_.at({turn, a, b});
         for (int v : evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment)) {
             ids.push_back(v);
             sources.push_back(rest[v]);

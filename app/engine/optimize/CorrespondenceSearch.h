@@ -77,8 +77,8 @@ struct CorrespondenceSearchOptions {
     /// Non-rigid step of the alignment: the fraction of the way each aligned point is
     /// pulled onto the nearest point of its base segment (0: the local transform only).
     double surfacePull = 0.6;
-    double minGlobalScale = 0.3;     ///< limits of the animal's scale σ in φ(c)
-    double maxGlobalScale = 3.0;
+    double minGlobalScale = 0.5;     ///< limits of the animal's scale σ in φ(c)
+    double maxGlobalScale = 2.0;
     EnergyWeights weights;
     std::vector<int> excludedBaseSegments;  ///< never paired (taken by another animal)
     /// Pose constraints (Section 9): handles held at these positions in every φ(c).
@@ -142,6 +142,7 @@ private:
     std::vector<int> turns_;
     std::map<int, std::vector<std::vector<std::pair<int, int>>>> groups_;
     std::map<std::tuple<int, int, int>, SegmentAlignment> alignments_;
+    std::map<std::tuple<int, int, int>, std::vector<int>> alignmentTargets_;  ///< base proxy vertices each alignment aims at
     Configuration rest_;
     Vec3 centre_ = Vec3::Zero(), up_ = Vec3::UnitY();
 };

@@ -47,7 +47,7 @@ struct OptimizerOptions {
     /// within it (a dog on a stool, an octopus around a mug); the refinement stays within
     /// refineScaleBand of that: without a bound the energy favours an animal shrunk into a
     /// corner of the base, which hides gashes but is no zoomorphic design.
-    double minAnimalScale = 0.3, maxAnimalScale = 3.0;
+    double minAnimalScale = 0.5, maxAnimalScale = 2.0;
     /// Several animals (Fig. 19a): the second and later animals keep the base as the
     /// first one left it (no base scales in their refinement) and are not paired with
     /// base segments an earlier animal already took.

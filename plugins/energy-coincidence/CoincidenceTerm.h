@@ -1,0 +1,29 @@
+#pragma once
+// E_co: the coincidence of the two shapes (an extension of the paper). Section 7.1 justifies
+// the correspondence search by the "implicit correspondence" of zoomorphic shapes — parts of
+// the animal coincide spatially with parts of the base — but no term of Eq. (2) rewards it:
+// the registration term E_r (Eq. 5) is measured from the animal's side only, so an animal
+// shrunk onto one corner of the base registers perfectly while the base is untouched. E_co
+// measures from the base's side:
+//
+//   E_co = 1 − Σ_i A_i exp(−d_i² / τ²) / Σ_i A_i
+//
+// over the deformed base proxy's vertices i, with A_i a third of the area of the faces
+// around i, d_i the distance from vertex i to the nearest animal vertex in a free zone
+// (r = +1 of Eq. 1: animal geometry in a restricted zone will be carved away and covers
+// nothing), and τ = `reach` × the scene diagonal. 0: every part of the base has animal on it;
+// 1: the animal is nowhere near the base. Parts the animal may never cover (a seat's top, a
+// mug's inside) keep E_co above 0 for every configuration, which shifts it by a constant.
+#include <zoomorph/sdk/EnergyTerm.h>
+
+namespace zm::plugins {
+
+class CoincidenceTerm final : public sdk::EnergyTerm {
+public:
+    std::string id() const override { return "coincidence"; }
+    std::string label() const override { return "Coincidence (parts on parts)"; }
+    sdk::ParameterSchema parameters() const override;
+    double evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) override;
+};
+
+}  // namespace zm::plugins
