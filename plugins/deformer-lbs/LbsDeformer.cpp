@@ -43,7 +43,7 @@ sdk::ParameterSchema LbsDeformer::parameters() const {
          "energy (high: targets that would need stretched bones are met by bending instead).",
          ParameterSpec::Type::Real, 1e5, 0.0, 1e8, {}},
         {"fit-iterations", "Fit iterations", "Handle fitting: local–global iterations (at most).",
-         ParameterSpec::Type::Integer, 60, 1, 1000, {}},
+         ParameterSpec::Type::Integer, 20, 1, 1000, {}},
     };
 }
 

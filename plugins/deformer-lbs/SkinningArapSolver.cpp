@@ -168,7 +168,8 @@ void SkinningArapSolver::bind(sdk::MeshView rest, const std::vector<Eigen::Vecto
     Z_ = Eigen::MatrixXd::Zero(nt, nj);
     for (int b = 0; b < nb; ++b)
         for (int e = 0; e < 2; ++e) Z_.col(bones[b][e]) += Q_.col(2 * b + e);
-    ZtKZ_ = Z_.transpose() * K_ * Z_;
+    ZtK_ = Z_.transpose() * K_;
+    ZtKZ_ = ZtK_ * Z_;
 
     cov_.resize(3 * nr, 3);
     rot_.resize(3 * nr, 3);
@@ -346,7 +347,6 @@ bool SkinningArapSolver::fit(const std::vector<int>& vertexIds, const std::vecto
     Eigen::Matrix<double, Eigen::Dynamic, 3> Jp(np, 3);
     for (int b = 0; b < np; ++b) Jp.row(b) = J.row(fixedJ[b]);
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(Nff);
-    const Eigen::MatrixXd ZtK = Z_.transpose() * K_;
 
     T = initialGuess(initialView);
     solve(initialView, T, 4);
@@ -360,7 +360,7 @@ bool SkinningArapSolver::fit(const std::vector<int>& vertexIds, const std::vecto
             const Eigen::Vector3d rest = joints_[bones_[k][1]] - joints_[bones_[k][0]];
             boneVectors.row(k) = (restLength[k] * (d.norm() > 1e-12 ? d.normalized() : rest.normalized())).transpose();
         }
-        const Eigen::Matrix<double, Eigen::Dynamic, 3> rhs = Z_.transpose() * b - ZtK * T0 +
+        const Eigen::Matrix<double, Eigen::Dynamic, 3> rhs = Z_.transpose() * b - ZtK_ * T0 +
                                                              beta * MsZ.transpose() * (Y - Ms * T0) +
                                                              gamma * incidence.transpose() * boneVectors + mu * J;
         Eigen::Matrix<double, Eigen::Dynamic, 3> rf(nf, 3);
@@ -374,7 +374,7 @@ bool SkinningArapSolver::fit(const std::vector<int>& vertexIds, const std::vecto
         }
         T = T0 + Z_ * J;
         if (!J.allFinite()) return false;
-        if (delta <= 1e-11) break;
+        if (delta <= 1e-8) break;  // 1e-8 of the rig's diagonal: far below a voxel
     }
     for (int a = 0; a < nf; ++a) joints[freeJ[a]] = center_ + scale_ * J.row(freeJ[a]).transpose();
     return true;

@@ -132,6 +132,7 @@ private:
     Eigen::MatrixXd P_;      // 4B × 3(k+B)
     Eigen::MatrixXd Q_;      // 4B × 2B
     Eigen::MatrixXd Z_;      // 4B × #J   (T = P R + Z J)
+    Eigen::MatrixXd ZtK_;    // #J × 4B
     Eigen::MatrixXd ZtKZ_;   // #J × #J
 
     // scratch

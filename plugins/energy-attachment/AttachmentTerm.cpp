@@ -15,6 +15,10 @@ sdk::ParameterSchema AttachmentTerm::parameters() const {
         {"min-kept", "Minimum kept fraction",
          "Below this fraction of the animal's vertices in free zones, the animal counts as vanished.",
          Type::Real, 0.1, 0.0, 1.0, {}},
+        {"buried-depth", "Buried depth",
+         "An animal vertex inside the base counts as buried (not shown) when it is deeper than this fraction "
+         "of the scene diagonal: a surface lying on the base's surface is shown.",
+         Type::Real, 0.01, 0.0, 0.5, {}},
         {"hidden-weight", "Hidden animal weight",
          "Weight of the fraction of the animal's surface that the result will not show: carved away by "
          "a restricted zone or buried inside the base.",
@@ -33,8 +37,9 @@ double AttachmentTerm::evaluate(sdk::EvaluationContext& context, const sdk::Para
     if (n == 0) return 0;
     std::vector<int> component(n, -1);
     std::vector<int> stack;
+    const double buried = params.get("buried-depth", 0.01) * context.sceneDiagonal();
     std::size_t freeCount = 0, detached = 0, shown = 0;
-    for (std::size_t v = 0; v < n; ++v) shown += zones[v] >= 0 && !inside[v];
+    for (std::size_t v = 0; v < n; ++v) shown += zones[v] >= 0 && (!inside[v] || distance[v] <= buried);
     for (std::size_t seed = 0; seed < n; ++seed) {
         if (zones[seed] < 0 || component[seed] >= 0) continue;
         // Flood fill one free component, noting whether it touches the base.

@@ -10,7 +10,9 @@
 //   E_at = penalty · (free vertices in detached components) / (all animal vertices)
 // and, when less than `min-kept` of the animal is in free zones (the animal has all but
 // vanished), E_at = penalty. To that is added
-//   hidden-weight · (1 − shown / all animal vertices),   shown: free and outside the base,
+//   hidden-weight · (1 − shown / all animal vertices),
+// shown: free, and outside the base or within `buried-depth` of its surface (a leg lying on
+// a chair leg is shown),
 // the part of the animal the result will not show (issue 14: with a scale taken from the
 // correspondence, the rest of the energy favoured an animal shrunk into the seat, where it
 // has no gash and full registration, but is no zoomorphic design). Values lie in

@@ -455,6 +455,11 @@ void TestDeformers::lbsFitHandles() {
     plugins::lbs::LbsDeformer d;
     sdk::ParameterValues params = sdk::defaultsOf(d.parameters());
     params.set("iterations", 100);
+    // The solver's accuracy: targets weighted high, many iterations, no bone-length pull
+    // (the defaults trade accuracy for speed and rigid bones: checked at the end).
+    params.set("fit-target-weight", 1e4);
+    params.set("fit-iterations", 60);
+    params.set("fit-bone-weight", 0);
     d.bind(c.rig(), params);
     std::vector<Eigen::Vector3d> truth = c.joints;
     truth[2] = truth[1] + rotationAbout({0, 0, 1}, 0.5) * (c.joints[2] - c.joints[1]);
@@ -495,6 +500,31 @@ void TestDeformers::lbsFitHandles() {
         QVERIFY(centroidErr.norm() < 1e-4);
         QVERIFY(err < (pinnedCount == 2 ? 1e-3 : 5e-2) * 0.25);
         QVERIFY(fresh.valid(viewOf(fitted)));
+    }
+    // With the default bone-length pull, targets that ask for a bone twice as long (the far
+    // segment's targets pushed out along the chain) are met by the bones keeping their
+    // length: every bone stays within C's ±50 %, where the unregularised fit stretches them.
+    {
+        std::vector<Eigen::Vector3d> far = targets;
+        for (Eigen::Vector3d& t : far) t.x() += 2.0;
+        auto worstStretch = [&](const sdk::ParameterValues& pv) {
+            plugins::lbs::LbsDeformer f;
+            f.bind(c.rig(), pv);
+            std::vector<bool> pinned(c.joints.size(), false);
+            pinned[0] = true;
+            std::vector<Eigen::Vector3d> fitted;
+            if (!f.fitHandles(ids, far, c.joints, pinned, fitted)) return -1.0;
+            double worst = 0;
+            for (const auto& [p0, p1] : c.bones)
+                worst = std::max(worst, std::abs((fitted[p1] - fitted[p0]).norm() / (c.joints[p1] - c.joints[p0]).norm() - 1.0));
+            return worst;
+        };
+        const double unregularised = worstStretch(params);
+        const double regularised = worstStretch(sdk::defaultsOf(d.parameters()));
+        qInfo("LBS fit to targets 2 beyond reach: worst bone stretch %.2f without, %.2f with the bone-length pull",
+              unregularised, regularised);
+        QVERIFY(unregularised > 0.5);
+        QVERIFY(regularised >= 0 && regularised < 0.5);
     }
     // Nothing to fit against and nothing pinned: underdetermined.
     plugins::lbs::LbsDeformer e;

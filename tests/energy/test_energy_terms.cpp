@@ -88,15 +88,19 @@ private slots:
         c.setEdges(6, {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}});
         c.zones = {1, 1, -1, 1, 1, 1};
         c.inside = {1, 0, 0, 0, 0, 0};
-        c.distance = {0, 1, 1, 1, 1, 1};
+        c.distance = {0.5, 1, 1, 1, 1, 1};  // vertex 0 half a diagonal deep in the base
         sdk::ParameterValues p;
         p.set("penalty", 4.0);
         p.set("hidden-weight", 0.0);
         QCOMPARE(t.evaluate(c, p), 4.0 * 3 / 6);
-        // The hidden part: vertex 0 is buried in the base and vertex 2 carved away, so 4 of
+        // The hidden part: vertex 0 is buried deep in the base and vertex 2 carved away, so 4 of
         // the 6 vertices show: + hidden-weight · 2/6.
         p.set("hidden-weight", 1.5);
         QVERIFY(std::abs(t.evaluate(c, p) - (4.0 * 3 / 6 + 1.5 * 2 / 6)) < 1e-12);
+        // Inside the base but on its surface (within buried-depth, 1 % of the diagonal): shown.
+        c.distance[0] = 0.005 * c.sceneDiagonal();
+        QVERIFY(std::abs(t.evaluate(c, p) - (4.0 * 3 / 6 + 1.5 * 1 / 6)) < 1e-12);
+        c.distance[0] = 0.5;
         p.set("hidden-weight", 0.0);
         // Vertex 5 within the contact distance (0.005 × scene diagonal) attaches the rest.
         c.distance[5] = 0.001 * c.sceneDiagonal();

@@ -170,7 +170,9 @@ private slots:
         po.deformerParameters["warm-start"] = 0;
         DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("horse"), po);
         EvaluatorPool pool(problem, host_, 1);
-        CorrespondenceSearch search(problem, pool, CorrespondenceSearchOptions{});
+        CorrespondenceSearchOptions o;
+        o.surfacePull = 0;  // the local transforms only: similarity maps
+        CorrespondenceSearch search(problem, pool, o);
         QVERIFY(std::find(search.turns().begin(), search.turns().end(), 2) != search.turns().end());
         int checked = 0;
         for (int turn : search.turns()) {
