@@ -502,7 +502,8 @@ private slots:
             return best;
         };
         // The design's weights select the node the result was refined from.
-        QVERIFY(design->slider(QStringLiteral("attachment")));  // the sixth term has its slider
+        QVERIFY(design->slider(QStringLiteral("attachment")));   // the extension terms have sliders
+        QVERIFY(design->slider(QStringLiteral("coincidence")));
         QCOMPARE(design->selectedNode(), session.startNode);
         QCOMPARE(design->selectedNode(), argmin(weights()));
         QVERIFY(design->reselectLabel()->text().contains(QStringLiteral("correspondence:")));

@@ -77,8 +77,8 @@ struct CorrespondenceSearchOptions {
     /// Non-rigid step of the alignment: the fraction of the way each aligned point is
     /// pulled onto the nearest point of its base segment (0: the local transform only).
     double surfacePull = 0.6;
-    double minGlobalScale = 0.5;     ///< limits of the animal's scale σ in φ(c)
-    double maxGlobalScale = 2.0;
+    double minGlobalScale = 0.8;     ///< limits of the animal's scale σ in φ(c)
+    double maxGlobalScale = 1.25;
     EnergyWeights weights;
     std::vector<int> excludedBaseSegments;  ///< never paired (taken by another animal)
     /// Pose constraints (Section 9): handles held at these positions in every φ(c).

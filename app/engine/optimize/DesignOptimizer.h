@@ -44,10 +44,12 @@ struct OptimizerOptions {
     bool placementRoots = true;  ///< score the rigid placements alongside the tree
     /// Range of the animal's scale σ (relative to its placement: the animal's diagonal
     /// equal to the base's, AnimalPlacement.h). The search takes σ from the correspondence
-    /// within it (a dog on a stool, an octopus around a mug); the refinement stays within
-    /// refineScaleBand of that: without a bound the energy favours an animal shrunk into a
-    /// corner of the base, which hides gashes but is no zoomorphic design.
-    double minAnimalScale = 0.5, maxAnimalScale = 2.0;
+    /// within it; the refinement stays within refineScaleBand of that. Measured on the
+    /// default pairs (docs/results.md): with [0.3, 3] or [0.5, 2] the energy prefers an
+    /// animal shrunk onto one part of the base (no gash, full registration), which is no
+    /// zoomorphic design, so the range stays narrow until the energy rewards coincidence
+    /// strongly enough.
+    double minAnimalScale = 0.8, maxAnimalScale = 1.25;
     /// Several animals (Fig. 19a): the second and later animals keep the base as the
     /// first one left it (no base scales in their refinement) and are not paired with
     /// base segments an earlier animal already took.
