@@ -4,7 +4,8 @@
 #   bash packaging/dev.sh test   — set up, build, run the whole test suite
 # Other verbs: setup, build; sanitize (ASan+UBSan build of the parsing layers and their
 # tests, packaging/sanitize.sh); fuzz [run|regress|build] [target...] (libFuzzer targets,
-# packaging/fuzz.sh); reliability (both, as CI runs them). Environment: ZM_BUILD_DIR (default ./build),
+# packaging/fuzz.sh); reliability (both, as CI runs them); quality [args] (the design-quality
+# suite of issue 14, tests/quality/design_quality_suite.cpp). Environment: ZM_BUILD_DIR (default ./build),
 # ZM_JOBS (default: number of cores), ZM_CMAKE_ARGS (extra configure arguments).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -18,12 +19,29 @@ export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 
 setup() { bash "$ROOT/packaging/setup.sh"; }
 
-build() {
+configure() {
   local gen=()
   if command -v ninja >/dev/null 2>&1 && [ ! -f "$BUILD/Makefile" ]; then gen=(-G Ninja); fi
   # shellcheck disable=SC2086
   cmake -S "$ROOT" -B "$BUILD" "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo ${ZM_CMAKE_ARGS:-}
+}
+
+build() {
+  configure
   cmake --build "$BUILD" -j "$JOBS"
+}
+
+quality() {
+  # Every default base x animal and the real pairs of tests/quality/pairs through
+  # `zoomorph design`; the table goes to docs/quality-suite.md, the contact sheet to
+  # docs/images/quality-contact-sheet.png, everything else (CSV, JSON, each pair's mesh,
+  # report, picture and log; the prepared real shapes) to $BUILD/quality-suite. Arguments
+  # are the suite's (--only base+animal,..., --defaults-only, --real-only, -- design options);
+  # run at low priority so that other builds on the machine keep going.
+  configure
+  cmake --build "$BUILD" --target zoomorph design_quality_suite -j "$JOBS"
+  nice -n 10 "$BUILD/bin/design_quality_suite" --out "$BUILD/quality-suite" \
+      --markdown "$ROOT/docs/quality-suite.md" --sheet "$ROOT/docs/images/quality-contact-sheet.png" "$@"
 }
 
 run_tests() {
@@ -54,5 +72,6 @@ case "${1:-}" in
                 # ZM_FUZZ_MODE=run explores for ZM_FUZZ_SECONDS each, as `dev.sh fuzz` does)
     setup && bash "$ROOT/packaging/sanitize.sh" &&
       ZM_FUZZ_SECONDS="${ZM_FUZZ_SECONDS:-30}" bash "$ROOT/packaging/fuzz.sh" "${ZM_FUZZ_MODE:-regress}" ;;
-  *) echo "usage: bash packaging/dev.sh setup|build|test|demo|sanitize|fuzz|reliability" >&2; exit 2 ;;
+  quality) shift; setup && quality "$@" ;;
+  *) echo "usage: bash packaging/dev.sh setup|build|test|demo|sanitize|fuzz|reliability|quality" >&2; exit 2 ;;
 esac

@@ -15,6 +15,7 @@
 #include "merge/Printability.h"
 #include "merge/VolumetricMerge.h"
 #include "optimize/DesignOptimizer.h"
+#include "quality/DesignQuality.h"
 #include "shape/ShapeIO.h"
 #include "vdr/ZoneFunction.h"
 
@@ -97,6 +98,7 @@ int runDesign(const Args& args) {
     // Several animals (Fig. 19a): each further animal is designed against the base as the
     // earlier ones left it (base scales frozen), avoiding base segments already paired.
     nlohmann::ordered_json moreAnimalsJson = nlohmann::ordered_json::array();
+    std::vector<std::vector<std::uint8_t>> salience = {faceSalience(problem.animal())};
     std::vector<int> taken;
     for (const auto& [a, b] : opt.refined.correspondence) taken.push_back(b);
     for (const LoadedShape& extra : setup.moreAnimals) {
@@ -110,6 +112,7 @@ int runDesign(const Args& args) {
         std::cerr << "\n[refine] " << extra.shape.name << ": E " << r.searchedEnergy.total << " -> " << r.refinedEnergy.total << "\n";
         in.animals.push_back(deformedFullAnimal(next, host, r.refined));
         in.animalFaceSegments.push_back(next.animal().faceSegments);
+        salience.push_back(faceSalience(next.animal()));
         in.correspondences.push_back(r.refined.correspondence);
         for (const auto& [a, b] : r.refined.correspondence) taken.push_back(b);
         moreAnimalsJson.push_back({{"animal", extra.meshPath}, {"configuration", nlohmann::ordered_json::parse(configurationToJson(r.refined))},
@@ -131,6 +134,11 @@ int runDesign(const Args& args) {
     if (gInterrupted) throw CancelledError();  // before the printability check of a large mesh
     const PrintabilityReport printability = printabilityReport(merged.mesh);
     if (gInterrupted) throw CancelledError();
+    // Judged on the final mesh against the deformed inputs (docs/cli.md, "quality").
+    const DesignQuality quality =
+        measureDesignQuality(merged.mesh, qualityInputs(in, merged.stats, std::move(salience), deformedBase.annotations.up));
+    std::cerr << "[quality] " << qualitySummary(quality) << " (" << quality.seconds << " s)\n";
+    if (gInterrupted) throw CancelledError();
 
     markWritingOutputs();
     writeMesh(output, merged.mesh);
@@ -142,6 +150,7 @@ int runDesign(const Args& args) {
         Shape result;
         result.name = "result";
         result.mesh = merged.mesh;
+        result.annotations.up = deformedBase.annotations.up;  // the picture upright like the base
         RenderRequest r;
         r.colour = "plain";
         renderShapeToPng(result, p.value("render"), r);
@@ -196,6 +205,7 @@ int runDesign(const Args& args) {
                              {"thinnest", pr.thinnest}, {"problems", pr.problems()},
                              {"bounds", {{"min", {pr.bounds.min().x(), pr.bounds.min().y(), pr.bounds.min().z()}},
                                          {"max", {pr.bounds.max().x(), pr.bounds.max().y(), pr.bounds.max().z()}}}}};
+        j["quality"] = qualityJson(quality);
         j["timings"] = {{"searchSeconds", opt.searchSeconds}, {"refineSeconds", opt.refineSeconds},
                         {"mergeSeconds", merged.stats.seconds},
                         {"totalSeconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};

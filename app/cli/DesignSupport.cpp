@@ -169,6 +169,28 @@ nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const Des
     return j;
 }
 
+nlohmann::ordered_json qualityJson(const DesignQuality& q) {
+    auto orNull = [](double v) { return std::isnan(v) ? nlohmann::ordered_json() : nlohmann::ordered_json(v); };
+    nlohmann::ordered_json j;
+    j["animalKept"] = q.animalKept;
+    j["salientKept"] = orNull(q.salientKept);
+    j["coincidence"] = q.coincidence;
+    j["intrusion"] = q.intrusion;
+    j["stands"] = q.stands;
+    j["standMargin"] = number(q.standMargin);
+    j["standMarginRelative"] = number(q.standMarginRelative);
+    j["supportPoints"] = q.supportPoints;
+    j["pieces"] = q.pieces;
+    j["closed"] = q.closed;
+    j["manifold"] = q.manifold;
+    j["normalDeviationP90Degrees"] = orNull(q.normalDeviationP90Degrees);
+    j["normalDeviationFaces"] = q.normalDeviationFaces;
+    j["newSurfaceFraction"] = q.newSurfaceFraction;
+    j["voxelSize"] = q.voxelSize;
+    j["seconds"] = q.seconds;
+    return j;
+}
+
 void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j) {
     const std::string text = j.dump(2) + "\n";
     writeFileAtomically(path, [&](std::ostream& out) { out << text; });

@@ -6,6 +6,7 @@
 #include "energy/DesignProblem.h"
 #include "optimize/DesignOptimizer.h"
 #include "pluginhost/PluginHost.h"
+#include "quality/DesignQuality.h"
 #include "shape/ShapeIO.h"
 
 #include <nlohmann/json.hpp>
@@ -50,6 +51,8 @@ nlohmann::ordered_json correspondenceJson(const std::vector<std::pair<int, int>>
 /// Summary of the search: nodes, pruned, D_m, symmetry, timings, the `top` best nodes.
 nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const DesignProblem& problem,
                                   const EnergyWeights& weights, int top);
+/// The report's "quality" section (NaN figures, e.g. salientKept without salient faces, as null).
+nlohmann::ordered_json qualityJson(const DesignQuality& q);
 void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j);
 /// --pose PHI.json: the handles PHI pins ("pinnedHandles") at PHI's positions. Throws
 /// UsageError when PHI pins none.

@@ -5,6 +5,7 @@
 #include "energy/DesignProblem.h"
 #include "merge/Printability.h"
 #include "merge/VolumetricMerge.h"
+#include "quality/DesignQuality.h"
 #include "optimize/DesignOptimizer.h"
 #include "pluginhost/PluginHost.h"
 #include "vdr/ZoneFunction.h"
@@ -239,6 +240,7 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
             for (const auto& [h, position] : request.pinnedHandles) result->pins.emplace_back(h, position);
 
         // Several animals (Fig. 19a): each later one against the base the earlier ones left.
+        std::vector<std::vector<std::uint8_t>> salience = {faceSalience(problem->animal())};
         std::vector<int> taken;
         for (const auto& [a, b] : pairs) taken.push_back(b);
         for (std::size_t k = 0; k < request.moreAnimals.size(); ++k) {
@@ -257,6 +259,7 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
             const OptimizerResult r = nextOptimizer.run(onProgress, cancel);
             in.animals.push_back(deformedFullAnimal(next, plugins->host(), r.refined));
             in.animalFaceSegments.push_back(next.animal().faceSegments);
+            salience.push_back(faceSalience(next.animal()));
             in.correspondences.push_back(r.refined.correspondence);
             for (const auto& [a, b] : r.refined.correspondence) taken.push_back(b);
             result->animals.push_back(reportOf(next, extra.id, r.refined, r.searchedEnergy.total, r.refinedEnergy.total,
@@ -280,6 +283,8 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
             cancel);
         removeSmallComponents(merged.mesh, 0.005);
         const PrintabilityReport printability = printabilityReport(merged.mesh);
+        const DesignQuality quality =
+            measureDesignQuality(merged.mesh, qualityInputs(in, merged.stats, std::move(salience), base.annotations.up));
 
         result->baseId = request.baseId;
         result->animalId = request.animalId;
@@ -297,6 +302,7 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
         result->origin = origin;
         for (const std::string& p : printability.problems()) result->problems << QString::fromStdString(p);
         result->removals = removalLines(*problem, merged.stats, request.removeBaseSegments);
+        result->quality = QString::fromStdString(qualitySummary(quality));
         auto session = std::make_shared<DesignSession>();
         session->problem = problem;
         session->search = search;

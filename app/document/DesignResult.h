@@ -40,6 +40,9 @@ struct DesignResult {
     QStringList problems;            ///< printability problems of the mesh (empty: printable)
     QString origin;                  ///< how it was made: empty (Run design), "refine", "control"
     QStringList removals;            ///< one line per base removal decision of the merge
+    /// The design-quality figures (quality/DesignQuality.h), one line; empty in results
+    /// saved before they existed.
+    QString quality;
     /// Every animal merged, the first one (animalId) first; the later ones were designed
     /// against the base as the earlier ones left it. Empty in results saved before
     /// several animals existed (then the one animal is animalId).

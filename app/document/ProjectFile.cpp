@@ -151,6 +151,7 @@ QJsonObject resultToJson(const DesignResult& r) {
     const QJsonDocument config = QJsonDocument::fromJson(r.configuration.toUtf8());
     o.insert(QStringLiteral("configuration"), config.isObject() ? QJsonValue(config.object()) : QJsonValue());
     if (!r.origin.isEmpty()) o.insert(QStringLiteral("origin"), r.origin);
+    if (!r.quality.isEmpty()) o.insert(QStringLiteral("quality"), r.quality);
     if (!r.animals.empty()) o.insert(QStringLiteral("animals"), animalsToJson(r.animals));
     if (!r.pins.empty()) o.insert(QStringLiteral("pins"), pinsToJson(r.pins));
     QJsonObject mesh;
@@ -431,6 +432,7 @@ std::shared_ptr<const DesignResult> resultFromJson(const Reader& r, const QJsonO
     else if (!config.isNull()) r.fail(at(path, QStringLiteral("configuration")), tr("expected an object"));
     // Optional (format 1 files before several animals and pose constraints lack them).
     if (o.contains(QStringLiteral("origin"))) res->origin = r.string(o.value(QStringLiteral("origin")), at(path, QStringLiteral("origin")));
+    if (o.contains(QStringLiteral("quality"))) res->quality = r.string(o.value(QStringLiteral("quality")), at(path, QStringLiteral("quality")));
     if (o.contains(QStringLiteral("animals")))
         res->animals = animalsFromJson(r, o.value(QStringLiteral("animals")), at(path, QStringLiteral("animals")), ids);
     if (o.contains(QStringLiteral("pins"))) res->pins = pinsFromJson(r, o.value(QStringLiteral("pins")), at(path, QStringLiteral("pins")));

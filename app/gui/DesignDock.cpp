@@ -675,6 +675,7 @@ void DesignDock::onDesignFinished(const doc::DesignJobResult& result) {
                                .arg(r.mesh.faceCount()));
             for (const QString& p : r.problems) doc::Log::warning(tr("Result: %1").arg(p));
             for (const QString& line : r.removals) doc::Log::info(tr("Merge: %1").arg(line));
+            if (!r.quality.isEmpty()) doc::Log::info(tr("Quality: %1").arg(r.quality));
             if (r.animals.size() > 1)
                 for (const doc::AnimalReport& a : r.animals)
                     doc::Log::info(tr("Animal %1: E %2 → %3 (%4)").arg(a.name, number(a.searchedEnergy), number(a.refinedEnergy), a.correspondence));
@@ -707,6 +708,7 @@ void DesignDock::showDesignResult() {
                        .arg(r->seed);
     text += QLatin1Char(' ') + (r->problems.isEmpty() ? tr("Printable (closed, manifold, one piece).")
                                                       : tr("Printability: %1.").arg(r->problems.join(QStringLiteral("; "))));
+    if (!r->quality.isEmpty()) text += QLatin1Char(' ') + tr("Quality: %1.").arg(r->quality);
     designStatus_->setText(text);
 }
 

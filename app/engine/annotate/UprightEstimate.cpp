@@ -2,6 +2,7 @@
 #include "annotate/UprightEstimate.h"
 
 #include "core/Error.h"
+#include "geometry/ConvexHull2d.h"
 #include "graph/SurfaceMoments.h"
 
 #include <algorithm>
@@ -10,61 +11,8 @@
 
 namespace zm {
 namespace {
-
 using P2 = Eigen::Vector2d;
-
-double cross(const P2& o, const P2& a, const P2& b) { return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x(); }
-
-/// Convex hull, counter-clockwise, without collinear points (Andrew's monotone chain).
-std::vector<P2> convexHull(std::vector<P2> pts) {
-    std::sort(pts.begin(), pts.end(), [](const P2& a, const P2& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
-    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-    if (pts.size() < 3) return pts;
-    std::vector<P2> h(2 * pts.size());
-    std::size_t k = 0;
-    for (const P2& p : pts) {
-        while (k >= 2 && cross(h[k - 2], h[k - 1], p) <= 0) --k;
-        h[k++] = p;
-    }
-    for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-        while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-        h[k++] = pts[i];
-    }
-    h.resize(k - 1);
-    return h;
 }
-
-double polygonArea(const std::vector<P2>& h) {
-    double a = 0;
-    for (std::size_t i = 0; i < h.size(); ++i) a += cross(P2::Zero(), h[i], h[(i + 1) % h.size()]);
-    return 0.5 * std::abs(a);
-}
-
-/// Signed distance from p to the boundary of a convex CCW polygon: > 0 inside.
-double insideDistance(const std::vector<P2>& h, const P2& p) {
-    if (h.size() < 3) {
-        // Degenerate support (a point or a segment): minus the distance to it.
-        double best = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < h.size(); ++i) {
-            const P2 a = h[i], b = h[(i + 1) % h.size()];
-            const P2 ab = b - a;
-            const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-            best = std::min(best, (a + t * ab - p).norm());
-        }
-        return h.empty() ? -std::numeric_limits<double>::infinity() : -best;
-    }
-    double d = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < h.size(); ++i) {
-        const P2 a = h[i], b = h[(i + 1) % h.size()];
-        const P2 e = b - a;
-        const double len = e.norm();
-        if (len == 0) continue;
-        d = std::min(d, cross(a, b, p) / len);  // left of a CCW edge = inside
-    }
-    return d;
-}
-
-}  // namespace
 
 UprightEstimate estimateUpright(const TriangleMesh& mesh) {
     MomentAccumulator m;
@@ -90,11 +38,11 @@ UprightEstimate estimateUpright(const TriangleMesh& mesh) {
             box.extend(q);
             if (p.dot(u) <= band) contact.push_back(q);
         }
-        const std::vector<P2> hull = convexHull(contact);
+        const std::vector<P2> hull = convexHull2d(contact);
         const double radius = 0.5 * box.diagonal().norm();
         const P2 cq(c[a0], c[a1]);
-        cand.stability = radius > 0 ? insideDistance(hull, cq) / radius : 0.0;
-        cand.footprint = box.volume() > 0 ? polygonArea(hull) / box.volume() : 0.0;
+        cand.stability = radius > 0 ? signedDistanceInsideConvex2d(hull, cq) / radius : 0.0;
+        cand.footprint = box.volume() > 0 ? polygonArea2d(hull) / box.volume() : 0.0;
         cand.centroidHeight = H > 0 ? (c.dot(u) - h0) / H : 0.0;
         double flat = 0;
         for (int f = 0; f < mesh.faceCount(); ++f) {
