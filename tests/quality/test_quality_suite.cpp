@@ -67,7 +67,10 @@ private slots:
                 salient = salient || info.salient;
                 restricted = restricted || (info.vdr.zone == VdrLabel::Zone::Restricted);
             }
-            for (const auto& [f, o] : a.faceOverrides) restricted = restricted || (o.vdr && o.vdr->zone == VdrLabel::Zone::Restricted);
+            for (const auto& [f, o] : a.faceOverrides) {
+                restricted = restricted || (o.vdr && o.vdr->zone == VdrLabel::Zone::Restricted);
+                salient = salient || o.salient.value_or(false);
+            }
             if (a.role == ShapeRole::Animal) QVERIFY2(salient, name.c_str());  // salient heads
             else QVERIFY2(restricted, name.c_str());  // a seat, a table top, an inside
         }
@@ -101,8 +104,8 @@ private slots:
         QVERIFY(errorOf(shapes + "\"pairs\": [[\"h\", \"c\"]]}").find("is not a base") != std::string::npos);
         QVERIFY(errorOf(shapes + "\"pairs\": [[\"c\", \"h\"]]}").empty());
         const std::string typo = "{\"format\": \"zoomorph-quality-suite\", \"shapes\": {\"c\": {\"mesh\": \"m.off\", "
-                                 "\"seg\": \"m.seg\", \"role\": \"base\", \"rotat\": \"x:90\"}}, \"pairs\": []}";
-        QVERIFY(errorOf(typo).find("shapes.c: unknown key \"rotat\"") != std::string::npos);
+                                 "\"seg\": \"m.seg\", \"role\": \"base\", \"upp\": \"+z\"}}, \"pairs\": []}";
+        QVERIFY(errorOf(typo).find("shapes.c: unknown key \"upp\"") != std::string::npos);
     }
 
     void thresholdsOfIssue14() {

@@ -43,7 +43,7 @@ void run(const std::vector<std::string>& argv, const fs::path& log, const std::s
 
 /// A copy, not a link: the commands that write sidecars in place must never write
 /// through a link into ../shared.
-void copy(const fs::path& from, const fs::path& to) {
+void copyFile(const fs::path& from, const fs::path& to) {
     std::error_code ec;
     fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
     if (ec) throw std::runtime_error(to.string() + ": cannot copy " + from.string() + " (" + ec.message() + ")");
@@ -71,10 +71,10 @@ SuiteDefinition readSuiteDefinition(const fs::path& file) {
         s.mesh = stringAt(o, "mesh", at);
         s.seg = stringAt(o, "seg", at);
         s.role = stringAt(o, "role", at);
-        s.rotate = stringAt(o, "rotate", at, false);
+        s.up = stringAt(o, "up", at, false);
         if (s.role != "base" && s.role != "animal") throw std::runtime_error(at + ".role: expected \"base\" or \"animal\"");
         for (const auto& [key, v] : o.items())
-            if (key != "mesh" && key != "seg" && key != "role" && key != "rotate" && key.rfind("x-", 0) != 0)
+            if (key != "mesh" && key != "seg" && key != "role" && key != "up" && key.rfind("x-", 0) != 0)
                 throw std::runtime_error(at + ": unknown key \"" + key + "\"");
         d.shapes[name] = s;
     }
@@ -100,11 +100,12 @@ std::string prepareRealShape(const RealShape& s, const fs::path& dataDir, const 
     for (const fs::path& p : {mesh, seg, annotations})
         if (!fs::exists(p)) throw std::runtime_error("preparing " + s.name + ": " + p.string() + " does not exist");
     const fs::path dir = cacheDir / s.name;
-    const std::string ext = s.rotate.empty() ? mesh.extension().string() : ".ply";
+    const bool reorient = !s.up.empty() && s.up != "+y";
+    const std::string ext = reorient ? ".ply" : mesh.extension().string();
     const fs::path out = dir / (s.name + ext);
     // The stamp: everything the folder is made from (the annotations by content).
     nlohmann::ordered_json stamp = {{"mesh", fs::absolute(mesh).string()}, {"seg", fs::absolute(seg).string()},
-                                    {"rotate", s.rotate}, {"role", s.role}, {"annotations", readText(annotations)},
+                                    {"up", s.up}, {"role", s.role}, {"annotations", readText(annotations)},
                                     {"zoomorph", fs::last_write_time(zoomorph).time_since_epoch().count()}};
     const fs::path stampFile = dir / "stamp.json";
     if (fs::exists(stampFile) && fs::exists(out) && readText(stampFile) == stamp.dump(1)) return out.string();
@@ -114,13 +115,13 @@ std::string prepareRealShape(const RealShape& s, const fs::path& dataDir, const 
     fs::create_directories(dir, ec);
     if (ec) throw std::runtime_error(dir.string() + ": cannot create (" + ec.message() + ")");
     const fs::path log = dir / "prepare.log";
-    if (s.rotate.empty()) {
-        copy(mesh, out);
-        copy(seg, dir / (s.name + ".seg"));
+    if (!reorient) {
+        copyFile(mesh, out);
+        copyFile(seg, dir / (s.name + ".seg"));
         writeText(dir / (s.name + ".shape.json"), readText(annotations));
     } else {
-        run({zoomorph, "reorient", mesh.string(), "--seg", seg.string(), "--annotations", annotations.string(), "--rotate",
-             s.rotate, "-o", out.string()},
+        run({zoomorph, "reorient", mesh.string(), "--seg", seg.string(), "--annotations", annotations.string(), "--up", s.up,
+             "-o", out.string()},
             log, s.name);
     }
     if (s.role == "animal")

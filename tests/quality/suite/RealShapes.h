@@ -4,8 +4,9 @@
 // suite.json), made ready for `zoomorph design` in a cache folder at suite time, so that
 // nothing derived from ../shared is committed:
 //
-//   cache/NAME/NAME.off        a copy of the benchmark mesh, or with "rotate" the
-//                              mesh made upright by `zoomorph reorient` (+y up)
+//   cache/NAME/NAME.off        a copy of the benchmark mesh, or with "up" (the mesh's
+//                              up axis as stored) the mesh made upright (+y) by
+//                              `zoomorph reorient --up` (NAME.ply then)
 //   cache/NAME/NAME.seg        the chosen annotator's segmentation (copied or reoriented)
 //   cache/NAME/NAME.shape.json the project's annotations; for animals with the LBS rig
 //                              (skeleton + bone-heat weights) `zoomorph annotate
@@ -15,7 +16,7 @@
 // suite.json:
 //   {"format": "zoomorph-quality-suite", "version": 1,
 //    "shapes": {"NAME": {"mesh": "benchmark/101.off", "seg": "benchmark/101_0.seg",
-//                        "role": "base"|"animal", "rotate": "x:-90" (optional)}, ...},
+//                        "role": "base"|"animal", "up": "+z" (optional)}, ...},
 //    "pairs": [["BASE", "ANIMAL"], ...]}
 // with mesh and seg relative to the shared data folder and NAME.shape.json next to
 // suite.json.
@@ -28,7 +29,7 @@
 namespace zm::suite {
 
 struct RealShape {
-    std::string name, mesh, seg, role, rotate;
+    std::string name, mesh, seg, role, up;  ///< up: empty = already +y
 };
 
 struct SuiteDefinition {
