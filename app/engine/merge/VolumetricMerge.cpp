@@ -139,9 +139,14 @@ std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGr
         if (animalSegments.size() != animal.faces.size())
             throw UsageError("", "merge: animal " + std::to_string(k) + " needs one segment per face for automatic removals");
         auto animalAcc = animals[k]->getConstAccessor();
+        std::map<int, int> partners;  // base segment → animal segments paired with it
+        for (const auto& [a, b] : in.correspondences[k]) ++partners[b];
         for (const auto& [a, b] : in.correspondences[k]) {
             RemovalDecision d;
             d.baseSegment = b, d.animal = static_cast<int>(k), d.animalSegment = a;
+            // (2) one animal segment replaces b (a horse's leg a chair's leg): when several
+            // animal segments share b (many-to-one pairs), none of them replaces it.
+            d.manyToOne = partners[b] > 1;
             // (1) a gash revealed: cut-surface voxels of any animal that b hides (inside b
             // or within a voxel of its surface, where the cut meets b).
             const float hidden = static_cast<float>(1.5 * base.voxelSize()[0]);
@@ -172,7 +177,7 @@ std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGr
             }
             for (int s : adjacent[b])
                 if (!overlapped.count(s)) d.adjacentNotOverlapped.push_back(s);
-            d.removed = !d.revealsGash && d.adjacentNotOverlapped.empty();
+            d.removed = !d.manyToOne && !d.revealsGash && d.adjacentNotOverlapped.empty();
             decisions.push_back(d);
         }
     }

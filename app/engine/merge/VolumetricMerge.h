@@ -51,6 +51,7 @@ struct MergeInputs {
 struct RemovalDecision {
     int baseSegment = -1;
     int animal = -1, animalSegment = -1;  ///< the corresponding animal segment (condition 2)
+    bool manyToOne = false;                ///< b is paired with several animal segments: no replacement
     bool revealsGash = false;              ///< condition 1 fails
     long long gashVoxels = 0;
     std::vector<int> adjacentNotOverlapped;  ///< condition 3 fails for these base segments
