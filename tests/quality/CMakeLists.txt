@@ -15,7 +15,8 @@ if(ZM_BUILD_BENCHMARKS)
   add_executable(design_quality_suite design_quality_suite.cpp)
   target_link_libraries(design_quality_suite PRIVATE zm_quality_suite)
   target_compile_definitions(design_quality_suite PRIVATE
-    ZM_SHARED_DATA_DIR="${ZM_SHARED_DATA_DIR}" ZM_QUALITY_PAIRS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/pairs")
+    ZM_SHARED_DATA_DIR="${ZM_SHARED_DATA_DIR}" ZM_QUALITY_PAIRS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/pairs"
+    ZM_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
   zm_project_target(design_quality_suite)
   add_dependencies(design_quality_suite zoomorph)
 endif()

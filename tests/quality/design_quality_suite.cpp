@@ -290,10 +290,14 @@ int main(int argc, char** argv) {
             rows.push_back(std::move(row));
         }
 
+        // The command as run, with paths inside the source tree relative to it.
         std::string command = "design_quality_suite";
         for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+        const std::string root = fs::weakly_canonical(ZM_SOURCE_ROOT).string() + "/";
+        for (std::size_t at; (at = command.find(root)) != std::string::npos;) command.erase(at, root.size());
         const SuiteSummary all = summarise(rows);
-        const Image sheet = composeContactSheet(tiles, "ZOOMORPH DESIGN-QUALITY SUITE " + today(), o.columns, 320, 240);
+        const Image sheet = composeContactSheet(tiles, "ZOOMORPH DESIGN-QUALITY SUITE " + today(),
+                                                std::min<int>(o.columns, static_cast<int>(tiles.size())), 320, 240);
         const fs::path sheetPath = o.sheet.empty() ? o.out / "contact-sheet.png" : o.sheet;
         if (sheetPath.has_parent_path()) fs::create_directories(sheetPath.parent_path());
         sheet.writePng(sheetPath.string());
