@@ -96,6 +96,14 @@ std::vector<int> facesFacing(const TriangleMesh& m, const Vec3& direction) {
     return out;
 }
 
+/// A tetrahedron of edge ~size around c: four result vertices at one place.
+TriangleMesh tinyTetra(const Vec3& c, double size) {
+    TriangleMesh m;
+    m.vertices = {c + size * Vec3(1, 1, 1), c + size * Vec3(1, -1, -1), c + size * Vec3(-1, 1, -1), c + size * Vec3(-1, -1, 1)};
+    m.faces = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+    return m;
+}
+
 int closestVertex(const TriangleMesh& m, const Vec3& p) {
     int best = 0;
     for (int v = 1; v < m.vertexCount(); ++v)
@@ -197,6 +205,24 @@ private slots:
         // A finite-restricted shell (a wheel's 0.1): 3 voxels out is inside the shell, counts.
         for (int f : facesFacing(base, -Vec3::UnitX())) in.baseFaceLabels[f] = label(VdrLabel::Zone::Restricted, 0.1);
         QCOMPARE(measureDesignQuality(result, in).intrusion, 3 / n);
+    }
+
+    void theBoundaryBetweenTwoLabelsIsNotAnIntrusion() {
+        // Two unit boxes 1 apart: A restricted all round (Infinite Restricted), B free. The
+        // zones meet on the plane x = 1.5 (where the closest face changes from A to B). A
+        // cut the merge left half a voxel on A's side of it is not an intrusion, although
+        // it is 0.5 deep in A's zone; three voxels on A's side it is.
+        const double h = 0.02;
+        TriangleMesh base = gridBox(Vec3(0, 0, 0), Vec3(1, 1, 1), 0.25);
+        const int facesOfA = base.faceCount();
+        base.append(gridBox(Vec3(2, 0, 0), Vec3(3, 1, 1), 0.25));
+        QualityInputs in = inputsFor(base, {gridBox(Vec3(5, 0, 0), Vec3(5.5, 0.5, 0.5), 0.1)}, h);
+        for (int f = 0; f < facesOfA; ++f) in.baseFaceLabels[f] = label(VdrLabel::Zone::Restricted, kInf);
+        TriangleMesh result = base;
+        result.append(tinyTetra(Vec3(1.5 - 0.5 * h, 0.5, 0.5), 0.01 * h));
+        const double n = result.vertexCount() + 4;
+        result.append(tinyTetra(Vec3(1.5 - 3 * h, 0.5, 0.5), 0.01 * h));
+        QCOMPARE(measureDesignQuality(result, in).intrusion, 4 / n);
     }
 
     void aTLeaningOverItsPostTipsOver() {

@@ -29,10 +29,17 @@ void check(bool ok, const std::string& what) {
     if (!ok) throw UsageError("", "design quality: " + what);
 }
 
-/// Intrusion rule: Eq. (1) with the closest face's label puts gamma - h, gamma and
-/// gamma + h all in the restricted zone (the vertex is more than a voxel deep in it).
-bool intrudes(double gamma, const VdrLabel& label, double h) {
-    return zoneOf(gamma, label) < 0 && zoneOf(gamma - h, label) < 0 && zoneOf(gamma + h, label) < 0;
+/// The points around v at which the zone must also be restricted for v to count as
+/// intruding: v +- h along the distance gradient g (depth along gamma), along the three
+/// axes and the eight cube diagonals (across the boundary between the zones of two
+/// differently labelled faces, where the closest face changes).
+std::vector<Vec3> ballSamples(const Vec3& v, const Vec3& g, double h) {
+    std::vector<Vec3> s = {v + h * g, v - h * g};
+    for (int a = 0; a < 3; ++a)
+        for (double sign : {-1.0, 1.0}) s.push_back(v + sign * h * Vec3::Unit(a));
+    for (int k = 0; k < 8; ++k)
+        s.push_back(v + h / std::sqrt(3.0) * Vec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1));
+    return s;
 }
 
 /// Solid centre of mass of a closed outward mesh: sum of signed tetrahedra (ref, a, b, c).
@@ -188,14 +195,28 @@ DesignQuality measureDesignQuality(const TriangleMesh& result, const QualityInpu
         q.coincidence = free > 0 ? covered / free : 0;
     }
 
-    // intrusion: result vertices more than a voxel deep in a restricted zone.
+    // intrusion: result vertices more than a voxel deep in a restricted zone — restricted
+    // themselves and at every sample of the ball of radius h around them.
     {
-        std::vector<DistanceSample> s;
-        baseField.sample(result.vertices, s);
-        long long deep = 0;
-        for (const DistanceSample& d : s)
-            if (d.face >= 0 && intrudes(d.signedDistance(), in.baseFaceLabels[d.face], h)) ++deep;
-        q.intrusion = result.vertexCount() > 0 ? static_cast<double>(deep) / result.vertexCount() : 0;
+        ZoneQueryResult at;
+        zones.evaluate(result.vertices, at);
+        std::vector<Vec3> samples;
+        std::vector<int> owner;
+        for (int v = 0; v < result.vertexCount(); ++v) {
+            if (at.zone[v] >= 0) continue;
+            for (const Vec3& p : ballSamples(result.vertices[v], at.gradient[v], h)) {
+                samples.push_back(p);
+                owner.push_back(v);
+            }
+        }
+        ZoneQueryResult around;
+        zones.evaluate(samples, around);
+        std::vector<char> deep(result.vertices.size(), 0);
+        for (std::size_t k = 0; k < samples.size(); ++k) deep[owner[k]] = 1;
+        for (std::size_t k = 0; k < samples.size(); ++k)
+            if (around.zone[k] >= 0) deep[owner[k]] = 0;
+        const long long count = std::count(deep.begin(), deep.end(), 1);
+        q.intrusion = result.vertexCount() > 0 ? static_cast<double>(count) / result.vertexCount() : 0;
     }
 
     measureStanding(result, in.up, h, q);

@@ -15,14 +15,14 @@
 //               where the base was) whose centroid is within h of an animal's surface or
 //               inside an animal: the "implicit correspondence" of Section 7.1.
 //  intrusion    fraction of the result's vertices that are in a restricted zone of Eq. (1)
-//               more than one voxel deep. With gamma the signed distance to the deformed base
-//               and (alpha, beta) the label of the closest base face:
-//                 alpha = -1 (restricted near the surface): h < gamma < beta - h
-//                                                          (beta = inf: gamma > h);
-//                 alpha = +1, beta finite (free up to beta): gamma > beta + h;
-//                 alpha = +1, beta = inf: never.
-//               So a vertex counts only when every point within h of it along gamma is still
-//               restricted; the voxel copy of the base surface (|gamma| < h/2) never does.
+//               (ZoneField: the label of the closest base face and the signed distance
+//               gamma) more than one voxel deep: restricted at the vertex v and at all of
+//               v +- h g (g the unit gradient of the distance to the base: depth along
+//               gamma), v +- h along each axis and v + h (+-1, +-1, +-1) / sqrt 3 — a sampled
+//               ball of radius h. So the voxel copy of the base surface (|gamma| < h/2), a
+//               cut that the merge made to within a voxel of a zone's boundary, and the
+//               boundary between the zones of two differently labelled faces (where the
+//               closest face changes) never count.
 //  stands       the centre of mass of the result (uniform solid: signed-tetrahedron volume
 //               integral) projected along the base's up axis lies inside the support polygon
 //               — the convex hull of the vertices within `supportTolerance` of the lowest
