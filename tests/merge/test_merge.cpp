@@ -1,9 +1,13 @@
 // The removals and the volumetric merge (Section 7.3, merge/VolumetricMerge.h) on shapes
 // built for each case: a column base (a "leg" under a "seat") and box animals placed to
-// make each of the three removal conditions hold or fail; the VDR cut; seam-only smoothing.
+// make each of the three removal conditions hold or fail; the VDR cut; seam-only smoothing;
+// the result put back onto its inputs away from the seam (issue 14, point 8).
+#include "SelfIntersections.h"
 #include "geometry/MeshTopology.h"
 #include "merge/LoopSmoothing.h"
 #include "merge/Printability.h"
+#include "merge/SurfaceFidelity.h"
+#include "merge/SurfaceSnapping.h"
 #include "merge/VolumetricMerge.h"
 #include "vdr/MeshQuery.h"
 #include "vdr/ZoneField.h"
@@ -77,6 +81,37 @@ const RemovalDecision* decisionFor(const MergeResult& r, int baseSegment) {
     for (const RemovalDecision& d : r.stats.removals)
         if (d.baseSegment == baseSegment) return &d;
     return nullptr;
+}
+
+/// Two boxes at offsets that fall between voxel centres: a wide "base" slab and an
+/// "animal" block standing on it and sticking out over one side.
+MergeInputs twoBoxes() {
+    MergeInputs in;
+    in.base = columnBox(Vec3(-0.413, 0.031, -0.297), Vec3(0.389, 0.263, 0.305), {});
+    in.baseFaceSegments.assign(in.base.faces.size(), kSeat);
+    in.baseFaceLabels.assign(in.base.faces.size(), VdrLabel{});
+    in.animals.push_back(columnBox(Vec3(0.107, 0.187, -0.121), Vec3(0.517, 0.611, 0.093), {}));
+    return in;
+}
+
+/// A 3 x 3 grid of vertices in the plane z = 0 (four quads facing +z), for snapping alone.
+QuadMesh flatPatch() {
+    QuadMesh m;
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 3; ++x) m.vertices.emplace_back(x, y, 0);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x) {
+            const int a = 3 * y + x;
+            m.quads.emplace_back(a, a + 1, a + 4, a + 3);
+        }
+    return m;
+}
+
+TriangleMesh triangleAt(const Vec3& a, const Vec3& b, const Vec3& c) {
+    TriangleMesh t;
+    t.vertices = {a, b, c};
+    t.faces = {Tri(0, 1, 2)};
+    return t;
 }
 
 double minY(const TriangleMesh& m) {
@@ -206,6 +241,200 @@ private slots:
         qInfo("%d of %zu vertices moved by smoothing, %d of them outside the seam", moved, b.mesh.vertices.size(), movedOutsideSeam);
         QVERIFY(moved > 0);
         QCOMPARE(movedOutsideSeam, 0);
+    }
+
+    void keepsTheInputPlanesAndEdgesAwayFromTheSeam() {
+        // Issue 14, point 8: away from the seam the union is the inputs themselves, flat
+        // faces, crisp edges and corners included -- not their voxel copy.
+        const MergeInputs in = twoBoxes();
+        const MergeOptions o = coarse();
+        const MergeResult r = mergeVolumetric(in, o);
+        FidelityOptions f;
+        f.voxelSize = o.voxelSize;
+        // Beyond the smoothing's reach: the seam width, and the voxel the mesher's cells span.
+        f.seamVoxels = o.seamWidthVoxels + 1.5;
+        const FidelityReport fid = surfaceFidelity(r.mesh, {in.base, in.animals[0]}, f);
+        qInfo("snapped %d of %d vertices (%d on edges/corners, %d refused as folds); %d faces measured, "
+              "angle p90 %.4f max %.4f deg, distance max %.3g",
+              r.stats.snap.snapped, r.mesh.vertexCount(), r.stats.snap.onFeatures, r.stats.snap.folds, fid.measured,
+              fid.angleP90, fid.angleMax, fid.distanceMax);
+        QVERIFY(fid.measured > r.mesh.faceCount() / 2);
+        if (qEnvironmentVariableIsSet("ZM_DEBUG_SNAP")) {
+            const MeshQuery qb(in.base), qa(in.animals[0]);
+            int shown = 0;
+            for (int fi = 0; fi < r.mesh.faceCount() && shown < 30; ++fi) {
+                const Vec3 c = r.mesh.faceCentroid(fi);
+                const ClosestPoint b = qb.closestPoint(c), a = qa.closestPoint(c);
+                const bool ownB = b.distanceSquared < a.distanceSquared;
+                const ClosestPoint& own = ownB ? b : a;
+                const double other = ownB ? a.distance() : b.distance();
+                if (other <= f.seamVoxels * o.voxelSize || own.distance() > o.voxelSize) continue;
+                const MeshQuery& q = ownB ? qb : qa;
+                const Tri& t = q.faces()[own.face];
+                const Vec3 n = (q.vertices()[t[1]] - q.vertices()[t[0]]).cross(q.vertices()[t[2]] - q.vertices()[t[0]]).normalized();
+                if (r.mesh.faceNormal(fi).dot(n) > std::cos(M_PI / 180)) continue;
+                ++shown;
+                const Tri& rt = r.mesh.faces[fi];
+                qInfo("face %d %s n=(%.2f %.2f %.2f) in=(%.2f %.2f %.2f)", fi, ownB ? "base" : "animal", r.mesh.faceNormal(fi).x(), r.mesh.faceNormal(fi).y(), r.mesh.faceNormal(fi).z(), n.x(), n.y(), n.z());
+                for (int k = 0; k < 3; ++k) {
+                    const Vec3 v = r.mesh.vertices[rt[k]] / o.voxelSize;
+                    qInfo("   v%d (%.3f %.3f %.3f) d=%.3g", rt[k], v.x(), v.y(), v.z(), q.closestPoint(r.mesh.vertices[rt[k]]).distance() / o.voxelSize);
+                }
+            }
+        }
+        QVERIFY2(fid.angleMax < 1.0, qPrintable(QString::number(fid.angleMax)));
+        QVERIFY2(fid.distanceMax < 1e-6, qPrintable(QString::number(fid.distanceMax)));
+        QVERIFY(r.stats.snap.onFeatures > 0);
+        // The base's four corners away from the animal are vertices of the result.
+        const MeshQuery result(r.mesh);
+        for (const Vec3& corner : {Vec3(-0.413, 0.031, -0.297), Vec3(-0.413, 0.263, 0.305), Vec3(-0.413, 0.031, 0.305),
+                                   Vec3(-0.413, 0.263, -0.297)}) {
+            double nearest = INFINITY;
+            for (const Vec3& v : r.mesh.vertices) nearest = std::min(nearest, (v - corner).norm());
+            QVERIFY2(nearest < 1e-6, qPrintable(QString::number(nearest)));
+        }
+        const PrintabilityReport p = printabilityReport(r.mesh);
+        QVERIFY(p.topology.watertight());
+        QCOMPARE(p.topology.components, 1);
+        QCOMPARE(test::selfIntersectingPairs(r.mesh), 0LL);
+        // Today's voxel surface everywhere is what this replaces: it fails the same check.
+        MergeOptions voxelOnly = o;
+        voxelOnly.snapToInputs = false;
+        const FidelityReport before = surfaceFidelity(mergeVolumetric(in, voxelOnly).mesh, {in.base, in.animals[0]}, f);
+        qInfo("voxel surface: angle p90 %.2f max %.2f deg, distance max %.3g", before.angleP90, before.angleMax,
+              before.distanceMax);
+        QVERIFY(before.angleMax > 10 && before.distanceMax > 0.1 * o.voxelSize);
+    }
+
+    void snapsOntoACurvedSurface() {
+        // A finely tessellated sphere as the base alone: every vertex goes onto it, and the
+        // faces follow its facets (the voxel copy is off by a few degrees).
+        MergeInputs in;
+        const int rings = 96, segments = 192;
+        const double radius = 0.5;
+        in.base.vertices.emplace_back(0, radius, 0);
+        for (int i = 1; i < rings; ++i)
+            for (int j = 0; j < segments; ++j) {
+                const double th = M_PI * i / rings, ph = 2 * M_PI * j / segments;
+                in.base.vertices.emplace_back(radius * std::sin(th) * std::cos(ph), radius * std::cos(th),
+                                              radius * std::sin(th) * std::sin(ph));
+            }
+        in.base.vertices.emplace_back(0, -radius, 0);
+        const int last = in.base.vertexCount() - 1;
+        auto at = [&](int i, int j) { return 1 + (i - 1) * segments + (j % segments); };
+        for (int j = 0; j < segments; ++j) {
+            in.base.faces.emplace_back(0, at(1, j + 1), at(1, j));
+            in.base.faces.emplace_back(last, at(rings - 1, j), at(rings - 1, j + 1));
+            for (int i = 1; i + 1 < rings; ++i) {
+                in.base.faces.emplace_back(at(i, j), at(i, j + 1), at(i + 1, j + 1));
+                in.base.faces.emplace_back(at(i, j), at(i + 1, j + 1), at(i + 1, j));
+            }
+        }
+        if (in.base.signedVolume() < 0) in.base.flipOrientation();
+        in.baseFaceSegments.assign(in.base.faces.size(), kSeat);
+        in.baseFaceLabels.assign(in.base.faces.size(), VdrLabel{});
+        const MergeOptions o = coarse();
+        const MergeResult r = mergeVolumetric(in, o);
+        FidelityOptions f;
+        f.voxelSize = o.voxelSize;
+        const FidelityReport fid = surfaceFidelity(r.mesh, {in.base}, f);
+        MergeOptions voxelOnly = o;
+        voxelOnly.snapToInputs = false;
+        const FidelityReport before = surfaceFidelity(mergeVolumetric(in, voxelOnly).mesh, {in.base}, f);
+        qInfo("sphere: %d of %d snapped, angle p90 %.3f max %.3f deg; voxel surface p90 %.3f max %.3f deg",
+              r.stats.snap.snapped, r.mesh.vertexCount(), fid.angleP90, fid.angleMax, before.angleP90, before.angleMax);
+        QCOMPARE(r.stats.snap.snapped, r.mesh.vertexCount());
+        const MeshQuery sphere(in.base);
+        for (const Vec3& v : r.mesh.vertices) QVERIFY(sphere.closestPoint(v).distance() < 1e-9);
+        // Facets finer than a voxel cannot all be reproduced by one vertex per voxel cell:
+        // the faces follow the sphere to within its own facet angle (360° / 192 = 1.875°).
+        QVERIFY2(fid.angleP90 < 1.875 && fid.angleP90 < before.angleP90, qPrintable(QString::number(fid.angleP90)));
+        QVERIFY(printabilityReport(r.mesh).topology.watertight());
+        QCOMPARE(test::selfIntersectingPairs(r.mesh), 0LL);
+    }
+
+    void keepsOverlappingPiecesOfOneInputClean() {
+        // One base made of two overlapping closed pieces: a post leaning through a seat
+        // (the default chair's posts and legs are such pieces). The seat's top goes on
+        // inside the post; a snap must never pull a vertex in there, fold or cross a face.
+        MergeInputs in;
+        in.base = columnBox(Vec3(-0.397, 0.013, -0.389), Vec3(0.403, 0.117, 0.411), {});
+        const Vec3 postLo(-0.061, -0.493, -0.047), postHi(0.043, 0.611, 0.057);
+        TriangleMesh post = columnBox(postLo, postHi, {});
+        const Eigen::Matrix3d lean = Eigen::AngleAxisd(0.7, Vec3::UnitZ()).toRotationMatrix();
+        post.transform(lean);
+        in.base.append(post);
+        in.baseFaceSegments.assign(in.base.faces.size(), kSeat);
+        in.baseFaceLabels.assign(in.base.faces.size(), VdrLabel{});
+        const MergeOptions o = coarse();
+        const MergeResult r = mergeVolumetric(in, o);
+        auto box = [](const Vec3& p, const Vec3& lo, const Vec3& hi) {  // signed distance, exact outside
+            const Vec3 c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
+            const Vec3 q = (p - c).cwiseAbs() - h;
+            return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+        };
+        double deepest = 0;
+        for (const Vec3& v : r.mesh.vertices) {
+            const double d = std::min(box(v, Vec3(-0.397, 0.013, -0.389), Vec3(0.403, 0.117, 0.411)),
+                                      box(lean.transpose() * v, postLo, postHi));
+            deepest = std::min(deepest, d);
+        }
+        qInfo("%d snapped (%d on edges/corners), %d refused as buried; deepest vertex %.3f voxels inside",
+              r.stats.snap.snapped, r.stats.snap.onFeatures, r.stats.snap.buried, -deepest / o.voxelSize);
+        QVERIFY(r.stats.snap.onFeatures > 0);
+        QVERIFY2(deepest > -0.5 * o.voxelSize, qPrintable(QString::number(deepest / o.voxelSize)));
+        const PrintabilityReport p = printabilityReport(r.mesh);
+        QVERIFY(p.topology.watertight());
+        QCOMPARE(p.topology.components, 1);
+        QCOMPARE(test::selfIntersectingPairs(r.mesh), 0LL);
+    }
+
+    void refusesASnapThatWouldFoldAFace() {
+        // The centre vertex's closest point lies beyond its own ring: moving it there would
+        // turn faces over, so it stays; a surface just above the patch is taken.
+        const QuadMesh patch = flatPatch();
+        std::vector<int> surface(patch.vertices.size(), -1);
+        std::vector<double> weight(patch.vertices.size(), 0.0);
+        surface[4] = 0, weight[4] = 1;
+        SnapOptions o;
+        o.voxelSize = 3;  // so that the 1.6 move is not refused as too far
+        const MeshQuery beyond(triangleAt(Vec3(2.6, 0.5, 0), Vec3(3, 0.5, 0), Vec3(2.6, 1.5, 0)));
+        SnapStats stats;
+        const TriangleMesh kept = snapToSurfaces(patch, {&beyond}, surface, weight, o, &stats);
+        QCOMPARE(stats.candidates, 1);
+        QCOMPARE(stats.folds, 1);
+        QCOMPARE(stats.snapped, 0);
+        QVERIFY((kept.vertices[4] - Vec3(1, 1, 0)).norm() == 0);
+        for (int fIndex = 0; fIndex < kept.faceCount(); ++fIndex) QVERIFY(kept.faceNormal(fIndex).z() > 0.99);
+
+        const MeshQuery above(triangleAt(Vec3(-5, -5, 0.1), Vec3(5, -5, 0.1), Vec3(0, 5, 0.1)));
+        const TriangleMesh moved = snapToSurfaces(patch, {&above}, surface, weight, o, &stats);
+        QCOMPARE(stats.snapped, 1);
+        QCOMPARE(stats.folds, 0);
+        QVERIFY((moved.vertices[4] - Vec3(1, 1, 0.1)).norm() < 1e-12);
+    }
+
+    void snapsOnlyAsFarAsTheWeightSaysAndNeverIntoTheSolid() {
+        const QuadMesh patch = flatPatch();
+        std::vector<int> surface(patch.vertices.size(), 0);
+        std::vector<double> weight(patch.vertices.size(), 0.5);
+        SnapOptions o;
+        o.voxelSize = 1;
+        const MeshQuery above(triangleAt(Vec3(-5, -5, 0.2), Vec3(5, -5, 0.2), Vec3(0, 5, 0.2)));
+        const TriangleMesh half = snapToSurfaces(patch, {&above}, surface, weight, o);
+        for (const Vec3& v : half.vertices) QVERIFY(std::abs(v.z() - 0.1) < 1e-12);
+        // A target inside the union (the hidden part of an overlapping piece) is refused.
+        o.unionDistance = [](const Vec3& p) { return p.z() > 0.15 ? -1.0 : 0.0; };
+        weight.assign(weight.size(), 1.0);
+        SnapStats stats;
+        const MeshQuery shallow(triangleAt(Vec3(-5, -5, 0.1), Vec3(5, -5, 0.1), Vec3(0, 5, 0.1)));
+        snapToSurfaces(patch, {&shallow}, surface, weight, o, &stats);
+        QCOMPARE(stats.snapped, 9);
+        snapToSurfaces(patch, {&above}, surface, weight, o, &stats);
+        QCOMPARE(stats.buried, 9);
+        QCOMPARE(stats.snapped, 0);
+        surface[0] = 1;  // no such surface
+        QVERIFY_THROWS_EXCEPTION(UsageError, snapToSurfaces(patch, {&above}, surface, weight, o));
     }
 
     void loopSmoothingSubdividesAndStaysClosed() {

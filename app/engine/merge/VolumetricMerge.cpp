@@ -3,17 +3,22 @@
 
 #include "core/Error.h"
 #include "deform/SegmentAdjacency.h"
+#include "merge/SurfaceSnapping.h"
+#include "vdr/MeshQuery.h"
 #include "vdr/ZoneField.h"
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
+#include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/LevelSetFilter.h>
 #include <openvdb/tools/LevelSetRebuild.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/VolumeToMesh.h>
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -25,6 +30,9 @@ namespace {
 
 using openvdb::FloatGrid;
 using openvdb::Int32Grid;
+
+/// A shape's surface this close (in voxels) to its own cuts and removals is not snapped.
+constexpr int kNearCutVoxels = 2;
 
 void checkCancel(const std::atomic<bool>* cancel) {
     if (cancel && cancel->load()) throw CancelledError();
@@ -179,29 +187,73 @@ std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGr
     return decisions;
 }
 
-TriangleMesh toMesh(const FloatGrid& grid) {
+/// The dual mesher's polygons, winding reversed to face outward (OpenVDB's faces inward).
+QuadMesh toQuadMesh(const FloatGrid& grid) {
     std::vector<openvdb::Vec3s> points;
     std::vector<openvdb::Vec3I> tris;
     std::vector<openvdb::Vec4I> quads;
     openvdb::tools::volumeToMesh(grid, points, tris, quads, 0.0, 0.0, true);
-    TriangleMesh m;
+    QuadMesh m;
     m.vertices.reserve(points.size());
     for (const auto& p : points) m.vertices.emplace_back(p.x(), p.y(), p.z());
-    // OpenVDB's winding faces inward: reverse while converting.
-    for (const auto& t : tris) m.faces.emplace_back(t[2], t[1], t[0]);
-    for (const auto& q : quads) {
-        // Split along the shorter diagonal for better triangles.
-        const double d02 = (m.vertices[q[0]] - m.vertices[q[2]]).squaredNorm();
-        const double d13 = (m.vertices[q[1]] - m.vertices[q[3]]).squaredNorm();
-        if (d02 <= d13) {
-            m.faces.emplace_back(q[2], q[1], q[0]);
-            m.faces.emplace_back(q[3], q[2], q[0]);
-        } else {
-            m.faces.emplace_back(q[3], q[1], q[0]);
-            m.faces.emplace_back(q[3], q[2], q[1]);
-        }
-    }
+    for (const auto& t : tris) m.triangles.emplace_back(t[2], t[1], t[0]);
+    for (const auto& q : quads) m.quads.emplace_back(q[3], q[2], q[1], q[0]);
     return m;
+}
+
+/// Voxels removed from a shape, grown by `voxels`: its own surface this close to a cut or
+/// a removal is not the input's any more.
+openvdb::MaskGrid::Ptr nearRemoved(const std::vector<openvdb::Coord>& removed, int voxels) {
+    auto mask = openvdb::MaskGrid::create(false);
+    auto acc = mask->getAccessor();
+    for (const openvdb::Coord& c : removed) acc.setValueOn(c);
+    if (!removed.empty() && voxels > 0)
+        openvdb::tools::dilateActiveValues(mask->tree(), voxels, openvdb::tools::NN_FACE_EDGE_VERTEX,
+                                           openvdb::tools::IGNORE_TILES);
+    return mask;
+}
+
+/// Which input each vertex of the union lies on (shape 0 the base, k the animal k-1), and
+/// how far it may be snapped there: fully beyond `snapVoxels` from every other shape,
+/// fading to nothing `snapFadeVoxels` closer (the seam keeps its smoothing), and not at
+/// all within two voxels of the shape's own cuts and removals.
+void assignSurfaces(const QuadMesh& mesh, const std::vector<FloatGrid::ConstPtr>& shapes,
+                    const std::vector<openvdb::MaskGrid::Ptr>& removed, const MergeOptions& options, double voxel,
+                    std::vector<int>& surface, std::vector<double>& weight) {
+    surface.assign(mesh.vertices.size(), -1);
+    weight.assign(mesh.vertices.size(), 0.0);
+    const auto& xform = shapes.front()->transform();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertices.size(), 1024), [&](const auto& range) {
+        std::vector<openvdb::tools::GridSampler<FloatGrid::ConstAccessor, openvdb::tools::BoxSampler>> samplers;
+        std::vector<FloatGrid::ConstAccessor> accessors;
+        samplers.reserve(shapes.size());
+        accessors.reserve(shapes.size());
+        for (const auto& g : shapes) accessors.push_back(g->getConstAccessor());
+        for (std::size_t k = 0; k < shapes.size(); ++k) samplers.emplace_back(accessors[k], xform);
+        std::vector<openvdb::MaskGrid::ConstAccessor> cuts;
+        for (const auto& m : removed) cuts.push_back(m->getConstAccessor());
+        for (std::size_t v = range.begin(); v != range.end(); ++v) {
+            const Vec3& p = mesh.vertices[v];
+            const openvdb::Vec3d w(p.x(), p.y(), p.z());
+            int owner = -1;
+            double own = INFINITY, other = INFINITY;
+            for (std::size_t k = 0; k < shapes.size(); ++k) {
+                const double d = std::abs(samplers[k].wsSample(w));
+                if (d < own) {
+                    other = std::min(other, own);
+                    own = d, owner = static_cast<int>(k);
+                } else {
+                    other = std::min(other, d);
+                }
+            }
+            if (cuts[owner].isValueOn(xform.worldToIndexNodeCentered(w))) continue;
+            const double fade = std::max(options.snapFadeVoxels, 1e-9);
+            const double t = std::clamp((other / voxel - (options.snapVoxels - fade)) / fade, 0.0, 1.0);
+            if (t <= 0) continue;
+            surface[v] = owner;
+            weight[v] = t;
+        }
+    });
 }
 
 }  // namespace
@@ -245,6 +297,7 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
     std::vector<FloatGrid::Ptr> animals;
     std::vector<Int32Grid::Ptr> animalClosest;
     std::vector<std::vector<openvdb::Coord>> cuts;
+    std::vector<openvdb::MaskGrid::Ptr> nearCuts;  // per shape, base first: where it is not the input
     for (std::size_t a = 0; a < in.animals.size(); ++a) {
         report(0.2 + 0.3 * a / in.animals.size(), "animal to volume");
         animalClosest.push_back(Int32Grid::create(-1));
@@ -252,9 +305,9 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
         animal->tree().voxelizeActiveTiles();  // so the zone pass sees the deep interior too
         std::vector<openvdb::Coord> removed;
         result.stats.restrictedAnimalVoxels += carve(
-            animal, [&](const Vec3& p, const openvdb::Coord&) { return zones.zone(p) < 0; }, cancel,
-            in.automaticRemovals ? &removed : nullptr);
+            animal, [&](const Vec3& p, const openvdb::Coord&) { return zones.zone(p) < 0; }, cancel, &removed);
         cuts.push_back(in.automaticRemovals ? cutSurface(*animal, removed) : std::vector<openvdb::Coord>{});
+        nearCuts.push_back(nearRemoved(removed, kNearCutVoxels));
         animals.push_back(animal);
     }
 
@@ -266,19 +319,21 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
             if (d.removed) removedSegments.insert(d.baseSegment);
     }
     result.stats.removedBaseSegments.assign(removedSegments.begin(), removedSegments.end());
+    std::vector<openvdb::Coord> removedBase;
     if (!removedSegments.empty()) {
         report(0.55, "base removals");
         result.stats.removedBaseVoxels = carve(base, [&](const Vec3&, const openvdb::Coord& ijk) {
             return removedSegments.count(segmentAt(*closest, in.baseFaceSegments, ijk)) > 0;
-        }, cancel);
+        }, cancel, &removedBase);
     }
+    nearCuts.insert(nearCuts.begin(), nearRemoved(removedBase, kNearCutVoxels));
 
     FloatGrid::Ptr merged = base->deepCopy();
     FloatGrid::Ptr animalsUnion;
     for (FloatGrid::Ptr& animal : animals) {
         if (!animalsUnion) animalsUnion = animal->deepCopy();
         else openvdb::tools::csgUnion(*animalsUnion, *animal->deepCopy());
-        openvdb::tools::csgUnion(*merged, *animal);
+        openvdb::tools::csgUnion(*merged, *animal->deepCopy());  // the animal's own grid is needed for snapping
     }
 
     if (animalsUnion && options.smoothingIterations > 0) {
@@ -305,8 +360,34 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
             }
         }
     }
-    report(0.85, "meshing");
-    result.mesh = toMesh(*merged);
+    report(0.8, "meshing");
+    const QuadMesh meshed = toQuadMesh(*merged);
+    if (!options.snapToInputs || meshed.vertices.empty()) {
+        result.mesh = triangulate(meshed);
+    } else {
+        // Away from the seam the result is the inputs themselves (issue 14, point 8).
+        report(0.85, "snapping to the inputs");
+        std::vector<FloatGrid::ConstPtr> shapes{base};
+        for (const FloatGrid::Ptr& a : animals) shapes.push_back(a);
+
+        std::vector<int> surface;
+        std::vector<double> weight;
+        assignSurfaces(meshed, shapes, nearCuts, options, voxel, surface, weight);
+        checkCancel(cancel);
+        std::vector<MeshQuery> queries;
+        queries.emplace_back(in.base);
+        for (const TriangleMesh& a : in.animals) queries.emplace_back(a);
+        std::vector<const MeshQuery*> surfaces;
+        for (const MeshQuery& q : queries) surfaces.push_back(&q);
+        SnapOptions snap;
+        snap.voxelSize = voxel;
+        snap.unionDistance = [&merged](const Vec3& p) {
+            // Through the tree, not an accessor: called from many threads.
+            const openvdb::Vec3d ijk = merged->transform().worldToIndex(openvdb::Vec3d(p.x(), p.y(), p.z()));
+            return static_cast<double>(openvdb::tools::BoxSampler::sample(merged->tree(), ijk));
+        };
+        result.mesh = snapToSurfaces(meshed, surfaces, surface, weight, snap, &result.stats.snap);
+    }
     result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report(1.0, "done");
     return result;

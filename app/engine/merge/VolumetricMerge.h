@@ -20,11 +20,19 @@
 //     closest base face belongs to a removed segment is turned outside.
 //  4. Union (csgUnion), then `smoothingIterations` of mean-curvature flow limited to the
 //     seam: voxels within `seamWidthVoxels` of both the base and an animal surface.
-//  5. volumeToMesh (adaptivity 0), quads split, winding reversed to face outward.
+//  5. volumeToMesh (adaptivity 0), winding reversed to face outward.
+//  6. Away from the seam the result is put back onto the inputs (merge/SurfaceSnapping.h):
+//     a vertex goes onto the closest point of the shape it lies on (base or animal), and
+//     onto crisp edges and corners, when it is farther than `snapVoxels` from every other
+//     shape (the seam's smoothing reaches `seamWidthVoxels`) and two voxels from its
+//     shape's own cuts and removals; the snap fades out over `snapFadeVoxels` towards the
+//     seam, which keeps the smoothed voxel surface.
+//     Folding snaps are refused. Then the quads are split.
 //
 // Memory: the voxel count is estimated first and a size that would not fit in
 // `maxVoxels` is refused (UsageError) before anything is allocated.
 #include "geometry/TriangleMesh.h"
+#include "merge/SurfaceSnapping.h"
 #include "shape/Annotations.h"
 
 #include <atomic>
@@ -62,6 +70,11 @@ struct MergeOptions {
     int smoothingIterations = 4;
     double seamWidthVoxels = 3;
     double maxVoxels = 4e8;          ///< refuse larger dense estimates
+    bool snapToInputs = true;        ///< step 6; false: the voxel surface everywhere
+    /// Step 6: full snap this far (voxels) from every other shape -- where the seam's
+    /// smoothing ends -- fading to nothing `snapFadeVoxels` closer.
+    double snapVoxels = 3;
+    double snapFadeVoxels = 1;
 };
 
 struct MergeStats {
@@ -71,6 +84,7 @@ struct MergeStats {
     long long seamVoxels = 0;
     std::vector<RemovalDecision> removals;  ///< automatic-removal decisions
     std::vector<int> removedBaseSegments;   ///< all removed base segments (user's and automatic)
+    SnapStats snap;                         ///< step 6
     double seconds = 0;
 };
 
