@@ -7,3 +7,7 @@ target_compile_definitions(test_design_cli PRIVATE ZM_ZOOMORPH="$<TARGET_FILE:zo
 add_executable(merge_fidelity merge_fidelity.cpp SelfIntersections.cpp)
 target_link_libraries(merge_fidelity PRIVATE zm_merge zm_io CGAL::CGAL)
 zm_project_target(merge_fidelity)
+# Not a test: merge time with and without the snap (docs/benchmarks.md).
+add_executable(bench_merge bench_merge.cpp)
+target_link_libraries(bench_merge PRIVATE zm_merge zm_shape zm_vdr)
+zm_project_target(bench_merge)

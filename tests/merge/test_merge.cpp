@@ -137,6 +137,7 @@ private slots:
         QVERIFY(d->removed);
         QVERIFY(!d->revealsGash);
         QVERIFY(d->adjacentNotOverlapped.empty());
+        QVERIFY(!d->revealsBaseCut);  // the animal leg hides the leg's cut under the seat
         QCOMPARE(r.stats.removedBaseSegments, std::vector<int>{kLeg});
         QVERIFY(r.stats.removedBaseVoxels > 0);
         const PrintabilityReport p = printabilityReport(r.mesh);
@@ -183,6 +184,32 @@ private slots:
         QVERIFY(d->revealsGash);
         QVERIFY(d->gashVoxels > 0);
         QVERIFY(!d->removed);
+    }
+
+    void keepsASegmentWhoseRemovalWouldShowTheBasesOwnCut() {  // condition 1 for the base
+        // A slab whose top is one segment and its sides and bottom another (a vase's thin
+        // wall: "inside" and "body"). A small animal on the top is paired with the sides and
+        // overlaps the top, so conditions 1-3 hold; but removing the sides would leave the
+        // voxel boundary between them and the top -- the slab's mid-plane -- as the visible
+        // base. The sides stay.
+        constexpr int kTop = 2, kSides = 3;
+        MergeInputs in;
+        in.base = columnBox(Vec3(-0.3, 0, -0.3), Vec3(0.3, 0.1, 0.3), {});
+        for (int f = 0; f < in.base.faceCount(); ++f)
+            in.baseFaceSegments.push_back(in.base.faceNormal(f).y() > 0.9 ? kTop : kSides);
+        in.baseFaceLabels.assign(in.base.faces.size(), VdrLabel{});
+        addAnimal(in, Vec3(-0.1, 0.07, -0.1), Vec3(0.1, 0.3, 0.1), true);
+        in.correspondences[0] = {{kAnimalPart, kSides}};
+        const MergeResult r = mergeVolumetric(in, coarse());
+        const RemovalDecision* d = decisionFor(r, kSides);
+        QVERIFY(d);
+        const double sides = 4 * 0.6 * 0.1 + 0.36;
+        qInfo("exposed cut %.4f (the sides' area is %.4f)", d->exposedCutArea, sides);
+        QVERIFY(!d->revealsGash && d->adjacentNotOverlapped.empty());
+        QVERIFY(d->revealsBaseCut);
+        QVERIFY(d->exposedCutArea > 0.4 * sides);  // about the mid-plane (0.5 x 0.5) less the animal (0.2 x 0.2)
+        QVERIFY(!d->removed);
+        QVERIFY(r.stats.removedBaseSegments.empty());
     }
 
     void manualRemovalsNeedNoConditions() {

@@ -127,7 +127,57 @@ std::vector<openvdb::Coord> cutSurface(const FloatGrid& carved, const std::vecto
     return out;
 }
 
-/// Section 7.3's three conditions for every base segment paired by a correspondence.
+/// Area of the cut that removing base segment b would leave in the rest of the base and
+/// that no animal hides: kept interior voxels next to removed ones, more than 1.5 voxels
+/// outside every animal. Removing a vase's outer "body" leaves the voxel boundary between
+/// it and the "inside" as the whole visible vase.
+double exposedBaseCut(const FloatGrid& base, const Int32Grid& closest, const std::vector<int>& faceSegments, int b,
+                      const std::vector<FloatGrid::Ptr>& animals) {
+    std::vector<const FloatGrid::TreeType::LeafNodeType*> leaves;
+    base.tree().getNodes(leaves);
+    const float hidden = static_cast<float>(1.5 * base.voxelSize()[0]);
+    std::atomic<long long> exposed{0};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size()), [&](const auto& range) {
+        auto baseAcc = base.getConstAccessor();
+        auto closestAcc = closest.getConstAccessor();
+        std::vector<FloatGrid::ConstAccessor> animalAcc;
+        for (const auto& a : animals) animalAcc.push_back(a->getConstAccessor());
+        auto segment = [&](const openvdb::Coord& c) {
+            const int f = closestAcc.getValue(c);
+            return f >= 0 && f < static_cast<int>(faceSegments.size()) ? faceSegments[f] : -1;
+        };
+        long long count = 0;
+        for (std::size_t i = range.begin(); i != range.end(); ++i)
+            for (auto it = leaves[i]->cbeginValueOn(); it; ++it) {
+                const openvdb::Coord ijk = it.getCoord();
+                if (*it >= 0 || segment(ijk) == b) continue;
+                bool cut = false;
+                for (int axis = 0; axis < 3 && !cut; ++axis)
+                    for (int side : {-1, 1}) {
+                        openvdb::Coord n = ijk;
+                        n[axis] += side;
+                        if (baseAcc.getValue(n) < 0 && segment(n) == b) cut = true;
+                    }
+                if (!cut) continue;
+                bool covered = false;
+                for (auto& acc : animalAcc) covered |= acc.getValue(ijk) < hidden;
+                count += !covered;
+            }
+        exposed += count;
+    });
+    const double voxel = base.voxelSize()[0];
+    return static_cast<double>(exposed.load()) * voxel * voxel;
+}
+
+double segmentArea(const TriangleMesh& mesh, const std::vector<int>& faceSegments, int b) {
+    double area = 0;
+    for (int f = 0; f < mesh.faceCount(); ++f)
+        if (faceSegments[f] == b) area += mesh.faceArea(f);
+    return area;
+}
+
+/// Section 7.3's three conditions for every base segment paired by a correspondence, and
+/// condition 1 read for the base as well (no large exposed cut, exposedBaseCut).
 std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGrid& base, const Int32Grid& baseClosest,
                                             const std::vector<FloatGrid::Ptr>& animals,
                                             const std::vector<Int32Grid::Ptr>& animalClosest,
@@ -180,7 +230,13 @@ std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGr
             }
             for (int s : adjacent[b])
                 if (!overlapped.count(s)) d.adjacentNotOverlapped.push_back(s);
-            d.removed = !d.revealsGash && d.adjacentNotOverlapped.empty();
+            // (1') for the base: the rest of the base does not show a cut larger than a
+            // quarter of b's own area (a chair leg leaves its small top under the seat).
+            if (!d.revealsGash && d.adjacentNotOverlapped.empty()) {
+                d.exposedCutArea = exposedBaseCut(base, baseClosest, in.baseFaceSegments, b, animals);
+                d.revealsBaseCut = d.exposedCutArea > 0.25 * segmentArea(in.base, in.baseFaceSegments, b);
+            }
+            d.removed = !d.revealsGash && d.adjacentNotOverlapped.empty() && !d.revealsBaseCut;
             decisions.push_back(d);
         }
     }

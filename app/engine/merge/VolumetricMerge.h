@@ -14,7 +14,12 @@
 //       (2) the correspondence pairs b with an animal segment a;
 //       (3) a overlaps every base segment adjacent to b: some vertex of a lies inside the
 //           base with its closest base face in that segment, or some vertex of that
-//           segment lies inside the animal with its closest animal face in a.
+//           segment lies inside the animal with its closest animal face in a;
+//       and, beyond the paper, condition 1 read for the base: the cut that removing b
+//       leaves in the rest of the base (the voxel boundary between b and its neighbours)
+//       is hidden by the animal but for at most a quarter of b's area. Without it the
+//       default vase + bird removed the vase's outer "body" and showed the voxel boundary
+//       to its "inside" as the whole vase.
 //     Every decision and its reasons are reported (MergeStats::removals).
 //     Then base removals (automatic and the user's): every interior base voxel whose
 //     closest base face belongs to a removed segment is turned outside.
@@ -62,6 +67,10 @@ struct RemovalDecision {
     bool revealsGash = false;              ///< condition 1 fails
     long long gashVoxels = 0;
     std::vector<int> adjacentNotOverlapped;  ///< condition 3 fails for these base segments
+    /// Condition 1 read for the base: removing b would leave a cut in the rest of the base
+    /// that no animal hides, larger than a quarter of b's area (checked when 1-3 hold).
+    bool revealsBaseCut = false;
+    double exposedCutArea = 0;
     bool removed = false;
 };
 
