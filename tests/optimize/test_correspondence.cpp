@@ -172,6 +172,7 @@ private slots:
         EvaluatorPool pool(problem, host_, 1);
         CorrespondenceSearchOptions o;
         o.surfacePull = 0;  // the local transforms only: similarity maps
+        o.minGlobalScale = 0.1, o.maxGlobalScale = 10;  // σ = the pair's own scale, unclamped
         CorrespondenceSearch search(problem, pool, o);
         QVERIFY(std::find(search.turns().begin(), search.turns().end(), 2) != search.turns().end());
         int checked = 0;

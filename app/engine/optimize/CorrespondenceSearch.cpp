@@ -343,6 +343,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     for (std::size_t i = 0; i < rootCount; ++i) {
         if (r.nodes[i].placement) continue;
         for (const Pairs& g : groups_.at(r.nodes[i].turn)) {
+            if (static_cast<int>(r.nodes.size()) >= options_.nodeBudget) break;  // the budget holds from level 1 on
             CorrespondenceNode child;
             child.turn = r.nodes[i].turn;
             child.parent = static_cast<int>(i);
