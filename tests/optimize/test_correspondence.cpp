@@ -36,6 +36,14 @@ Shape asBase(Shape s) {
     return s;
 }
 
+/// Proxies of 1500 faces and history-independent deformations: small, reproducible problems.
+ProblemOptions smallProxies() {
+    ProblemOptions po;
+    po.baseProxyFaces = po.animalProxyFaces = 1500;
+    po.deformerParameters["warm-start"] = 0;
+    return po;
+}
+
 }  // namespace
 
 class TestCorrespondence : public QObject {
@@ -111,9 +119,7 @@ private slots:
     }
 
     void pinnedHandlesStayPutInSearchAndRefinement() {  // pose constraints
-        ProblemOptions po;
-        po.baseProxyFaces = po.animalProxyFaces = 1500;
-        po.deformerParameters["warm-start"] = 0;
+        const ProblemOptions po = smallProxies();
         DesignProblem problem(makeDefaultShape("stool"), makeDefaultShape("dog"), po);
         OptimizerOptions o;
         o.searchNodeBudget = 60;
@@ -165,9 +171,7 @@ private slots:
         // on-plane pair (a similarity map: a pure translation in the deformer's frame)
         // deform nothing. Before, the half turn went through the LBS solver, whose
         // shortest-arc start flipped bones: E_df^a ≈ 1.03–1.10 instead of 0.
-        ProblemOptions po;
-        po.baseProxyFaces = po.animalProxyFaces = 1500;
-        po.deformerParameters["warm-start"] = 0;
+        const ProblemOptions po = smallProxies();
         DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("horse"), po);
         EvaluatorPool pool(problem, host_, 1);
         CorrespondenceSearchOptions o;
@@ -201,9 +205,7 @@ private slots:
         // animal (ARAP in the skinning subspace with a pull of the bones towards their rest
         // length): every bone within C's ±50 % and the legs brought much closer to their
         // targets than the rigid start. (Before, fitHandles stretched bones 7–25×.)
-        ProblemOptions po;
-        po.baseProxyFaces = po.animalProxyFaces = 1500;
-        po.deformerParameters["warm-start"] = 0;
+        const ProblemOptions po = smallProxies();
         const Shape chair = makeDefaultShape("chair"), horse = makeDefaultShape("horse");
         DesignProblem problem(chair, horse, po);
         EvaluatorPool pool(problem, host_, 1);
@@ -239,9 +241,7 @@ private slots:
         // Point 4: a mirrored pair of tentacles onto the mug's body (on the mirror plane) is a
         // pair group, and its φ(c) is feasible. Before, off-plane animal parts could only
         // pair with off-plane base parts, so no tentacle could ever touch the body.
-        ProblemOptions po;
-        po.baseProxyFaces = po.animalProxyFaces = 1500;
-        po.deformerParameters["warm-start"] = 0;
+        const ProblemOptions po = smallProxies();
         const Shape mug = makeDefaultShape("mug"), octopus = makeDefaultShape("octopus");
         DesignProblem problem(mug, octopus, po);
         EvaluatorPool pool(problem, host_, 1);
@@ -269,9 +269,7 @@ private slots:
         // Point 5: D_m (Eq. 3) is the median of the raw deformation energies met during the
         // whole search (not of its first level only): after normalisation the median
         // E_df^a over the deforming nodes is 1.
-        ProblemOptions po;
-        po.baseProxyFaces = po.animalProxyFaces = 1500;
-        po.deformerParameters["warm-start"] = 0;
+        const ProblemOptions po = smallProxies();
         DesignProblem problem(makeDefaultShape("stool"), makeDefaultShape("dog"), po);
         EvaluatorPool pool(problem, host_, 2);
         CorrespondenceSearchOptions o;
@@ -294,9 +292,7 @@ private slots:
     void baseScalesMoveInRefinement() {
         // Point 6: each kind of variable has its own CMA-ES step, so the base can adapt to the
         // animal (paper Figs. 12b, 15). Before, one step of 0.5 % froze the base scales.
-        ProblemOptions po;
-        po.baseProxyFaces = po.animalProxyFaces = 1500;
-        po.deformerParameters["warm-start"] = 0;
+        const ProblemOptions po = smallProxies();
         DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("horse"), po);
         OptimizerOptions o;
         o.searchNodeBudget = 40;
@@ -313,9 +309,7 @@ private slots:
     }
 
     void prunedNodesAreNeverExpandedAndWeightsReselect() {
-        ProblemOptions po;
-        po.baseProxyFaces = po.animalProxyFaces = 1500;
-        po.deformerParameters["warm-start"] = 0;
+        const ProblemOptions po = smallProxies();
         DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("horse"), po);
         EvaluatorPool pool(problem, host_, 2);
         CorrespondenceSearchOptions o;
