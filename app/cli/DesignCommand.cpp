@@ -191,7 +191,7 @@ int runDesign(const Args& args) {
         for (const RemovalDecision& d : merged.stats.removals)
             automatic.push_back({{"baseSegment", d.baseSegment},
                                  {"baseName", base.shape.annotations.segments.count(d.baseSegment) ? base.shape.annotations.segments.at(d.baseSegment).name : ""},
-                                 {"animalSegment", d.animalSegment}, {"removed", d.removed}, {"manyToOne", d.manyToOne},
+                                 {"animalSegment", d.animalSegment}, {"removed", d.removed}, {"manyToOne", d.manyToOne}, {"functional", d.functional},
                                  {"revealsGash", d.revealsGash}, {"gashVoxels", d.gashVoxels},
                                  {"adjacentNotOverlapped", d.adjacentNotOverlapped}});
         j["removals"] = {{"requested", removals}, {"automatic", automatic},

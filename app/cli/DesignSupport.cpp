@@ -72,7 +72,8 @@ void markWritingOutputs() {
 void declareDesignOptions(ArgParser& p) {
     p.option("base").option("animal", true).option("weights").option("seed").option("threads").option("generations")
         .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("refine-step")
-        .option("search-nodes").option("search-seconds").option("search-depth").option("pose").option("terms");
+        .option("search-nodes").option("search-seconds").option("search-depth").option("pose").option("terms")
+        .option("correspondence");
 }
 
 OptimizerOptions optimizerOptionsFrom(const ArgParser& p) {
@@ -161,6 +162,7 @@ nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const Des
         o["kind"] = n.placement ? "placement" : (n.pairs.empty() ? "root" : "correspondence");
         o["turn"] = n.turn;
         o["animalScale"] = n.phi.animalScale;
+        o["fitResidual"] = n.fitResidual;
         o["total"] = number(n.total(weights));
         for (const TermValue& t : n.terms) o["terms"][t.id] = number(t.value);
         o["correspondence"] = correspondenceJson(n.pairs, problem);
@@ -197,7 +199,40 @@ void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j) {
     writeFileAtomically(path, [&](std::ostream& out) { out << text; });
 }
 
+namespace {
+
+int segmentNamed(const Shape& s, const std::string& name, const std::string& role) {
+    for (const auto& [id, info] : s.annotations.segments)
+        if (info.name == name) return id;
+    std::string known;
+    for (const auto& [id, info] : s.annotations.segments) known += (known.empty() ? "" : ", ") + info.name;
+    throw UsageError("", "option --correspondence: the " + role + " '" + s.name + "' has no segment '" + name + "' (it has " +
+                             known + ")");
+}
+
+/// --correspondence "animal=base,...": segment names (Section 8, directing the search).
+void applyCorrespondence(const ArgParser& p, const DesignProblem& problem, OptimizerOptions& options) {
+    if (!p.has("correspondence")) return;
+    std::vector<std::pair<int, int>> pairs;
+    std::string text = p.value("correspondence");
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t end = std::min(text.find(',', start), text.size());
+        const std::string item = text.substr(start, end - start);
+        const std::size_t eq = item.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+            throw UsageError("", "option --correspondence: '" + item + "' is not ANIMAL_SEGMENT=BASE_SEGMENT");
+        pairs.push_back({segmentNamed(problem.animal(), item.substr(0, eq), "animal"),
+                         segmentNamed(problem.base(), item.substr(eq + 1), "base")});
+        start = end + 1;
+    }
+    options.seedCorrespondences.push_back(pairs);
+}
+
+}  // namespace
+
 void applyPose(const ArgParser& p, const DesignProblem& problem, OptimizerOptions& options) {
+    applyCorrespondence(p, problem, options);
     if (!p.has("pose")) return;
     const Configuration pose = readConfigurationFor(p.value("pose"), problem);
     if (pose.pinnedHandles.empty())

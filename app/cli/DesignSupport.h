@@ -54,8 +54,10 @@ nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const Des
 /// The report's "quality" section (NaN figures, e.g. salientKept without salient faces, as null).
 nlohmann::ordered_json qualityJson(const DesignQuality& q);
 void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j);
-/// --pose PHI.json: the handles PHI pins ("pinnedHandles") at PHI's positions. Throws
-/// UsageError when PHI pins none.
+/// The designer's controls of the search: --correspondence "ANIMAL=BASE,..." (segment
+/// names; a correspondence the search evaluates under every turn and expands) and
+/// --pose PHI.json (the handles PHI pins, "pinnedHandles", at PHI's positions). Throws
+/// UsageError for an unknown segment name or when PHI pins none.
 void applyPose(const ArgParser& p, const DesignProblem& problem, OptimizerOptions& options);
 /// Reads a configuration and checks it fits the problem (handle and scale counts).
 Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem);

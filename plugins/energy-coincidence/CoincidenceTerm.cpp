@@ -81,7 +81,7 @@ double CoincidenceTerm::evaluate(sdk::EvaluationContext& context, const sdk::Par
         const double d2 = grid.nearestSquared(base.vertices[i], 3);
         if (std::isfinite(d2)) covered += area[i] * std::exp(-d2 / (tau * tau));
     }
-    return total > 0 ? 1.0 - covered / total : 0.0;
+    return total > 0 ? 2.0 * (1.0 - covered / total) : 0.0;  // on E_r's range [0, 2]: see the header
 }
 
 }  // namespace zm::plugins

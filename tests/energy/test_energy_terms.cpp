@@ -120,7 +120,7 @@ private slots:
         // A base of two triangles forming the unit square (vertex areas 1/6, 1/3, 1/6, 1/3 for
         // the corners (0,0), (1,0), (1,1), (0,1) with the diagonal (1,0)–(0,1)). One free
         // animal vertex sits on corner (1,0) and one 0.1 above corner (0,1): with τ = 0.1,
-        // covered = 1/3 · 1 + 1/3 · e⁻¹, E_co = 1 − (1 + e⁻¹)/3.
+        // covered = 1/3 · 1 + 1/3 · e⁻¹, E_co = 2 (1 − (1 + e⁻¹)/3).
         MockContext c;
         plugins::CoincidenceTerm t;
         c.baseVertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
@@ -129,13 +129,13 @@ private slots:
         c.zones = {1, 1, 1};
         sdk::ParameterValues p;
         p.set("reach", 0.1 / c.sceneDiagonal());
-        QVERIFY(std::abs(t.evaluate(c, p) - (1.0 - (1.0 + std::exp(-1.0)) / 3.0)) < 1e-12);
+        QVERIFY(std::abs(t.evaluate(c, p) - 2 * (1.0 - (1.0 + std::exp(-1.0)) / 3.0)) < 1e-12);
         // Animal geometry in a restricted zone will be carved away: it covers nothing.
         c.zones = {-1, 1, 1};
-        QVERIFY(std::abs(t.evaluate(c, p) - (1.0 - std::exp(-1.0) / 3.0)) < 1e-12);
+        QVERIFY(std::abs(t.evaluate(c, p) - 2 * (1.0 - std::exp(-1.0) / 3.0)) < 1e-12);
         // No animal near the base at all.
         c.zones = {-1, -1, 1};
-        QCOMPARE(t.evaluate(c, p), 1.0);
+        QCOMPARE(t.evaluate(c, p), 2.0);
     }
 };
 

@@ -10,6 +10,8 @@
 
 #include <QtTest>
 
+#include <map>
+
 #include "core/Error.h"
 
 #include <algorithm>
@@ -176,6 +178,7 @@ private slots:
         EvaluatorPool pool(problem, host_, 1);
         CorrespondenceSearchOptions o;
         o.surfacePull = 0;  // the local transforms only: similarity maps
+        o.fitBase = false;  // the base at rest, so a single pair's φ(c) is the similarity itself
         o.minGlobalScale = 0.1, o.maxGlobalScale = 10;  // σ = the pair's own scale, unclamped
         CorrespondenceSearch search(problem, pool, o);
         QVERIFY(std::find(search.turns().begin(), search.turns().end(), 2) != search.turns().end());
@@ -263,6 +266,83 @@ private slots:
         qInfo("%d tentacle-pair groups on the mug body, %d feasible", groups, feasible);
         QVERIFY(groups >= 4);  // the four mirrored tentacle pairs, at least under one turn
         QVERIFY(feasible >= 1);
+    }
+
+    void aBaseSegmentTakesOneAnimalSegmentOrOneMirroredPair() {
+        // Each base segment is paired in at most one group. Before, a base segment could take
+        // any number of groups and the chair + horse search filled up with torso, head and
+        // legs all on the chair's back (4–6 pairs on one segment), the horse pushed through it.
+        const ProblemOptions po = smallProxies();
+        DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("horse"), po);
+        EvaluatorPool pool(problem, host_, 2);
+        CorrespondenceSearchOptions o;
+        o.nodeBudget = 160;
+        const CorrespondenceSearchResult r = CorrespondenceSearch(problem, pool, o).run();
+        int deep = 0;
+        for (const CorrespondenceNode& n : r.nodes) {
+            deep += n.depth >= 3;
+            std::map<int, std::vector<int>> onBase;
+            for (const auto& [a, b] : n.pairs) onBase[b].push_back(a);
+            for (const auto& [b, as] : onBase) {
+                QVERIFY2(as.size() <= 2, qPrintable(QString("base segment %1 takes %2 animal segments").arg(b).arg(as.size())));
+                if (as.size() == 2) QCOMPARE(r.animalSymmetry.mirrorOf(as[0]), as[1]);
+            }
+        }
+        QVERIFY(deep > 0);  // the search went deep enough for the rule to matter
+    }
+
+    void theBaseMeetsTheAnimalInPhi() {
+        // φ(c) fits the base's scales too (BaseFit.h): for the horse's four legs on the chair's
+        // four legs the chair's proportions move towards the horse's, which costs the horse
+        // less deformation than reaching a chair at rest, at a small E_df^b.
+        const ProblemOptions po = smallProxies();
+        const Shape chair = makeDefaultShape("chair"), horse = makeDefaultShape("horse");
+        DesignProblem problem(chair, horse, po);
+        EvaluatorPool pool(problem, host_, 1);
+        CorrespondenceSearchOptions fitted, atRest;
+        atRest.fitBase = false;
+        CorrespondenceSearch withBase(problem, pool, fitted), withoutBase(problem, pool, atRest);
+        std::vector<std::pair<int, int>> legs;
+        for (const char* name : {"leg-front-left", "leg-front-right", "leg-back-left", "leg-back-right"})
+            legs.push_back({segmentByName(horse, name), segmentByName(chair, name)});
+        std::sort(legs.begin(), legs.end());
+        Configuration a, b;
+        QVERIFY(withBase.configurationFor(legs, 0, pool[0], a));
+        QVERIFY(withoutBase.configurationFor(legs, 0, pool[0], b));
+        double moved = 0;
+        for (double s : a.baseScales) moved = std::max(moved, std::abs(std::log(s)));
+        for (double s : b.baseScales) QCOMPARE(s, 1.0);
+        const EnergyBreakdown ea = pool[0].evaluate(a), eb = pool[0].evaluate(b);
+        qInfo("base scale moved by up to %.0f %%; E_df^a %.4g (base fitted) vs %.4g (base at rest); E_df^b %.4f", 100 * (std::exp(moved) - 1),
+              ea.term("animal-deformation"), eb.term("animal-deformation"), ea.term("base-deformation"));
+        QVERIFY(moved > std::log(1.1));
+        QVERIFY(ea.valid() && eb.valid());
+        QVERIFY(ea.term("animal-deformation") < eb.term("animal-deformation"));
+        QVERIFY(ea.term("base-deformation") < 0.5);
+    }
+
+    void aDesignersCorrespondenceIsEvaluatedUnderEveryTurn() {
+        // Section 8 (directing the design): a correspondence given by the designer is a node
+        // of the search under every root turn, whatever the budget does with the rest.
+        const ProblemOptions po = smallProxies();
+        const Shape chair = makeDefaultShape("chair"), horse = makeDefaultShape("horse");
+        DesignProblem problem(chair, horse, po);
+        EvaluatorPool pool(problem, host_, 2);
+        CorrespondenceSearchOptions o;
+        o.nodeBudget = 30;  // far too few for the tree to reach four pairs by itself
+        std::vector<std::pair<int, int>> seed{{segmentByName(horse, "torso"), segmentByName(chair, "seat")},
+                                              {segmentByName(horse, "neck"), segmentByName(chair, "back")}};
+        std::sort(seed.begin(), seed.end());
+        o.seedCorrespondences = {seed};
+        CorrespondenceSearch search(problem, pool, o);
+        const CorrespondenceSearchResult r = search.run();
+        std::set<int> turns;
+        for (const CorrespondenceNode& n : r.nodes)
+            if (n.pairs == seed) {
+                turns.insert(n.turn);
+                QVERIFY(!n.terms.empty());
+            }
+        QCOMPARE(turns.size(), search.turns().size());
     }
 
     void deformationNormalizerIsTheMedianOverTheSearch() {

@@ -13,6 +13,7 @@
 #include "vdr/RayVote.h"
 #include "vdr/SignedDistanceField.h"
 #include "vdr/TriangleClosestPoint.h"
+#include "vdr/ReplacedSegments.h"
 #include "vdr/ZoneField.h"
 
 #include <QtTest>
@@ -384,6 +385,43 @@ private slots:
                      qPrintable(where + " face " + QString::number(s.distance.face)));
             QCOMPARE(z.zone(c.p), c.zone);
         }
+    }
+
+    // Issue 14: a Finite Free part that the paired animal segment really lies along is
+    // replaced by it and loses its finite shell; claimed-but-unrealised pairs and
+    // restricted parts relax nothing.
+    void replacedSegmentsRelaxOnlyRealisedFiniteFreeParts() {
+        const zm::ZoneField z(zmtest::vdrUnitCube(), cubeLabels());
+        // Segments: 7 = the Finite Free side x = 1 (faces 6-7), 3 = the Infinite
+        // Restricted top (faces 2-3), 0 = everything else.
+        std::vector<int> faceSegments(12, 0);
+        faceSegments[6] = faceSegments[7] = 7;
+        faceSegments[2] = faceSegments[3] = 3;
+        auto query = [&](const std::vector<Vec3>& points) {
+            zm::ZoneQueryResult r;
+            z.evaluate(points, r);
+            return r;
+        };
+        // Three of four points of animal segment 10 within beta = 0.5 of x = 1, one beyond.
+        const std::vector<Vec3> along{{1.2, 0.5, 0.4}, {1.3, 0.4, 0.5}, {1.1, 0.6, 0.6}, {1.7, 0.5, 0.5}};
+        const std::vector<int> segment10(along.size(), 10);
+        zm::ZoneQueryResult r = query(along);
+        QCOMPARE(int(r.zone[3]), -1);  // beyond the shell: restricted by Eq. (1)
+        const std::vector<std::pair<int, int>> legPair{{10, 7}};
+        const std::vector<int> replaced = zm::replacedBaseSegments(r, segment10, z.labels(), faceSegments, legPair);
+        QCOMPARE(replaced, std::vector<int>{7});
+        const auto relaxed = zm::labelsWithReplacedSegments(z.labels(), faceSegments, replaced);
+        QVERIFY(relaxed[6].infinite() && relaxed[6].zone == VdrLabel::Zone::Free);
+        QCOMPARE(relaxed[2], z.labels()[2]);  // other faces unchanged
+        zm::rezone(r, relaxed);
+        for (std::size_t v = 0; v < along.size(); ++v) QCOMPARE(int(r.zone[v]), 1);
+        // Unrealised: only one of four points within the shell.
+        const std::vector<Vec3> beside{{1.2, 0.5, 0.4}, {1.7, 0.5, 0.5}, {1.8, 0.4, 0.5}, {1.9, 0.6, 0.5}};
+        QVERIFY(zm::replacedBaseSegments(query(beside), segment10, z.labels(), faceSegments, legPair).empty());
+        // Not paired, or paired with a restricted part: nothing is replaced.
+        QVERIFY(zm::replacedBaseSegments(r, segment10, z.labels(), faceSegments, {{11, 7}}).empty());
+        const std::vector<Vec3> onTop{{0.5, 1.1, 0.5}, {0.4, 1.05, 0.5}};
+        QVERIFY(zm::replacedBaseSegments(query(onTop), std::vector<int>(2, 10), z.labels(), faceSegments, {{10, 3}}).empty());
     }
 
     void zonesFollowTheDeformation() {

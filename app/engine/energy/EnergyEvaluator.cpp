@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "energy/AnimalPlacement.h"
 #include "energy/SalienceViews.h"
+#include "vdr/ReplacedSegments.h"
 #include "vdr/ZoneField.h"
 
 #include <cmath>
@@ -35,6 +36,7 @@ public:
         animalRest_ = p.animalProxy().mesh.vertices;
         baseFaces_ = p.baseProxy().mesh.faces;
         animalFaces_ = p.animalProxy().mesh.faces;
+        animalVertexSegments_ = vertexSegments(p.animalProxy().mesh, p.animalProxy().faceSegments);
         restHandles_ = deformer_.restHandles();
     }
 
@@ -194,6 +196,11 @@ private:
         ensureBase();
         zones_.updateVertices(baseDeformed_);
         zones_.evaluate(animalDeformed_, result_, /*reuseFaces=*/result_.size() == animalDeformed_.size());
+        // The paired parts that the animal replaces lose their finite shells (ReplacedSegments.h).
+        const std::vector<int>& baseSegments = problem_.baseProxy().faceSegments;
+        const std::vector<int> replaced = replacedBaseSegments(result_, animalVertexSegments_, zones_.labels(), baseSegments,
+                                                               phi_->correspondence);
+        if (!replaced.empty()) rezone(result_, labelsWithReplacedSegments(zones_.labels(), baseSegments, replaced));
         haveZones_ = true;
     }
 
@@ -201,6 +208,7 @@ private:
     GuardedDeformer& deformer_;
     const double& normalizer_;
     ZoneField zones_;
+    std::vector<int> animalVertexSegments_;  ///< segment of every animal proxy vertex
     SalienceViews views_;
     const Configuration* phi_ = nullptr;
     std::vector<Vec3> animalRest_, animalDeformed_, baseDeformed_, normals_, restHandles_, scales_;

@@ -1,5 +1,6 @@
 // The only merge translation unit that includes OpenVDB (slow to compile: keep it so).
 #include "merge/VolumetricMerge.h"
+#include "vdr/ReplacedSegments.h"
 
 #include "core/Error.h"
 #include "deform/SegmentAdjacency.h"
@@ -205,6 +206,8 @@ std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGr
             // (2) one animal segment replaces b (a horse's leg a chair's leg): when several
             // animal segments share b (many-to-one pairs), none of them replaces it.
             d.manyToOne = partners[b] > 1;
+            for (std::size_t f = 0; f < in.base.faces.size() && !d.functional; ++f)
+                d.functional = in.baseFaceSegments[f] == b && in.baseFaceLabels[f].alpha() < 0;
             // (1) a gash revealed: cut-surface voxels of any animal that b hides (inside b
             // or within a voxel of its surface, where the cut meets b).
             const float hidden = static_cast<float>(1.5 * base.voxelSize()[0]);
@@ -237,11 +240,11 @@ std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGr
                 if (!overlapped.count(s)) d.adjacentNotOverlapped.push_back(s);
             // (1') for the base: the rest of the base does not show a cut larger than a
             // quarter of b's own area (a chair leg leaves its small top under the seat).
-            if (!d.manyToOne && !d.revealsGash && d.adjacentNotOverlapped.empty()) {
+            if (!d.manyToOne && !d.functional && !d.revealsGash && d.adjacentNotOverlapped.empty()) {
                 d.exposedCutArea = exposedBaseCut(base, baseClosest, in.baseFaceSegments, b, animals);
                 d.revealsBaseCut = d.exposedCutArea > 0.25 * segmentArea(in.base, in.baseFaceSegments, b);
             }
-            d.removed = !d.manyToOne && !d.revealsGash && d.adjacentNotOverlapped.empty() && !d.revealsBaseCut;
+            d.removed = !d.manyToOne && !d.functional && !d.revealsGash && d.adjacentNotOverlapped.empty() && !d.revealsBaseCut;
             decisions.push_back(d);
         }
     }
@@ -354,7 +357,7 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
 
     // The zone field of the (deformed) base decides what of the animal stays (Eq. 1).
     report(0.15, "zones");
-    ZoneField zones(in.base, in.baseFaceLabels);
+    ZoneField zones(in.base, effectiveBaseLabels(in));
     std::vector<FloatGrid::Ptr> animals;
     std::vector<Int32Grid::Ptr> animalClosest;
     std::vector<std::vector<openvdb::Coord>> cuts;
@@ -452,6 +455,21 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
     result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report(1.0, "done");
     return result;
+}
+
+std::vector<VdrLabel> effectiveBaseLabels(const MergeInputs& in) {
+    if (in.correspondences.empty() || in.baseFaceSegments.size() != in.baseFaceLabels.size()) return in.baseFaceLabels;
+    const ZoneField zones(in.base, in.baseFaceLabels);
+    std::vector<int> replaced;
+    for (std::size_t k = 0; k < in.animals.size() && k < in.correspondences.size(); ++k) {
+        if (k >= in.animalFaceSegments.size() || in.correspondences[k].empty()) continue;
+        ZoneQueryResult q;
+        zones.evaluate(in.animals[k].vertices, q);
+        const std::vector<int> r = replacedBaseSegments(q, vertexSegments(in.animals[k], in.animalFaceSegments[k]),
+                                                        in.baseFaceLabels, in.baseFaceSegments, in.correspondences[k]);
+        replaced.insert(replaced.end(), r.begin(), r.end());
+    }
+    return labelsWithReplacedSegments(in.baseFaceLabels, in.baseFaceSegments, replaced);
 }
 
 }  // namespace zm

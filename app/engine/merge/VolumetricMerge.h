@@ -19,7 +19,11 @@
 //       leaves in the rest of the base (the voxel boundary between b and its neighbours)
 //       is hidden by the animal but for at most a quarter of b's area. Without it the
 //       default vase + bird removed the vase's outer "body" and showed the voxel boundary
-//       to its "inside" as the whole vase.
+//       to its "inside" as the whole vase. Nor is a segment with a restricted label
+//       removed (RemovalDecision::functional): a stool's seat paired with a dog's torso
+//       was removed with its sitting space.
+//     Animal removals use effectiveBaseLabels(): paired Finite Free parts that the
+//     animal really replaces lose their finite shells (vdr/ReplacedSegments.h).
 //     Every decision and its reasons are reported (MergeStats::removals).
 //     Then base removals (automatic and the user's): every interior base voxel whose
 //     closest base face belongs to a removed segment is turned outside.
@@ -60,11 +64,19 @@ struct MergeInputs {
     bool automaticRemovals = false;
 };
 
+/// The labels Eq. (1) is evaluated with: baseFaceLabels with the Finite Free parts that
+/// any animal's correspondence pairs made Infinite Free (vdr/ReplacedSegments.h; the
+/// energy does the same, so what was scored is what is merged).
+std::vector<VdrLabel> effectiveBaseLabels(const MergeInputs& in);
+
 /// Why a base segment was or was not removed automatically (Section 7.3).
 struct RemovalDecision {
     int baseSegment = -1;
     int animal = -1, animalSegment = -1;  ///< the corresponding animal segment (condition 2)
     bool manyToOne = false;                ///< b is paired with several animal segments: no replacement
+    /// b carries a restricted label (a seat's sitting space, a container's inside): it is
+    /// the base's function, which no animal segment can replace.
+    bool functional = false;
     bool revealsGash = false;              ///< condition 1 fails
     long long gashVoxels = 0;
     std::vector<int> adjacentNotOverlapped;  ///< condition 3 fails for these base segments

@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "energy/AnimalPlacement.h"
 #include "energy/DesignProblem.h"
+#include "optimize/AlignmentClearance.h"
 
 #include <Eigen/Geometry>
 
@@ -96,6 +97,7 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
         turns_.push_back(turn);
     }
 
+    const ZoneField restZones(base.mesh, problem.baseProxyLabels());
     // Pair groups per turn (see the header).
     for (int turn : turns_) {
         std::vector<Pairs>& groups = groups_[turn];
@@ -163,7 +165,15 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
                 std::vector<Vec3> source, target;
                 for (int v : sa->vertices) source.push_back(turned(animal.mesh.vertices[v], turn));
                 for (int v : onB) target.push_back(base.mesh.vertices[v]);
-                alignments_[key] = alignSegment(source, target, options_.alignment);
+                SegmentAlignment aligned = alignSegment(source, target, options_.alignment);
+                if (options_.clearRestrictedZones) {
+                    // Meet b on its free side (AlignmentClearance.h).
+                    std::vector<Vec3> moved;
+                    const std::size_t stride = std::max<std::size_t>(1, source.size() / 150);
+                    for (std::size_t k = 0; k < source.size(); k += stride) moved.push_back(aligned.map.apply(source[k]));
+                    aligned.map.shift += clearanceShift(moved, restZones, options_.clearance);
+                }
+                alignments_[key] = aligned;
                 alignmentTargets_[key] = std::move(onB);
             }
     }
@@ -184,6 +194,13 @@ const SegmentAlignment& CorrespondenceSearch::alignment(int turn, int animalSegm
 
 bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, EnergyEvaluator& evaluator,
                                             Configuration& out) const {
+    double unused = 0;
+    return configurationFor(pairs, turn, evaluator, out, unused);
+}
+
+bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, EnergyEvaluator& evaluator, Configuration& out,
+                                            double& fitResidual) const {
+    fitResidual = 0;
     out = rest_;
     out.animalTurn = turn * std::numbers::pi / 2;
     for (Vec3& h : out.animalHandles) h = turned(h, turn);  // the turn is outside the deformer (AnimalPlacement.h)
@@ -195,7 +212,19 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     }
     if (pairs.empty()) return true;
     const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
-    const double sigma = scaleFor(pairs, turn);
+    // The base meets the animal half way (BaseFit.h): its scales are fitted to the
+    // similarity-placed animal segments, and the local transforms then aim at the
+    // deformed base segments.
+    Similarity similarity = similarityFor(pairs, turn, nullptr);
+    std::vector<PartTransform> baseParts;
+    std::vector<Vec3> baseVertices = problem_.baseProxy().mesh.vertices;
+    if (options_.fitBase && problem_.baseModel().parameterCount() > 0) {
+        out.baseScales = fitBase(pairs, turn, similarity);
+        baseParts = problem_.baseModel().partTransforms(out.baseScales);
+        problem_.baseModel().deform(out.baseScales, baseVertices);
+    }
+    const std::vector<PartTransform>* parts = baseParts.empty() ? nullptr : &baseParts;
+    const double sigma = std::clamp(similarity.sigma, options_.minGlobalScale, options_.maxGlobalScale);
     out.animalScale = sigma;
 
     // The fit works in the deformer's frame u (unturned, unscaled: AnimalPlacement.h). Each
@@ -208,10 +237,8 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     auto toDeformerFrame = [&](const Vec3& p) { return Vec3(c + R.transpose() * (p - c) / sigma); };
     auto fromDeformerFrame = [&](const Vec3& u) { return Vec3(c + sigma * (R * (u - c))); };
     std::vector<int> ids;
-    std::vector<Vec3> sources, targets;
-    const std::vector<Vec3>& baseVertices = problem_.baseProxy().mesh.vertices;
+    std::vector<Vec3> sources, targets, aims;
     for (const auto& [a, b] : pairs) {
-        const AxisAffineMap& map = alignment(turn, a, b).map;
         const std::vector<int>& onB = alignmentTargets_.at({turn, a, b});
         for (int v : evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment)) {
             ids.push_back(v);
@@ -220,7 +247,8 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
             // the aligned segment is pulled a fraction of the way onto the nearest point of
             // the base segment, so that the fit wraps a leg around a chair leg or a tentacle
             // around a mug's body instead of leaving it beside it.
-            const Vec3 aligned = map.apply(turned(rest[v], turn));
+            const Vec3 aligned = alignedTarget(turn, a, b, rest[v], parts);
+            aims.push_back(toDeformerFrame(aligned));
             const Vec3 nearest = baseVertices[nearestOf(aligned, onB, baseVertices)];
             targets.push_back(toDeformerFrame(aligned + options_.surfacePull * (nearest - aligned)));
         }
@@ -242,7 +270,7 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     // even at ¼ keeps that pose and has infinite energy (pruned).
     std::vector<Vec3> blended(targets.size()), handles = initial;
     bool fitted = false;
-    for (double lambda : {1.0, 0.75, 0.5, 0.25}) {
+    for (double lambda : options_.targetBlends) {
         for (std::size_t k = 0; k < targets.size(); ++k) {
             const Vec3 start = sources[k] + shift;
             blended[k] = start + lambda * (targets[k] - start);
@@ -254,6 +282,14 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
         if (evaluator.deformer().valid({handles.data(), handles.size()})) break;
     }
     if (!fitted) handles = initial;  // a deformer without fitting: the rigid start
+    // How far the pose is from realising c: the RMS distance (over the paired points, in
+    // units of the base diagonal) between where the fitted animal puts them and where the
+    // local transforms aim them (before the surface pull).
+    std::vector<Vec3> posed;
+    evaluator.deformer().deform({handles.data(), handles.size()}, posed);
+    double sq = 0;
+    for (std::size_t k = 0; k < ids.size(); ++k) sq += (fromDeformerFrame(posed[ids[k]]) - fromDeformerFrame(aims[k])).squaredNorm();
+    fitResidual = ids.empty() ? 0 : std::sqrt(sq / static_cast<double>(ids.size())) / problem_.base().mesh.bounds().diagonal().norm();
     for (std::size_t h = 0; h < handles.size(); ++h) out.animalHandles[h] = fromDeformerFrame(handles[h]);
     for (const auto& [h, position] : options_.pinnedHandles)
         if (h >= 0 && h < static_cast<int>(out.animalHandles.size())) out.animalHandles[h] = position;
@@ -261,6 +297,11 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
 }
 
 double CorrespondenceSearch::scaleFor(const Pairs& pairs, int turn) const {
+    return std::clamp(similarityFor(pairs, turn, nullptr).sigma, options_.minGlobalScale, options_.maxGlobalScale);
+}
+
+CorrespondenceSearch::Similarity CorrespondenceSearch::similarityFor(const Pairs& pairs, int turn,
+                                                                      const std::vector<PartTransform>* baseParts) const {
     // One scale σ for the whole animal, from the correspondence (issue 14, point 3): the
     // least-squares scale of the similarity (scale and translation; the turn is the node's)
     // that takes the paired segments' points onto where their local transforms put them.
@@ -270,20 +311,63 @@ double CorrespondenceSearch::scaleFor(const Pairs& pairs, int turn) const {
     // leg and shrink another, which no valid pose can do; what is left the fit absorbs.
     const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
     std::vector<Vec3> from, to;
-    for (const auto& [a, b] : pairs) {
-        const AxisAffineMap& map = alignment(turn, a, b).map;
+    for (const auto& [a, b] : pairs)
         for (int v : evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment)) {
             from.push_back(turned(rest[v], turn));
-            to.push_back(map.apply(from.back()));
+            to.push_back(alignedTarget(turn, a, b, rest[v], baseParts));
         }
-    }
-    Vec3 mf = Vec3::Zero(), mt = Vec3::Zero();
-    for (std::size_t k = 0; k < from.size(); ++k) mf += from[k], mt += to[k];
-    mf /= static_cast<double>(from.size()), mt /= static_cast<double>(from.size());
+    Similarity s;
+    if (from.empty()) return s;
+    for (std::size_t k = 0; k < from.size(); ++k) s.from += from[k], s.to += to[k];
+    s.from /= static_cast<double>(from.size()), s.to /= static_cast<double>(from.size());
     double sxy = 0, sxx = 0;
-    for (std::size_t k = 0; k < from.size(); ++k) sxy += (from[k] - mf).dot(to[k] - mt), sxx += (from[k] - mf).squaredNorm();
-    const double sigma = sxx > 0 && sxy > 0 ? sxy / sxx : 1.0;
-    return std::clamp(sigma, options_.minGlobalScale, options_.maxGlobalScale);
+    for (std::size_t k = 0; k < from.size(); ++k)
+        sxy += (from[k] - s.from).dot(to[k] - s.to), sxx += (from[k] - s.from).squaredNorm();
+    s.sigma = sxx > 0 && sxy > 0 ? sxy / sxx : 1.0;
+    return s;
+}
+
+Vec3 CorrespondenceSearch::alignedTarget(int turn, int a, int b, const Vec3& restPoint,
+                                         const std::vector<PartTransform>* baseParts) const {
+    const Vec3 onRestBase = alignment(turn, a, b).map.apply(turned(restPoint, turn));
+    if (!baseParts) return onRestBase;
+    return BaseDeformationModel::segmentTransform(*baseParts, problem_.baseModel(), denseBaseSegment(b)).apply(onRestBase);
+}
+
+int CorrespondenceSearch::denseBaseSegment(int b) const {
+    const std::vector<int>& ids = problem_.baseModel().segmentation().ids;
+    const auto it = std::find(ids.begin(), ids.end(), b);
+    if (it == ids.end()) throw UsageError("", "base segment " + std::to_string(b) + " is not in the base model");
+    return static_cast<int>(it - ids.begin());
+}
+
+std::vector<double> CorrespondenceSearch::fitBase(const Pairs& pairs, int turn, Similarity& similarity) const {
+    // Two rounds of (fit φ_b to the animal placed by the similarity; re-fit the similarity
+    // onto the deformed base): the first round moves the base most, the second settles σ.
+    const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
+    const std::vector<Vec3>& baseRest = problem_.baseProxy().mesh.vertices;
+    const double diagonal = problem_.base().mesh.bounds().diagonal().norm();
+    std::vector<double> params;
+    for (int round = 0; round < 2; ++round) {
+        std::vector<BaseFitPair> fit;
+        for (const auto& [a, b] : pairs) {
+            BaseFitPair q;
+            q.denseSegment = denseBaseSegment(b);
+            std::vector<Vec3> onB, placed;
+            for (int v : alignmentTargets_.at({turn, a, b})) onB.push_back(baseRest[v]);
+            Similarity clamped = similarity;  // the animal's scale stays within its range
+            clamped.sigma = std::clamp(similarity.sigma, options_.minGlobalScale, options_.maxGlobalScale);
+            for (int v : evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment))
+                placed.push_back(clamped.apply(turned(rest[v], turn)));
+            q.base = pointBox(onB);
+            q.animal = pointBox(placed);
+            fit.push_back(q);
+        }
+        params = fitBaseToCorrespondence(problem_.baseModel(), fit, diagonal, options_.baseFit, params);
+        const std::vector<PartTransform> parts = problem_.baseModel().partTransforms(params);
+        similarity = similarityFor(pairs, turn, &parts);
+    }
+    return params;
 }
 
 CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configuration>& extraRoots,
@@ -311,7 +395,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
                         n.phi.animalHandles[h] = position;
                         n.phi.pinnedHandles.push_back(h);
                     }
-            if (!n.placement && !configurationFor(n.pairs, n.turn, e, n.phi)) {
+            if (!n.placement && !configurationFor(n.pairs, n.turn, e, n.phi, n.fitResidual)) {
                 n.terms.clear();  // the deformer cannot fit: infeasible
                 return;
             }
@@ -353,6 +437,23 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
             r.nodes.push_back(child);
         }
     }
+    // A designer's correspondences (Section 8), under every root turn, as further level-1
+    // nodes (expanded like the others).
+    for (Pairs seed : options_.seedCorrespondences) {
+        if (seed.empty()) continue;
+        std::sort(seed.begin(), seed.end());
+        std::set<int> baseSegments;
+        for (const auto& [a, b] : seed) baseSegments.insert(b);
+        for (std::size_t i = 0; i < rootCount; ++i) {
+            if (r.nodes[i].placement || !seen.insert({r.nodes[i].turn, seed}).second) continue;
+            CorrespondenceNode n;
+            n.turn = r.nodes[i].turn;
+            n.parent = static_cast<int>(i);
+            n.depth = std::min(static_cast<int>(baseSegments.size()), options_.maxDepth);
+            n.pairs = seed;
+            r.nodes.push_back(n);
+        }
+    }
     pool_.setDeformationNormalizer(1.0);
     evaluateNodes(0);
 
@@ -391,15 +492,18 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         r.nodes[pick].expanded = true;
         ++r.expanded;
         const CorrespondenceNode parent = r.nodes[pick];
-        // Each animal segment is paired at most once; a base segment may take several
-        // animal segments (many-to-one groups, and e.g. four tentacle pairs on one body).
-        std::set<int> usedA;
-        for (const auto& [a, b] : parent.pairs) usedA.insert(a);
+        // Each segment is paired in at most one group: an animal segment once, a base
+        // segment with one animal segment or one mirrored pair (many-to-one). Letting a
+        // base segment take further groups filled the tree with "everything onto the
+        // chair's back" (torso, head and legs all on one panel), which reads as an animal
+        // pushed through furniture, not as its parts becoming the base's parts.
+        std::set<int> usedA, usedB;
+        for (const auto& [a, b] : parent.pairs) usedA.insert(a), usedB.insert(b);
         const std::size_t from = r.nodes.size();
         for (const Pairs& g : groups_.at(parent.turn)) {
             if (static_cast<int>(r.nodes.size()) >= options_.nodeBudget) break;
             bool clash = false;
-            for (const auto& [a, b] : g) clash |= usedA.count(a) > 0;
+            for (const auto& [a, b] : g) clash |= usedA.count(a) > 0 || usedB.count(b) > 0;
             if (clash) continue;
             Pairs merged = parent.pairs;
             merged.insert(merged.end(), g.begin(), g.end());

@@ -39,6 +39,8 @@
 //    (selectBestNode; Section 8, "Correspondence Search").
 #include "energy/Configuration.h"
 #include "energy/EnergyEvaluator.h"
+#include "optimize/AlignmentClearance.h"
+#include "optimize/BaseFit.h"
 #include "optimize/ParallelEvaluation.h"
 #include "optimize/SegmentAlignment.h"
 #include "optimize/SegmentSymmetry.h"
@@ -61,6 +63,9 @@ struct CorrespondenceNode {
     bool placement = false; ///< an extra rigid placement root (not expanded)
     bool expanded = false;
     Configuration phi;
+    /// RMS distance (base diagonals) between the paired points as posed and as aimed by
+    /// their local transforms: how far φ(c) is from realising c.
+    double fitResidual = 0;
     std::vector<TermValue> terms;  ///< unweighted per-term energies (value) of φ(c)
 
     /// Σ w_t E_t over the enabled terms (weight 1 for terms without an entry);
@@ -79,6 +84,18 @@ struct CorrespondenceSearchOptions {
     double surfacePull = 0.6;
     double minGlobalScale = 0.8;     ///< limits of the animal's scale σ in φ(c)
     double maxGlobalScale = 1.25;
+    /// Fit the base's scales φ_b in φ(c) too (BaseFit.h): the paired base segments take
+    /// the place and size of their animal segments, as far as the regularisation allows.
+    bool fitBase = true;
+    /// Move each local transform off the base's restricted zones (AlignmentClearance.h).
+    bool clearRestrictedZones = true;
+    ClearanceOptions clearance;
+    /// The fractions λ of the way to the targets tried in turn until the fit is valid.
+    std::vector<double> targetBlends{1.0, 0.75, 0.5, 0.25};
+    BaseFitOptions baseFit;
+    /// Correspondences a designer asks for (Section 8: directing the design), evaluated
+    /// under every root turn as extra nodes and expanded like any other node.
+    std::vector<std::vector<std::pair<int, int>>> seedCorrespondences;
     EnergyWeights weights;
     std::vector<int> excludedBaseSegments;  ///< never paired (taken by another animal)
     /// Pose constraints (Section 9): handles held at these positions in every φ(c).
@@ -123,8 +140,21 @@ public:
     /// Returns false when the deformer cannot fit.
     bool configurationFor(const std::vector<std::pair<int, int>>& pairs, int turn, EnergyEvaluator& evaluator,
                           Configuration& out) const;
+    /// The same, with the fit's residual (CorrespondenceNode::fitResidual).
+    bool configurationFor(const std::vector<std::pair<int, int>>& pairs, int turn, EnergyEvaluator& evaluator,
+                          Configuration& out, double& fitResidual) const;
     /// The animal's scale σ for a correspondence (see the .cpp), within the allowed range.
     double scaleFor(const std::vector<std::pair<int, int>>& pairs, int turn) const;
+    /// The similarity x ↦ to + σ (x − from) of the turned animal that takes the paired
+    /// segments onto their local transforms' targets, on the base deformed by `baseParts`
+    /// (the rest base when null).
+    struct Similarity {
+        double sigma = 1;
+        Vec3 from = Vec3::Zero(), to = Vec3::Zero();
+        Vec3 apply(const Vec3& p) const { return to + sigma * (p - from); }
+    };
+    Similarity similarityFor(const std::vector<std::pair<int, int>>& pairs, int turn,
+                             const std::vector<PartTransform>* baseParts) const;
     /// The local transform of (animal segment a, base segment b) under a turn.
     const SegmentAlignment& alignment(int turn, int animalSegment, int baseSegment) const;
     /// The pair groups allowed under a turn (see the header comment).
@@ -145,6 +175,12 @@ private:
     std::map<std::tuple<int, int, int>, std::vector<int>> alignmentTargets_;  ///< base proxy vertices each alignment aims at
     Configuration rest_;
     Vec3 centre_ = Vec3::Zero(), up_ = Vec3::UnitY();
+
+    /// Where a local transform sends an animal point, on the (possibly deformed) base.
+    Vec3 alignedTarget(int turn, int a, int b, const Vec3& restPoint, const std::vector<PartTransform>* baseParts) const;
+    int denseBaseSegment(int b) const;
+    /// φ_b for a correspondence (BaseFit.h); also returns the similarity on that base.
+    std::vector<double> fitBase(const std::vector<std::pair<int, int>>& pairs, int turn, Similarity& similarity) const;
 };
 
 }  // namespace zm

@@ -75,6 +75,7 @@ CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::func
     o.weights = options_.weights;
     o.excludedBaseSegments = options_.excludedBaseSegments;
     o.pinnedHandles = options_.pinnedHandles;
+    o.seedCorrespondences = options_.seedCorrespondences;
     o.minGlobalScale = options_.minAnimalScale;
     o.maxGlobalScale = options_.maxAnimalScale;
     CorrespondenceSearch search(problem_, pool_, o);

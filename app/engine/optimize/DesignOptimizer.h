@@ -57,6 +57,8 @@ struct OptimizerOptions {
     /// Pose constraints: handles held at these positions in the search and the refinement.
     std::map<int, Vec3> pinnedHandles;
     std::vector<int> excludedBaseSegments;
+    /// Correspondences the designer asks the search to evaluate (CorrespondenceSearchOptions).
+    std::vector<std::vector<std::pair<int, int>>> seedCorrespondences;
 };
 
 struct OptimizerProgress {

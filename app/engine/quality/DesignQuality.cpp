@@ -111,7 +111,7 @@ QualityInputs qualityInputs(const MergeInputs& merged, const MergeStats& stats,
     QualityInputs in;
     in.base = merged.base;
     in.baseFaceSegments = merged.baseFaceSegments;
-    in.baseFaceLabels = merged.baseFaceLabels;
+    in.baseFaceLabels = effectiveBaseLabels(merged);  // the labels the merge cut with
     in.removedBaseSegments = stats.removedBaseSegments;
     in.animals = merged.animals;
     in.animalSalient = std::move(animalSalient);

@@ -11,10 +11,10 @@
 namespace zm {
 namespace {
 
-std::vector<VdrLabel> checked(std::vector<VdrLabel> labels, const TriangleMesh& base) {
-    if (labels.size() != base.faces.size())
+std::vector<VdrLabel> checked(std::vector<VdrLabel> labels, std::size_t faceCount) {
+    if (labels.size() != faceCount)
         throw UsageError("", "ZoneField: " + std::to_string(labels.size()) + " labels for " +
-                                 std::to_string(base.faces.size()) + " faces");
+                                 std::to_string(faceCount) + " faces");
     for (std::size_t f = 0; f < labels.size(); ++f)
         if (std::isnan(labels[f].distance) || labels[f].distance < 0)
             throw UsageError("", "ZoneField: face " + std::to_string(f) + " has an invalid VDR distance");
@@ -33,7 +33,7 @@ void ZoneQueryResult::resize(std::size_t n) {
 
 ZoneField::ZoneField(const TriangleMesh& base, std::vector<VdrLabel> faceLabels,
                      const SignedDistanceOptions& options)
-    : field_(base, options), labels_(checked(std::move(faceLabels), base)) {}
+    : field_(base, options), labels_(checked(std::move(faceLabels), base.faces.size())) {}
 
 ZoneField::ZoneField(const Shape& base, const SignedDistanceOptions& options)
     : ZoneField(base.mesh, faceLabels(base), options) {}
