@@ -1,4 +1,4 @@
-// `zoomorph annotate MESH [-o DIR] [--role base|animal] [--up AXIS] [--clusters K]
+// `zoomorph annotate MESH [-o DIR] [--role base|animal] [--category C] [--up AXIS] [--clusters K]
 //                   [--smoothing L] [--keep-segmentation] [--no-rig] [--force] [--json]`
 // Automatic annotation of an imported mesh (annotate/AutoAnnotate.h): a suggested upright
 // axis, the SDF segmentation, and for animals a mean-curvature-flow skeleton with
@@ -11,6 +11,7 @@
 #include "annotate/AutoAnnotate.h"
 #include "core/Error.h"
 #include "io/MeshIO.h"
+#include "library/DefaultLibrary.h"
 #include "shape/AnnotationsJson.h"
 #include "shape/ShapeIO.h"
 #include "shape/SidecarFiles.h"
@@ -44,11 +45,11 @@ void writeSidecars(const Shape& shape, const fs::path& dir, const std::string& s
 
 int runAnnotate(const Args& args) {
     ArgParser p;
-    p.option("output").option("role").option("up").option("clusters").option("smoothing")
+    p.option("output").option("role").option("category").option("up").option("clusters").option("smoothing")
         .flag("keep-segmentation").flag("no-rig").flag("force").flag("json");
     p.parse(args);
     if (p.positionals().size() != 1)
-        throw UsageError("", "usage: zoomorph annotate MESH [-o DIR] [--role base|animal] [--up AXIS] [--clusters K] "
+        throw UsageError("", "usage: zoomorph annotate MESH [-o DIR] [--role base|animal] [--category C] [--up AXIS] [--clusters K] "
                              "[--smoothing L] [--keep-segmentation] [--no-rig] [--force] [--json]");
     const fs::path mesh = p.positionals()[0];
     if (!fs::exists(mesh)) throw IoError(mesh.string(), "no such file");
@@ -90,6 +91,17 @@ int runAnnotate(const Args& args) {
     lo.repair = !inPlace;
     LoadedShape loaded = loadShape(mesh.string(), lo);
     if (o.segment) loaded.shape.faceSegments.clear();
+    if (p.has("category")) loaded.shape.annotations.category = p.value("category");
+    // Label transfer references: the default library's bases of the shape's category, or
+    // all of them when the category is unknown or has none (LabelTransfer.h).
+    std::vector<Shape> references;
+    for (const std::string& name : defaultLibraryNames())
+        if (defaultLibraryRole(name) == ShapeRole::Base) references.push_back(makeDefaultShape(name));
+    const std::string category = loaded.shape.annotations.category;
+    const bool categoryKnown = std::any_of(references.begin(), references.end(),
+                                           [&](const Shape& s) { return !category.empty() && s.annotations.category == category; });
+    for (const Shape& ref : references)
+        if (!categoryKnown || ref.annotations.category == category) o.labelReferences.push_back(&ref);
     const AnnotateReport r = annotateShape(loaded.shape, o);
 
     std::string meshOut = mesh.string();
@@ -105,6 +117,8 @@ int runAnnotate(const Args& args) {
     }
 
     const auto& s = loaded.shape;
+    nlohmann::ordered_json segmentNames = nlohmann::ordered_json::object();
+    for (const auto& [id, info] : s.annotations.segments) segmentNames[std::to_string(id)] = info.name;
     if (p.has("json")) {
         nlohmann::ordered_json j = {
             {"mesh", meshOut},
@@ -113,6 +127,7 @@ int runAnnotate(const Args& args) {
             {"up", r.up.toString()},
             {"upEstimated", r.upEstimated},
             {"upMargin", r.upright.margin},
+            {"upConfidence", r.upEstimated ? r.upright.confidence : 1.0},
             {"sdfSegments", r.sdfSegments},
             {"smoothing", r.smoothing},
             {"segments", r.segments},
@@ -120,12 +135,26 @@ int runAnnotate(const Args& args) {
             {"joints", r.joints},
             {"bones", r.bones},
             {"rigMessage", r.rigMessage},
+            {"naming", r.namingMethod},
+            {"segmentNames", segmentNames},
+            {"suggested", {{"salient", r.salientSuggested},
+                           {"labelsFrom", r.labels.references},
+                           {"labelledRoles", r.labels.matched},
+                           {"unlabelledRoles", r.labels.unmatched},
+                           {"faceOverrides", r.labels.faceOverrides}}},
             {"seconds", {{"segmentation", r.segmentSeconds}, {"skeleton", r.skeletonSeconds}, {"weights", r.weightsSeconds}}},
             {"messages", r.messages}};
         std::cout << j.dump(2) << "\n";
     } else {
         std::cout << "annotated " << meshOut << ": " << toString(s.annotations.role) << ", up " << r.up.toString()
-                  << (r.upEstimated ? " (suggested)" : "") << ", " << r.segments << " segments";
+                  << (r.upEstimated ? " (suggested, confidence " + std::to_string(r.upright.confidence).substr(0, 4) + ")" : "")
+                  << ", " << r.segments << " segments";
+        std::string names;
+        for (const auto& [id, info] : s.annotations.segments) names += (names.empty() ? "" : ", ") + info.name;
+        if (!names.empty()) std::cout << " (" << names << ")";
+        if (!r.salientSuggested.empty()) std::cout << ", salient suggested: " << r.salientSuggested.front();
+        if (r.labels.references > 0)
+            std::cout << ", VDR labels suggested from " << r.labels.references << " labelled shape(s)";
         if (r.rigged) std::cout << ", skeleton of " << r.joints << " joints / " << r.bones << " bones with bone-heat weights";
         std::cout << "\n";
     }

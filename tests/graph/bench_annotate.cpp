@@ -5,7 +5,12 @@
 //
 // --upright       the upright suggestion (annotate/UprightEstimate.h) against the
 //                 manifest's up axis, for the models whose up is known: accuracy overall
-//                 and per category, and the misses.
+//                 and per category, and the misses; then the same for the "?" models whose
+//                 up the project read by eye (--truth FILE, default
+//                 tests/data/upright-by-eye.csv). --skeleton adds the skeleton legs cue
+//                 (animals; the MCF skeleton of AutoAnnotate, a few seconds a model);
+//                 --upright-features FILE writes every candidate's features (CSV), for
+//                 fitting the weights.
 // --segmentation  CGAL's SDF segmentation (+ sliver merging, annotate/AutoAnnotate.h)
 //                 against every human segmentation N_k.seg of each model, by the Rand
 //                 Index error of Chen et al. 2009 (annotate/RandIndex.h), averaged over the
@@ -13,6 +18,7 @@
 //                 reference, the same error between the human annotators (each k ≥ 1
 //                 against k = 0) and for the trivial one-segment answer.
 #include "annotate/AutoAnnotate.h"
+#include "annotate/AnimalSkeleton.h"
 #include "annotate/RandIndex.h"
 #include "annotate/UprightEstimate.h"
 #include "catalog/Manifest.h"
@@ -52,6 +58,8 @@ int main(int argc, char** argv) {
     std::string dir = std::string(ZM_SOURCE_ROOT) + "/../shared/data/benchmark";
     bool upright = false, segmentation = false;
     std::string featuresCsv;  // --upright-features FILE: every candidate's features, for analysis
+    std::string truthCsv = std::string(ZM_SOURCE_ROOT) + "/tests/data/upright-by-eye.csv";
+    bool skeleton = false;
     AnnotateOptions options;
     options.rig = false;
     std::set<std::string> only;
@@ -65,6 +73,8 @@ int main(int argc, char** argv) {
         else if (a == "--upright") upright = true;
         else if (a == "--segmentation") segmentation = true;
         else if (a == "--upright-features") featuresCsv = next(), upright = true;
+        else if (a == "--truth") truthCsv = next();
+        else if (a == "--skeleton") skeleton = true;
         else if (a == "--clusters") options.sdf.clusters = std::stoi(next());
         else if (a == "--smoothing") options.sdf.smoothing = std::stod(next());
         else if (a == "--min-area") options.minSegmentArea = std::stod(next());
@@ -78,32 +88,46 @@ int main(int argc, char** argv) {
 
     if (upright) {
         FILE* csv = featuresCsv.empty() ? nullptr : std::fopen(featuresCsv.c_str(), "w");
-        if (csv) std::fprintf(csv, "id,category,truth,candidate,stability,flatSupport,centroidHeight,footprint,score\n");
-        std::map<std::string, std::pair<int, int>> perCategory;  // (right, total)
-        int right = 0, total = 0;
-        std::vector<std::string> misses;
+        if (csv)
+            std::fprintf(csv, "id,category,set,truth,candidate,stability,rockStability,flatSupport,centroidHeight,footprint,"
+                              "mirrorNormal,thinness,legs,score,asymmetry\n");
+        Manifest byEye;
+        if (!truthCsv.empty() && fs::exists(truthCsv)) byEye = readManifest(truthCsv);
         const auto t0 = std::chrono::steady_clock::now();
-        for (const auto& [id, e] : manifest) {
-            if (!e.up || (!only.empty() && !only.count(id))) continue;
-            ShapeLoadOptions o;
-            o.discoverSidecars = false;
-            const LoadedShape s = loadShape((fs::path(dir) / (id + ".off")).string(), o);
-            const UprightEstimate est = estimateUpright(s.shape.mesh);
-            if (csv)
-                for (const UprightCandidate& c : est.candidates)
-                    std::fprintf(csv, "%s,%s,%s,%s,%.6f,%.6f,%.6f,%.6f,%.6f\n", id.c_str(), e.category.c_str(),
-                                 e.up->toString().c_str(), c.up.toString().c_str(), c.stability, c.flatSupport,
-                                 c.centroidHeight, c.footprint, c.score);
-            const bool ok = est.up == *e.up;
-            right += ok, ++total;
-            auto& c = perCategory[e.category];
-            c.first += ok, ++c.second;
-            if (!ok) misses.push_back(id + " (" + e.category + "): " + est.up.toString() + " for " + e.up->toString());
+        for (const auto& [set, truth] : {std::pair<std::string, const Manifest*>{"manifest", &manifest}, {"by-eye", &byEye}}) {
+            std::map<std::string, std::pair<int, int>> perCategory;  // (right, total)
+            int right = 0, total = 0, uncertain = 0, uncertainWrong = 0;
+            std::vector<std::string> misses;
+            for (const auto& [id, e] : *truth) {
+                if (!e.up || (!only.empty() && !only.count(id))) continue;
+                ShapeLoadOptions o;
+                o.discoverSidecars = false;
+                const LoadedShape s = loadShape((fs::path(dir) / (id + ".off")).string(), o);
+                UprightHints hints;
+                if (skeleton && e.role == ShapeRole::Animal) hints.skeletonEnds = skeletonEndsForUpright(s.shape.mesh);
+                const UprightEstimate est = estimateUpright(s.shape.mesh, hints);
+                if (csv)
+                    for (const UprightCandidate& c : est.candidates)
+                        std::fprintf(csv, "%s,%s,%s,%s,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", id.c_str(),
+                                     e.category.c_str(), set.c_str(), e.up->toString().c_str(), c.up.toString().c_str(),
+                                     c.stability, c.rockStability, c.flatSupport, c.centroidHeight, c.footprint,
+                                     c.mirrorNormal, c.thinness, c.legs, c.score, est.asymmetry[c.up.axis]);
+                const bool ok = est.up == *e.up;
+                right += ok, ++total;
+                uncertain += est.uncertain(), uncertainWrong += est.uncertain() && !ok;
+                auto& c = perCategory[e.category];
+                c.first += ok, ++c.second;
+                if (!ok)
+                    misses.push_back(id + " (" + e.category + "): " + est.up.toString() + " for " + e.up->toString() +
+                                     " (confidence " + std::to_string(est.confidence).substr(0, 4) + ")");
+            }
+            if (!total) continue;
+            std::printf("upright suggestion, %s: %d of %d right (%.1f %%); %d flagged uncertain, %d of them wrong\n",
+                        set.c_str(), right, total, 100.0 * right / std::max(1, total), uncertain, uncertainWrong);
+            for (const auto& [c, v] : perCategory) std::printf("    %-10s %d/%d\n", c.c_str(), v.first, v.second);
+            for (const std::string& m : misses) std::printf("    miss %s\n", m.c_str());
         }
-        std::printf("upright suggestion: %d of %d right (%.1f %%) in %.1f s\n", right, total, 100.0 * right / std::max(1, total),
-                    since(t0));
-        for (const auto& [c, v] : perCategory) std::printf("    %-10s %d/%d\n", c.c_str(), v.first, v.second);
-        for (const std::string& m : misses) std::printf("    miss %s\n", m.c_str());
+        std::printf("(%.1f s%s)\n", since(t0), skeleton ? ", with the skeleton legs cue for animals" : "");
         if (csv) std::fclose(csv);
     }
 

@@ -1,5 +1,8 @@
 #include "annotate/AutoAnnotate.h"
 
+#include "annotate/AnimalSkeleton.h"
+#include "annotate/SkeletonEnds.h"
+
 #include "core/Error.h"
 #include "deform/SegmentAdjacency.h"
 #include "geometry/MeshTopology.h"
@@ -89,16 +92,26 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     if (options.role) a.role = *options.role;
     if (a.name.empty()) a.name = shape.name;
 
+    // 0. Skeleton for animals (the upright's legs cue and the rig below use it).
+    std::optional<Skeleton> skeleton;
+    if (a.role == ShapeRole::Animal && options.rig) {
+        const auto t = std::chrono::steady_clock::now();
+        skeleton = animalSkeleton(mesh, options.skeleton, &r.rigMessage);
+        r.skeletonSeconds = since(t);
+    }
+
     // 1. Upright.
     if (options.up) {
         r.up = *options.up;
     } else {
-        r.upright = estimateUpright(mesh);
+        UprightHints hints;
+        if (skeleton) hints.skeletonEnds = skeletonEndPoints(*skeleton);
+        r.upright = estimateUpright(mesh, hints);
         r.up = r.upright.up;
         r.upEstimated = true;
-        if (r.upright.margin < 0.05)
-            r.messages.push_back("upright " + r.up.toString() + " is uncertain (score margin " +
-                                 std::to_string(r.upright.margin) + "); check it or pass --up");
+        if (r.upright.uncertain())
+            r.messages.push_back("upright " + r.up.toString() + " is uncertain (confidence " + shortNumber(r.upright.confidence) +
+                                 ", score margin " + shortNumber(r.upright.margin) + "); check it or pass --up");
     }
     a.up = r.up;
 
@@ -148,41 +161,48 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     }
     const std::vector<int> ids = shape.segmentIds();
     r.segments = static_cast<int>(ids.size());
+    if (options.name && options.segment) {
+        const SegmentNames names = nameSegments(mesh, viaProxy ? transferFaceValues(full, shape.faceSegments, mesh) : shape.faceSegments,
+                                                a.role, r.up, skeleton ? &*skeleton : nullptr, a.category);
+        for (const auto& [id, n] : names.names) a.segments[id].name = n;
+        r.namingMethod = names.method;
+        // Suggestions: the head is salient (Section 6.3); bases get transferred labels.
+        if (options.suggest && a.role == ShapeRole::Animal && names.headSegment >= 0) {
+            a.segments[names.headSegment].salient = true;
+            r.salientSuggested.push_back(names.names.at(names.headSegment));
+        }
+    }
     for (int id : ids)
         if (!a.segments.count(id)) a.segments[id].name = "part-" + std::to_string(id);
+    if (options.suggest && a.role == ShapeRole::Base && options.segment && !options.labelReferences.empty()) {
+        r.labels = transferLabels(shape, options.labelReferences);
+        if (!r.labels.unmatched.empty()) {
+            std::string list;
+            for (const std::string& u : r.labels.unmatched) list += (list.empty() ? "" : ", ") + u;
+            r.messages.push_back("no labelled reference has segments named " + list + ": left at free/inf, label them by hand");
+        }
+    }
 
     // 3. Rig animals: MCF skeleton + bone heat.
     if (a.role == ShapeRole::Animal && options.rig) {
-        const TopologyReport topo = analyzeTopology(mesh);
-        if (!topo.watertight() || topo.components != 1) {
-            r.rigMessage = "no skeleton: the mean curvature flow needs a closed, manifold, single-component mesh; this one has " +
-                           std::to_string(topo.components) + " component(s), " + std::to_string(topo.boundaryEdges) +
-                           " boundary edge(s), " + std::to_string(topo.nonManifoldEdges + topo.nonManifoldVertices) +
-                           " non-manifold element(s) (close and join it first, e.g. with a remesher)";
-        } else {
+        if (skeleton) {
             try {
-                auto t1 = std::chrono::steady_clock::now();
-                const cgal::CurveSkeleton curve = cgal::meanCurvatureSkeleton(mesh);
-                MomentAccumulator m;
-                for (const Tri& t : mesh.faces) m.addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-                const Skeleton sk = skeletonFromCurve(curve, m.centroid(), mesh.bounds().diagonal().norm(), options.skeleton);
-                r.skeletonSeconds = since(t1);
-                t1 = std::chrono::steady_clock::now();
+                const auto t1 = std::chrono::steady_clock::now();
                 const cgal::SegmentOcclusion occlusion(mesh);
                 LbsDeformerSpec lbs;
-                lbs.skeleton = sk;
-                lbs.weights = boneHeatWeights(mesh, sk, [&](const Vec3& p, const Vec3& q) { return occlusion.blocked(p, q); });
+                lbs.skeleton = *skeleton;
+                lbs.weights = boneHeatWeights(mesh, *skeleton, [&](const Vec3& p, const Vec3& q) { return occlusion.blocked(p, q); });
                 if (viaProxy) lbs.weights = transferVertexRows(mesh, lbs.weights, full, true);
                 r.weightsSeconds = since(t1);
-                r.joints = sk.jointCount();
-                r.bones = sk.boneCount();
+                r.joints = skeleton->jointCount();
+                r.bones = skeleton->boneCount();
                 a.lbs = std::move(lbs);
                 a.ffd.reset();
                 r.rigged = true;
             } catch (const Error& e) {
-                r.rigMessage = std::string("no skeleton: ") + e.what();
+                r.rigMessage = std::string("no skeleton weights: ") + e.what();
             } catch (const std::exception& e) {
-                r.rigMessage = std::string("no skeleton: the skeletonisation failed (") + e.what() + ")";
+                r.rigMessage = std::string("no skeleton weights: the bone-heat solve failed (") + e.what() + ")";
             }
         }
         if (!r.rigged && !a.lbs && !a.ffd) {

@@ -14,8 +14,14 @@
 //     bone-heat skinning weights (BoneHeat.h), as the LBS deformer. The flow needs a
 //     closed, manifold, single-component mesh: otherwise rigging is skipped with a
 //     message saying why (the segmentation and upright are still produced).
-//  4. Annotations: name, role, up, one SegmentInfo per segment ("part-K"; bases: VDR
-//     label free/∞, the default; salience off — both for the user to refine).
+//  4. Annotations: name, role, up, one SegmentInfo per segment, named from the skeleton
+//     and the upright position (SegmentNaming.h: "leg-front-left", "seat", ...).
+//     Suggestions, written into the annotations and listed in the report for the user to
+//     accept or edit: animals get their head segment marked salient (the paper's
+//     salience, Section 6.3, is usually the face; the head is found on the skeleton);
+//     bases get VDR labels transferred by segment role from `labelReferences`
+//     (LabelTransfer.h; the CLI passes the default library's bases).
+// For animals the skeleton is computed before the upright, whose legs cue uses its ends.
 //
 // Very large meshes (more than maxDirectFaces): steps 1–3 run on a decimated proxy of
 // proxyFaces faces (proxy/MeshDecimation.h), and the segmentation and skinning weights
@@ -23,6 +29,8 @@
 // so time and memory stay bounded (a 2 M-face mesh did not finish in 15 minutes before).
 #include "annotate/BoneHeat.h"
 #include "annotate/CgalBackend.h"
+#include "annotate/LabelTransfer.h"
+#include "annotate/SegmentNaming.h"
 #include "annotate/SkeletonFromCurve.h"
 #include "annotate/UprightEstimate.h"
 #include "shape/Shape.h"
@@ -45,6 +53,9 @@ struct AnnotateOptions {
     SkeletonFromCurveOptions skeleton;
     int maxDirectFaces = 250000;  ///< above: annotate a decimated proxy (0: never)
     int proxyFaces = 100000;
+    bool name = true;                      ///< name the segments (else "part-K")
+    bool suggest = true;                   ///< salience (animals) and VDR labels (bases)
+    std::vector<const Shape*> labelReferences;  ///< labelled bases for label transfer
 };
 
 struct AnnotateReport {
@@ -61,6 +72,9 @@ struct AnnotateReport {
     double segmentSeconds = 0, skeletonSeconds = 0, weightsSeconds = 0;
     int proxyFaces = 0;              ///< faces of the proxy annotated instead of the mesh (0: none)
     double proxySeconds = 0;         ///< decimation + transfer back
+    std::string namingMethod;        ///< "skeleton", "position" or empty (not named)
+    std::vector<std::string> salientSuggested;  ///< names of segments suggested salient
+    LabelTransferReport labels;      ///< bases: the transferred VDR labels
     std::vector<std::string> messages;
 };
 
