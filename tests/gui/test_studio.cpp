@@ -540,10 +540,12 @@ private slots:
                 session.problem->baseProxy().mesh.faceCount() + session.problem->animalProxy().mesh.faceCount());
         QVERIFY(w_->sceneController()->previewShown());
         QVERIFY(w_->scene()->hasResult() && w_->scene()->resultVisible());
+        // The non-uniformity of the base scales (what E_df^b, Eq. 4, penalises): the range
+        // of their logarithms. A uniform scale of the whole base costs nothing.
         auto spread = [](const Configuration& c) {
-            double s = 0;
-            for (double x : c.baseScales) s = std::max(s, std::abs(std::log(x)));
-            return s;
+            double lo = 0, hi = 0;
+            for (double x : c.baseScales) lo = std::min(lo, std::log(x)), hi = std::max(hi, std::log(x));
+            return c.baseScales.empty() ? 0.0 : hi - lo;
         };
         qInfo("design: base scale spread %.4f (%zu scales, %zu pairs), E_df %g", spread(session.configuration),
               session.configuration.baseScales.size(), session.configuration.correspondence.size(),
@@ -557,7 +559,8 @@ private slots:
         ss->startNode = session.startNode;
         ss->weights = session.weights;
         ss->configuration = session.configuration;
-        for (std::size_t i = 0; i < ss->configuration.baseScales.size(); ++i) ss->configuration.baseScales[i] *= i % 2 ? 0.8 : 1.3;
+        // From the rest base (the search's φ(c) may already have moved it: BaseFit.h).
+        for (std::size_t i = 0; i < ss->configuration.baseScales.size(); ++i) ss->configuration.baseScales[i] = i % 2 ? 0.8 : 1.3;
         stretched->session = ss;
         QVERIFY(doc()->setResult(stretched));
         QVERIFY(!design->controlOutcome());  // a new result starts without control
@@ -572,8 +575,9 @@ private slots:
         qInfo("base control w=10: %d steps in %.1f ms, E_df %g", stiff.iterations, stiff.seconds * 1000, stiff.energy.total);
         qInfo("base scale spread: %.4f stretched, %.4f soft, %.4f stiff", spread(ss->configuration), spread(soft.phi),
               spread(stiff.phi));
-        QVERIFY(spread(stiff.phi) < spread(ss->configuration) - 0.01);
-        QVERIFY(spread(stiff.phi) <= spread(soft.phi) + 1e-9);
+        // The control continues from where the last slider value left the scales: the soft
+        // base (w = 0) adapts further to the animal, the stiff one (w = 10) pulls it back.
+        QVERIFY(spread(stiff.phi) < spread(soft.phi) - 1e-3);
         QVERIFY(stiff.preview.vertices != soft.preview.vertices);
         QVERIFY(w_->viewport()->grabImage() != softImage);
         QVERIFY(design->mergeControlButton()->isEnabled());

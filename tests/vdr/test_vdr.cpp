@@ -391,37 +391,53 @@ private slots:
     // replaced by it and loses its finite shell; claimed-but-unrealised pairs and
     // restricted parts relax nothing.
     void replacedSegmentsRelaxOnlyRealisedFiniteFreeParts() {
-        const zm::ZoneField z(zmtest::vdrUnitCube(), cubeLabels());
+        // Issue 14: a Finite Free part that the paired animal segment lies along *and*
+        // covers is replaced by it and loses its finite shell; a claimed-but-unrealised
+        // pair, a segment that touches only a corner of the part, and restricted parts
+        // relax nothing.
+        const zm::TriangleMesh cube = zmtest::vdrUnitCube();
+        const zm::ZoneField z(cube, cubeLabels());
         // Segments: 7 = the Finite Free side x = 1 (faces 6-7), 3 = the Infinite
         // Restricted top (faces 2-3), 0 = everything else.
         std::vector<int> faceSegments(12, 0);
         faceSegments[6] = faceSegments[7] = 7;
         faceSegments[2] = faceSegments[3] = 3;
-        auto query = [&](const std::vector<Vec3>& points) {
-            zm::ZoneQueryResult r;
-            z.evaluate(points, r);
-            return r;
+        struct Animal {
+            std::vector<Vec3> points;
+            std::vector<int> segments;
+            zm::ZoneQueryResult zones;
         };
-        // Three of four points of animal segment 10 within beta = 0.5 of x = 1, one beyond.
-        const std::vector<Vec3> along{{1.2, 0.5, 0.4}, {1.3, 0.4, 0.5}, {1.1, 0.6, 0.6}, {1.7, 0.5, 0.5}};
-        const std::vector<int> segment10(along.size(), 10);
-        zm::ZoneQueryResult r = query(along);
-        QCOMPARE(int(r.zone[3]), -1);  // beyond the shell: restricted by Eq. (1)
+        auto animal = [&](std::vector<Vec3> points) {
+            Animal a{std::move(points), {}, {}};
+            a.segments.assign(a.points.size(), 10);
+            z.evaluate(a.points, a.zones);
+            return a;
+        };
+        auto replaced = [&](const Animal& a, const std::vector<std::pair<int, int>>& pairs) {
+            return zm::replacedBaseSegments({a.points, a.segments, a.zones, cube.vertices, cube.faces, faceSegments, z.labels()},
+                                            pairs);
+        };
+        // Animal segment 10 along the side x = 1: points 0.2 off it, near the centroids of its
+        // two faces (1, 2/3, 1/3) and (1, 1/3, 2/3) (within beta = 0.5: they cover the side),
+        // and one 0.7 off (beyond the shell).
+        Animal along = animal({{1.2, 0.6, 0.35}, {1.2, 0.35, 0.6}, {1.2, 0.5, 0.5}, {1.7, 0.5, 0.5}});
+        QCOMPARE(int(along.zones.zone[3]), -1);  // beyond the shell: restricted by Eq. (1)
         const std::vector<std::pair<int, int>> legPair{{10, 7}};
-        const std::vector<int> replaced = zm::replacedBaseSegments(r, segment10, z.labels(), faceSegments, legPair);
-        QCOMPARE(replaced, std::vector<int>{7});
-        const auto relaxed = zm::labelsWithReplacedSegments(z.labels(), faceSegments, replaced);
+        const std::vector<int> r = replaced(along, legPair);
+        QCOMPARE(r, std::vector<int>{7});
+        const auto relaxed = zm::labelsWithReplacedSegments(z.labels(), faceSegments, r);
         QVERIFY(relaxed[6].infinite() && relaxed[6].zone == VdrLabel::Zone::Free);
         QCOMPARE(relaxed[2], z.labels()[2]);  // other faces unchanged
-        zm::rezone(r, relaxed);
-        for (std::size_t v = 0; v < along.size(); ++v) QCOMPARE(int(r.zone[v]), 1);
-        // Unrealised: only one of four points within the shell.
-        const std::vector<Vec3> beside{{1.2, 0.5, 0.4}, {1.7, 0.5, 0.5}, {1.8, 0.4, 0.5}, {1.9, 0.6, 0.5}};
-        QVERIFY(zm::replacedBaseSegments(query(beside), segment10, z.labels(), faceSegments, legPair).empty());
+        zm::rezone(along.zones, relaxed);
+        for (std::size_t v = 0; v < along.points.size(); ++v) QCOMPARE(int(along.zones.zone[v]), 1);
+        // Unrealised: most points beyond the shell.
+        QVERIFY(replaced(animal({{1.2, 0.5, 0.5}, {1.7, 0.5, 0.5}, {1.8, 0.4, 0.5}, {1.9, 0.6, 0.5}}), legPair).empty());
+        // Along the part but at one corner only: it does not cover the part (an ear at the
+        // top of a table leg).
+        QVERIFY(replaced(animal({{1.1, 0.95, 0.95}, {1.15, 0.9, 0.95}, {1.1, 0.95, 0.9}}), legPair).empty());
         // Not paired, or paired with a restricted part: nothing is replaced.
-        QVERIFY(zm::replacedBaseSegments(r, segment10, z.labels(), faceSegments, {{11, 7}}).empty());
-        const std::vector<Vec3> onTop{{0.5, 1.1, 0.5}, {0.4, 1.05, 0.5}};
-        QVERIFY(zm::replacedBaseSegments(query(onTop), std::vector<int>(2, 10), z.labels(), faceSegments, {{10, 3}}).empty());
+        QVERIFY(replaced(along, {{11, 7}}).empty());
+        QVERIFY(replaced(animal({{0.3, 1.1, 0.6}, {0.6, 1.1, 0.3}}), {{10, 3}}).empty());
     }
 
     void zonesFollowTheDeformation() {

@@ -36,7 +36,7 @@ public:
         animalRest_ = p.animalProxy().mesh.vertices;
         baseFaces_ = p.baseProxy().mesh.faces;
         animalFaces_ = p.animalProxy().mesh.faces;
-        animalVertexSegments_ = vertexSegments(p.animalProxy().mesh, p.animalProxy().faceSegments);
+        animalVertexSegments_ = vertexSegments(animalRest_.size(), animalFaces_, p.animalProxy().faceSegments);
         restHandles_ = deformer_.restHandles();
     }
 
@@ -198,8 +198,9 @@ private:
         zones_.evaluate(animalDeformed_, result_, /*reuseFaces=*/result_.size() == animalDeformed_.size());
         // The paired parts that the animal replaces lose their finite shells (ReplacedSegments.h).
         const std::vector<int>& baseSegments = problem_.baseProxy().faceSegments;
-        const std::vector<int> replaced = replacedBaseSegments(result_, animalVertexSegments_, zones_.labels(), baseSegments,
-                                                               phi_->correspondence);
+        const std::vector<int> replaced = replacedBaseSegments(
+            {animalDeformed_, animalVertexSegments_, result_, baseDeformed_, baseFaces_, baseSegments, zones_.labels()},
+            phi_->correspondence);
         if (!replaced.empty()) rezone(result_, labelsWithReplacedSegments(zones_.labels(), baseSegments, replaced));
         haveZones_ = true;
     }

@@ -465,8 +465,11 @@ std::vector<VdrLabel> effectiveBaseLabels(const MergeInputs& in) {
         if (k >= in.animalFaceSegments.size() || in.correspondences[k].empty()) continue;
         ZoneQueryResult q;
         zones.evaluate(in.animals[k].vertices, q);
-        const std::vector<int> r = replacedBaseSegments(q, vertexSegments(in.animals[k], in.animalFaceSegments[k]),
-                                                        in.baseFaceLabels, in.baseFaceSegments, in.correspondences[k]);
+        const std::vector<int> segments =
+            vertexSegments(in.animals[k].vertices.size(), in.animals[k].faces, in.animalFaceSegments[k]);
+        const std::vector<int> r = replacedBaseSegments(
+            {in.animals[k].vertices, segments, q, in.base.vertices, in.base.faces, in.baseFaceSegments, in.baseFaceLabels},
+            in.correspondences[k]);
         replaced.insert(replaced.end(), r.begin(), r.end());
     }
     return labelsWithReplacedSegments(in.baseFaceLabels, in.baseFaceSegments, replaced);

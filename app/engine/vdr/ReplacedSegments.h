@@ -25,15 +25,29 @@
 namespace zm {
 
 /// The segment of every vertex (that of the first face using it; -1 for none).
-std::vector<int> vertexSegments(const TriangleMesh& mesh, const std::vector<int>& faceSegments);
+std::vector<int> vertexSegments(std::size_t vertexCount, const std::vector<Tri>& faces, const std::vector<int>& faceSegments);
+
+/// The two shapes as the rule reads them: positions and per-vertex segments, and the zone
+/// query of the animal's vertices against the base's labels.
+struct ReplacementInputs {
+    const std::vector<Vec3>& animalVertices;
+    const std::vector<int>& animalVertexSegments;
+    const ZoneQueryResult& animalZones;
+    const std::vector<Vec3>& baseVertices;
+    const std::vector<Tri>& baseFaces;
+    const std::vector<int>& baseFaceSegments;
+    const std::vector<VdrLabel>& labels;
+};
 
 /// The Finite Free base segments of `pairs` (animal id, base id) that the animal replaces:
-/// at least `minFraction` of the paired animal segment's vertices have their closest base
-/// face in that segment and lie inside the base or within its free distance β.
-/// `animal` is the zone query of the animal's vertices against `labels`.
-std::vector<int> replacedBaseSegments(const ZoneQueryResult& animal, const std::vector<int>& animalVertexSegments,
-                                      const std::vector<VdrLabel>& labels, const std::vector<int>& baseFaceSegments,
-                                      const std::vector<std::pair<int, int>>& pairs, double minFraction = 0.5);
+/// (a) at least `minFraction` of the paired animal segment's vertices have their closest
+/// base face in that segment and lie inside the base or within its free distance β, and
+/// (b) the animal segment covers the part: at least `minFraction` of the part's faces have
+/// their centroid within β of one of its vertices — a horse's leg along a chair leg replaces it, a
+/// teddy's ear at the top of a table leg does not (measured: without (b) the suite's real
+/// tables paired an ear or a snout with one leg, freeing the whole leg's shell).
+std::vector<int> replacedBaseSegments(const ReplacementInputs& in, const std::vector<std::pair<int, int>>& pairs,
+                                      double minFraction = 0.5);
 
 /// `labels` with every Finite Free face of the `replaced` segments made Infinite Free.
 std::vector<VdrLabel> labelsWithReplacedSegments(const std::vector<VdrLabel>& labels, const std::vector<int>& faceSegments,
