@@ -6,6 +6,8 @@
 
 #include "core/Error.h"
 #include "io/AtomicFile.h"
+#include "run/DesignRun.h"
+#include "run/SearchSummary.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,14 +50,6 @@ void onInterrupt(int) {
     ::alarm(1);
 }
 
-std::string segmentName(const Shape& s, int id) {
-    auto it = s.annotations.segments.find(id);
-    return it == s.annotations.segments.end() || it->second.name.empty() ? "segment " + std::to_string(id) : it->second.name;
-}
-
-nlohmann::ordered_json number(double v) {
-    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json("inf");
-}
 }  // namespace
 
 void installInterruptHandler(const char* command) {
@@ -93,19 +87,20 @@ DesignSetup prepareDesign(const ArgParser& p, bool allowSeveralAnimals) {
     if (!p.has("base") || !p.has("animal")) throw UsageError("", "--base SHAPE and --animal SHAPE are required");
     if (p.values("animal").size() > 1 && !allowSeveralAnimals)
         throw UsageError("", "this command takes one --animal (zoomorph design accepts several)");
-    ProblemOptions problemOptions;
-    problemOptions.baseProxyFaces = problemOptions.animalProxyFaces = static_cast<int>(p.number("proxy-faces", 3000, 0, 1e7));
-    // Reproducible optimisation: every evaluation independent of the previous one.
-    problemOptions.deformerParameters["warm-start"] = 0;
     DesignSetup s;
+    s.request.proxyFaces = static_cast<int>(p.number("proxy-faces", DesignDefaults::kProxyFaces, 0, 1e7));
+    s.request.optimizer = optimizerOptionsFrom(p);
     s.base = resolveShapeArgument(p.value("base"), {p.value("base-seg"), ""});
     s.animal = resolveShapeArgument(p.values("animal")[0], {p.value("animal-seg"), ""});
     for (std::size_t k = 1; k < p.values("animal").size(); ++k) s.moreAnimals.push_back(resolveShapeArgument(p.values("animal")[k]));
-    s.problemOptions = problemOptions;
+    s.request.base = s.base.shape;
+    s.request.baseId = s.base.meshPath;
+    s.request.animals.push_back({s.animal.shape, s.animal.meshPath, {}});
+    for (const LoadedShape& a : s.moreAnimals) s.request.animals.push_back({a.shape, a.meshPath, {}});
     s.host = std::make_unique<PluginHost>();
     loadPlugins(*s.host, p.values("plugin-path"));
     std::cerr << "[prepare] " << s.base.shape.name << " + " << s.animal.shape.name << "\n";
-    s.problem = std::make_unique<DesignProblem>(s.base.shape, s.animal.shape, problemOptions);
+    s.problem = prepareDesignProblem(s.request);
     return s;
 }
 
@@ -116,80 +111,8 @@ void printOptimizerProgress(const OptimizerProgress& pr) {
         std::cerr << "\r[search] " << pr.step << "/" << pr.steps << " nodes  E = " << pr.bestEnergy << "   " << std::flush;
 }
 
-nlohmann::ordered_json energyJson(const EnergyBreakdown& e) {
-    nlohmann::ordered_json j;
-    j["total"] = number(e.total);
-    for (const TermValue& t : e.terms) j["terms"][t.id] = {{"value", number(t.value)}, {"weight", t.weight}, {"disabled", t.disabled}};
-    return j;
-}
-
 nlohmann::ordered_json correspondenceJson(const std::vector<std::pair<int, int>>& pairs, const DesignProblem& problem) {
-    nlohmann::ordered_json j = nlohmann::ordered_json::array();
-    for (const auto& [a, b] : pairs)
-        j.push_back({{"animal", a}, {"animalName", segmentName(problem.animal(), a)}, {"base", b}, {"baseName", segmentName(problem.base(), b)}});
-    return j;
-}
-
-nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const DesignProblem& problem,
-                                  const EnergyWeights& weights, int top) {
-    nlohmann::ordered_json j;
-    j["method"] = "correspondence tree search (Section 7.1) with rigid placements as extra roots";
-    j["nodes"] = r.nodes.size();
-    j["expanded"] = r.expanded;
-    j["pruned"] = r.pruned;
-    j["budgetExhausted"] = r.budgetExhausted;
-    j["seconds"] = r.seconds;
-    j["deformationNormalizer"] = r.deformationNormalizer;
-    j["turns"] = r.turns;
-    auto symmetry = [](const BilateralSymmetry& s) {
-        nlohmann::ordered_json o;
-        o["symmetric"] = s.symmetric();
-        o["normalAxis"] = s.normalAxis;
-        o["coverage"] = s.coverage;
-        return o;
-    };
-    j["animalSymmetry"] = symmetry(r.animalSymmetry);
-    j["baseSymmetry"] = symmetry(r.baseSymmetry);
-    std::vector<int> order(r.nodes.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return r.nodes[a].total(weights) < r.nodes[b].total(weights); });
-    nlohmann::ordered_json best = nlohmann::ordered_json::array();
-    for (int k = 0; k < std::min<int>(top, static_cast<int>(order.size())); ++k) {
-        const CorrespondenceNode& n = r.nodes[order[k]];
-        nlohmann::ordered_json o;
-        o["node"] = order[k];
-        o["kind"] = n.placement ? "placement" : (n.pairs.empty() ? "root" : "correspondence");
-        o["turn"] = n.turn;
-        o["animalScale"] = n.phi.animalScale;
-        o["total"] = number(n.total(weights));
-        for (const TermValue& t : n.terms) o["terms"][t.id] = number(t.value);
-        o["correspondence"] = correspondenceJson(n.pairs, problem);
-        best.push_back(o);
-    }
-    j["best"] = best;
-    return j;
-}
-
-nlohmann::ordered_json qualityJson(const DesignQuality& q) {
-    auto orNull = [](double v) { return std::isnan(v) ? nlohmann::ordered_json() : nlohmann::ordered_json(v); };
-    nlohmann::ordered_json j;
-    j["animalKept"] = q.animalKept;
-    j["salientKept"] = orNull(q.salientKept);
-    j["coincidence"] = q.coincidence;
-    j["intrusion"] = q.intrusion;
-    j["stands"] = q.stands;
-    j["standMargin"] = number(q.standMargin);
-    j["standMarginRelative"] = number(q.standMarginRelative);
-    j["supportPoints"] = q.supportPoints;
-    j["pieces"] = q.pieces;
-    j["closed"] = q.closed;
-    j["manifold"] = q.manifold;
-    j["normalDeviationP90Degrees"] = orNull(q.normalDeviationP90Degrees);
-    j["normalDeviationFaces"] = q.normalDeviationFaces;
-    j["newSurfaceFraction"] = q.newSurfaceFraction;
-    j["voxelSize"] = q.voxelSize;
-    j["seconds"] = q.seconds;
-    return j;
+    return segmentPairsJson(namedPairs(problem, pairs));
 }
 
 void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j) {
@@ -197,12 +120,14 @@ void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j) {
     writeFileAtomically(path, [&](std::ostream& out) { out << text; });
 }
 
-void applyPose(const ArgParser& p, const DesignProblem& problem, OptimizerOptions& options) {
-    if (!p.has("pose")) return;
+std::map<int, Vec3> posePins(const ArgParser& p, const DesignProblem& problem) {
+    std::map<int, Vec3> pins;
+    if (!p.has("pose")) return pins;
     const Configuration pose = readConfigurationFor(p.value("pose"), problem);
     if (pose.pinnedHandles.empty())
         throw UsageError("", "option --pose: " + p.value("pose") + " pins no handles (list them in \"pinnedHandles\")");
-    for (int h : pose.pinnedHandles) options.pinnedHandles[h] = pose.animalHandles[h];
+    for (int h : pose.pinnedHandles) pins[h] = pose.animalHandles[h];
+    return pins;
 }
 
 Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem) {

@@ -1,12 +1,14 @@
 #pragma once
 // What `zoomorph design`, `search` and `refine` share: the common options, loading the
-// pair into a DesignProblem, and the JSON pieces of their reports (docs/cli.md).
+// pair into an engine DesignRequest (run/DesignRequest.h) and its DesignProblem, and
+// writing their reports (the JSON pieces are the engine's, run/DesignReportJson.h).
 #include "ArgParser.h"
 
 #include "energy/DesignProblem.h"
 #include "optimize/DesignOptimizer.h"
 #include "pluginhost/PluginHost.h"
-#include "quality/DesignQuality.h"
+#include "run/DesignReportJson.h"
+#include "run/DesignRequest.h"
 #include "shape/ShapeIO.h"
 
 #include <nlohmann/json.hpp>
@@ -26,11 +28,12 @@ OptimizerOptions optimizerOptionsFrom(const ArgParser& p);
 struct DesignSetup {
     LoadedShape base, animal;
     std::vector<LoadedShape> moreAnimals;  ///< the second and later --animal (design only)
-    ProblemOptions problemOptions;
     std::unique_ptr<PluginHost> host;
-    std::unique_ptr<DesignProblem> problem;
+    /// The shapes (ids: their mesh paths), --proxy-faces and the optimizer options.
+    DesignRequest request;
+    std::shared_ptr<const DesignProblem> problem;  ///< the first animal's, prepared by the engine
 };
-/// Loads both shapes and the plugins and prepares the problem; throws with the file named.
+/// Loads the shapes and the plugins and prepares the problem; throws with the file named.
 /// Several --animal values are accepted only with allowSeveralAnimals.
 DesignSetup prepareDesign(const ArgParser& p, bool allowSeveralAnimals = false);
 
@@ -45,18 +48,12 @@ void markWritingOutputs();
 /// Prints search and refinement progress on stderr.
 void printOptimizerProgress(const OptimizerProgress& progress);
 
-nlohmann::ordered_json energyJson(const EnergyBreakdown& e);
 /// The correspondence with segment names, e.g. [{"animal": 4, "animalName": "leg-front-left", ...}].
 nlohmann::ordered_json correspondenceJson(const std::vector<std::pair<int, int>>& pairs, const DesignProblem& problem);
-/// Summary of the search: nodes, pruned, D_m, symmetry, timings, the `top` best nodes.
-nlohmann::ordered_json searchJson(const CorrespondenceSearchResult& r, const DesignProblem& problem,
-                                  const EnergyWeights& weights, int top);
-/// The report's "quality" section (NaN figures, e.g. salientKept without salient faces, as null).
-nlohmann::ordered_json qualityJson(const DesignQuality& q);
 void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j);
-/// --pose PHI.json: the handles PHI pins ("pinnedHandles") at PHI's positions. Throws
-/// UsageError when PHI pins none.
-void applyPose(const ArgParser& p, const DesignProblem& problem, OptimizerOptions& options);
+/// --pose PHI.json: the handles PHI pins ("pinnedHandles") at PHI's positions (the first
+/// animal's pins). Throws UsageError when PHI pins none.
+std::map<int, Vec3> posePins(const ArgParser& p, const DesignProblem& problem);
 /// Reads a configuration and checks it fits the problem (handle and scale counts).
 Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem);
 

@@ -7,8 +7,9 @@
 
 #include "core/Error.h"
 #include "optimize/BaseShapeControl.h"
+#include "run/RefineFrom.h"
+#include "run/SearchSummary.h"
 
-#include <chrono>
 #include <iostream>
 
 namespace zm::cli {
@@ -26,7 +27,7 @@ int runSearch(const Args& args) {
     const int top = static_cast<int>(p.number("top", 10, 0, 1e6));
     installInterruptHandler("search");
     DesignSetup setup = prepareDesign(p);
-    applyPose(p, *setup.problem, options);
+    options.pinnedHandles = posePins(p, *setup.problem);
     DesignOptimizer optimizer(*setup.problem, *setup.host, options);
     const CorrespondenceSearchResult r = optimizer.searchCorrespondence(printOptimizerProgress, &gInterrupted);
     std::cerr << "\n";
@@ -58,7 +59,7 @@ int runSearch(const Args& args) {
         j["configuration"] = p.value("output");
         j["energy"] = energyJson(optimizer.pool()[0].evaluate(best.phi, options.weights));
         j["correspondence"] = correspondenceJson(best.pairs, *setup.problem);
-        j["search"] = searchJson(r, *setup.problem, options.weights, top);
+        j["search"] = searchReportJson(summariseSearch(r, *setup.problem, options.weights, top));
         writeJsonFile(p.value("report"), j);
     }
     return kExitOk;
@@ -103,15 +104,8 @@ int runRefine(const Args& args) {
         }
         return kExitOk;
     }
-    OptimizerResult r;
-    r.searched = start;
-    r.searchedEnergy = optimizer.pool()[0].evaluate(start, options.weights);
-    if (!r.searchedEnergy.valid())
-        throw InputError(p.value("configuration"), "the starting configuration has infinite energy (an invalid animal deformation)");
-    const auto t0 = std::chrono::steady_clock::now();
-    r.refined = optimizer.refine(start, r, printOptimizerProgress, &gInterrupted);
-    r.refineSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.refinedEnergy = optimizer.pool()[0].evaluate(r.refined, options.weights);
+    const OptimizerResult r = refineFrom(optimizer, start, options.weights, printOptimizerProgress, &gInterrupted,
+                                         p.value("configuration"));
     markWritingOutputs();
     writeConfiguration(p.value("output"), r.refined);
     std::cerr << "\n[refine] E " << r.searchedEnergy.total << " -> " << r.refinedEnergy.total << " in " << r.generations

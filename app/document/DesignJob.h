@@ -1,9 +1,9 @@
 #pragma once
-// "Run design" off the GUI thread, the same pipeline as `zoomorph design`: the engine's
-// DesignProblem and DesignOptimizer (correspondence/placement search, CMA-ES refinement),
-// the full-resolution deformation of both shapes with the refined configuration, the
-// removals and volumetric merge (mergeVolumetric), loose-fragment removal and the
-// printability report. The outcome is a DesignResult for the document.
+// "Run design" off the GUI thread: the engine's DesignRun (run/DesignRun.h), the very
+// pipeline and defaults of `zoomorph design` (search, refinement, full-resolution
+// deformation, further animals, removals and merge, loose fragments, printability,
+// quality). document/DesignRunAdapter.h translates the request and the outcome; the
+// result is a DesignResult for the document, carrying the engine's report.
 //
 // Progress: per stage and per refinement generation (percent + text); the best energy of
 // every generation so far is in `history()` for a live plot. Cancel sets the engine's
@@ -11,8 +11,8 @@
 // `finished(Cancelled)` at once and the worker's late result is dropped. Every engine or
 // plugin failure becomes `finished(Failed)` with its message.
 //
-// Pause: the worker stops at its next safe point — after a batch of search nodes or a
-// CMA-ES generation, between merge stages — and waits there without evaluating anything
+// Pause (the engine's RunControl): the worker stops at its next safe point — after a batch
+// of search nodes or a CMA-ES generation, between merge stages — and waits there without evaluating anything
 // until resume() (it continues from the same state: the same seed gives the same design
 // as a run never paused, as long as the search's 60 s time budget is not the limit) or
 // cancel(). Several animals (Fig. 19a, DesignRequest::moreAnimals): each later animal is
@@ -22,12 +22,13 @@
 #include "document/DesignSession.h"
 #include "document/EnergyJob.h"
 
+#include "run/DesignRequest.h"
+#include "run/RunControl.h"
+
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 
-#include <atomic>
-#include <condition_variable>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -46,7 +47,7 @@ struct DesignRequest {
     zm::Shape base, animal;
     QString baseId, animalId;     ///< project ids, copied into the result
     EnergyWeights weights;
-    int proxyFaces = 3000;        ///< proxies of both shapes (ProblemOptions)
+    int proxyFaces = zm::DesignDefaults::kProxyFaces;  ///< proxies of both shapes (ProblemOptions)
     int generations = 150;        ///< refinement generations at most
     std::uint64_t seed = 1;
     int threads = 2;
@@ -58,7 +59,7 @@ struct DesignRequest {
     int startNode = -1;
     std::optional<Configuration> mergeOnly;
     std::vector<int> removeBaseSegments;  ///< base segments the user removes (MergeInputs)
-    bool automaticRemovals = false;       ///< the three conditions of Sec. 7.3
+    bool automaticRemovals = zm::DesignDefaults::kAutomaticRemovals;  ///< the three conditions of Sec. 7.3
     /// Pose constraints (Section 9): animal handles held at these positions (base frame)
     /// in the search and the refinement of the first animal.
     std::map<int, zm::Vec3> pinnedHandles;
@@ -108,15 +109,9 @@ signals:
 
 private:
     struct Shared {
-        std::atomic<bool> cancel{false};
-        mutable std::mutex mutex;  // history, the pause state
+        zm::RunControl control;    // cancel, pause, safe points
+        mutable std::mutex mutex;  // history
         std::vector<double> history;
-        std::condition_variable wake;
-        bool pause = false, waiting = false;
-        long long steps = 0;
-        /// At a safe point: counts it and waits while paused (until resume or cancel).
-        void checkpoint();
-        void setPaused(bool on);
     };
     std::shared_ptr<PluginService> plugins_;
     std::unique_ptr<QFutureWatcher<DesignJobResult>> watcher_;

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace zm::doc {
@@ -49,6 +50,11 @@ struct DesignResult {
     std::vector<AnimalReport> animals;
     /// Pose constraints the refinement held (handle index → position, base frame).
     std::vector<std::pair<int, zm::Vec3>> pins;
+    /// The engine's structured report of the run (run/DesignReport.h) as the JSON that
+    /// `zoomorph design --report` writes (run/DesignReportJson.h), stored as it is in the
+    /// project file; empty in results saved before it existed. designReport() (document/
+    /// DesignReportOf.h) reads it back.
+    std::string reportJson;
     /// The problem, cached search and configuration behind it (not in the project file:
     /// null after reopening). Used by re-selection, "Refine from this" and base control.
     std::shared_ptr<DesignSession> session;

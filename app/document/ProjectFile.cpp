@@ -154,6 +154,9 @@ QJsonObject resultToJson(const DesignResult& r) {
     if (!r.quality.isEmpty()) o.insert(QStringLiteral("quality"), r.quality);
     if (!r.animals.empty()) o.insert(QStringLiteral("animals"), animalsToJson(r.animals));
     if (!r.pins.empty()) o.insert(QStringLiteral("pins"), pinsToJson(r.pins));
+    // The engine's design report, the same JSON as `zoomorph design --report` (kept as it is).
+    const QJsonDocument report = QJsonDocument::fromJson(QByteArray::fromStdString(r.reportJson));
+    if (report.isObject()) o.insert(QStringLiteral("report"), report.object());
     QJsonObject mesh;
     mesh.insert(QStringLiteral("vertexCount"), r.mesh.vertexCount());
     mesh.insert(QStringLiteral("faceCount"), r.mesh.faceCount());
@@ -436,6 +439,10 @@ std::shared_ptr<const DesignResult> resultFromJson(const Reader& r, const QJsonO
     if (o.contains(QStringLiteral("animals")))
         res->animals = animalsFromJson(r, o.value(QStringLiteral("animals")), at(path, QStringLiteral("animals")), ids);
     if (o.contains(QStringLiteral("pins"))) res->pins = pinsFromJson(r, o.value(QStringLiteral("pins")), at(path, QStringLiteral("pins")));
+    if (o.contains(QStringLiteral("report"))) {
+        const QJsonObject report = r.object(o.value(QStringLiteral("report")), at(path, QStringLiteral("report")));
+        res->reportJson = QJsonDocument(report).toJson(QJsonDocument::Compact).toStdString();
+    }
 
     const QString mp = at(path, QStringLiteral("mesh"));
     const QJsonObject mesh = r.object(o.value(QStringLiteral("mesh")), mp);

@@ -29,9 +29,11 @@ zm_engine_module(merge    DEPENDS zm_vdr zm_deform PRIVATE_DEPENDS OpenVDB::open
 zm_engine_module(energy   DEPENDS zm_deform zm_vdr zm_proxy zm_raster zm_pluginhost PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 # Design-quality figures of a finished design (issue 14): the merge's inputs vs its result.
 zm_engine_module(quality  DEPENDS zm_merge zm_vdr)
+# One design end to end (run/DesignRun.h): what `zoomorph design` and the studio's Run design share.
+zm_engine_module(run      DEPENDS zm_optimize zm_merge zm_quality nlohmann_json::nlohmann_json)
 
 add_library(zm_engine INTERFACE)
-target_link_libraries(zm_engine INTERFACE zm_geometry zm_io zm_shape zm_raster zm_volume zm_library zm_deform zm_vdr zm_proxy zm_pluginhost zm_energy zm_optimize zm_merge zm_quality)
+target_link_libraries(zm_engine INTERFACE zm_geometry zm_io zm_shape zm_raster zm_volume zm_library zm_deform zm_vdr zm_proxy zm_pluginhost zm_energy zm_optimize zm_merge zm_quality zm_run)
 
 # Shape library and suggestion (issue 3): shape graphs + walk kernel, the indexed library
 # (SQLite), automatic annotation (CGAL SDF segmentation, MCF skeleton, bone heat).

@@ -104,7 +104,7 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     proxyFaces_->setObjectName(QStringLiteral("proxyFaces"));
     proxyFaces_->setRange(200, 50000);
     proxyFaces_->setSingleStep(500);
-    proxyFaces_->setValue(2000);
+    proxyFaces_->setValue(zm::DesignDefaults::kProxyFaces);  // the design's one default, as `zoomorph design`
     proxyFaces_->setToolTip(tr("Faces of the decimated proxies the energy is computed on (both shapes)"));
     form->addRow(tr("Proxy faces:"), proxyFaces_);
     ev->addLayout(form);
@@ -233,6 +233,7 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     auto* rmv = new QVBoxLayout(removals);
     automaticRemovals_ = new QCheckBox(tr("Remove covered base segments automatically"), removals);
     automaticRemovals_->setObjectName(QStringLiteral("automaticRemovals"));
+    automaticRemovals_->setChecked(zm::DesignDefaults::kAutomaticRemovals);  // on, as in `zoomorph design`
     automaticRemovals_->setToolTip(tr("Remove a base segment when the animal segment on it covers it, no gash is revealed and "
                                       "its neighbours are overlapped; every decision is written to the Log"));
     rmv->addWidget(automaticRemovals_);

@@ -1,0 +1,53 @@
+#include "run/SearchSummary.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace zm {
+
+namespace {
+SymmetryReport symmetryReport(const BilateralSymmetry& s) { return {s.symmetric(), s.normalAxis, s.coverage}; }
+
+SearchNodeReport nodeReport(const CorrespondenceSearchResult& r, int index, const DesignProblem& problem,
+                            const EnergyWeights& weights) {
+    const CorrespondenceNode& n = r.nodes[index];
+    SearchNodeReport o;
+    o.node = index;
+    o.kind = n.placement ? "placement" : (n.pairs.empty() ? "root" : "correspondence");
+    o.turn = n.turn;
+    o.animalScale = n.phi.animalScale;
+    o.total = n.total(weights);
+    for (const TermValue& t : n.terms) o.terms.emplace_back(t.id, t.value);
+    o.correspondence = namedPairs(problem, n.pairs);
+    return o;
+}
+}  // namespace
+
+std::vector<SegmentPair> namedPairs(const DesignProblem& problem, const std::vector<std::pair<int, int>>& pairs) {
+    std::vector<SegmentPair> out;
+    for (const auto& [a, b] : pairs) out.push_back({a, b, problem.animal().segmentName(a), problem.base().segmentName(b)});
+    return out;
+}
+
+SearchReport summariseSearch(const CorrespondenceSearchResult& r, const DesignProblem& problem, const EnergyWeights& weights,
+                             int top) {
+    SearchReport s;
+    s.method = "correspondence tree search (Section 7.1) with rigid placements as extra roots";
+    s.nodes = r.nodes.size();
+    s.expanded = r.expanded;
+    s.pruned = r.pruned;
+    s.budgetExhausted = r.budgetExhausted;
+    s.seconds = r.seconds;
+    s.deformationNormalizer = r.deformationNormalizer;
+    s.turns = r.turns;
+    s.animalSymmetry = symmetryReport(r.animalSymmetry);
+    s.baseSymmetry = symmetryReport(r.baseSymmetry);
+    std::vector<int> order(r.nodes.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return r.nodes[a].total(weights) < r.nodes[b].total(weights); });
+    for (int k = 0; k < std::min<int>(top, static_cast<int>(order.size())); ++k)
+        s.best.push_back(nodeReport(r, order[k], problem, weights));
+    return s;
+}
+
+}  // namespace zm
