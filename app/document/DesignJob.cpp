@@ -32,7 +32,7 @@ QStringList problemLines(const PluginHost& host) {
 constexpr int kPrepare = 2, kSearch = 10, kRefine = 30, kDeform = 75, kMore = 78, kMerge = 80, kDone = 100;
 
 /// The text of a refinement that starts from a given configuration.
-QString refineStartText(const DesignRequest& request) {
+QString refineStartText(const DesignJobRequest& request) {
     if (request.fromPose)
         return QCoreApplication::translate("zm::doc::DesignJob", "Refining from the pose (%n pinned handle(s))…", nullptr,
                                            static_cast<int>(request.pinnedHandles.size()));
@@ -40,7 +40,7 @@ QString refineStartText(const DesignRequest& request) {
 }
 
 /// Percent and text of an engine progress report; -1: the bar stays where it is.
-std::pair<int, QString> progressOf(const DesignProgress& p, const DesignRequest& request) {
+std::pair<int, QString> progressOf(const DesignProgress& p, const DesignJobRequest& request) {
     using Stage = DesignProgress::Stage;
     const QString animal = p.animal > 0 ? QStringLiteral(" (%1)").arg(QString::fromStdString(p.animalName)) : QString();
     const int steps = std::max(1, p.steps);
@@ -74,7 +74,7 @@ std::pair<int, QString> progressOf(const DesignProgress& p, const DesignRequest&
 
 template <typename SharedT>
 void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> plugins, std::shared_ptr<SharedT> shared,
-            const DesignRequest& request) {
+            const DesignJobRequest& request) {
     DesignJobResult out;
     const auto t0 = std::chrono::steady_clock::now();
     auto onProgress = [&](const DesignProgress& p) {
@@ -161,7 +161,7 @@ bool DesignJob::isWaiting() const { return shared_->control.waiting(); }
 
 long long DesignJob::steps() const { return shared_->control.steps(); }
 
-bool DesignJob::start(DesignRequest request) {
+bool DesignJob::start(DesignJobRequest request) {
     if (running_) return false;
     running_ = true;
     paused_ = false;

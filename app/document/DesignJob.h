@@ -15,7 +15,7 @@
 // of search nodes or a CMA-ES generation, between merge stages — and waits there without evaluating anything
 // until resume() (it continues from the same state: the same seed gives the same design
 // as a run never paused, as long as the search's 60 s time budget is not the limit) or
-// cancel(). Several animals (Fig. 19a, DesignRequest::moreAnimals): each later animal is
+// cancel(). Several animals (Fig. 19a, DesignJobRequest::moreAnimals): each later animal is
 // searched and refined against the base the earlier ones left (base scales frozen, base
 // segments already paired excluded), as `zoomorph design --animal A --animal B` does.
 #include "document/DesignResult.h"
@@ -38,12 +38,12 @@
 namespace zm::doc {
 
 /// A further animal of a design with several animals.
-struct DesignAnimal {
+struct DesignJobAnimal {
     zm::Shape shape;
     QString id;  ///< project id, copied into the report
 };
 
-struct DesignRequest {
+struct DesignJobRequest {
     zm::Shape base, animal;
     QString baseId, animalId;     ///< project ids, copied into the result
     EnergyWeights weights;
@@ -66,7 +66,7 @@ struct DesignRequest {
     /// With `session`: refine the session's configuration with the pinned handles moved
     /// to their positions ("Refine from this pose") instead of a search node.
     bool fromPose = false;
-    std::vector<DesignAnimal> moreAnimals;  ///< designed after the first, in this order
+    std::vector<DesignJobAnimal> moreAnimals;  ///< designed after the first, in this order
 };
 
 struct DesignJobResult {
@@ -84,7 +84,7 @@ public:
     ~DesignJob() override;
 
     /// Starts the design; false when one is already running.
-    bool start(DesignRequest request);
+    bool start(DesignJobRequest request);
     void cancel();
     bool isRunning() const { return running_; }
     /// Asks the worker to stop at its next safe point; false when nothing runs or it is

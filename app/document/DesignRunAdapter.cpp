@@ -55,7 +55,7 @@ AnimalReport animalReportOf(const AnimalDesignReport& a) {
 }
 
 /// The first animal's start when the request continues a session.
-void continueSession(const DesignRequest& request, zm::DesignRequest& r) {
+void continueSession(const DesignJobRequest& request, zm::DesignRequest& r) {
     const DesignSession& s = *request.session;
     if (!s.problem || !s.search) throw UsageError("the design session has no problem or search");
     r.problem = s.problem;
@@ -85,12 +85,12 @@ void continueSession(const DesignRequest& request, zm::DesignRequest& r) {
 }
 }  // namespace
 
-zm::DesignRequest engineRequest(const DesignRequest& request) {
+zm::DesignRequest engineRequest(const DesignJobRequest& request) {
     zm::DesignRequest r;
     r.base = request.base;
     r.baseId = request.baseId.toStdString();
     r.animals.push_back({request.animal, request.animalId.toStdString(), request.pinnedHandles});
-    for (const DesignAnimal& a : request.moreAnimals) r.animals.push_back({a.shape, a.id.toStdString(), {}});
+    for (const DesignJobAnimal& a : request.moreAnimals) r.animals.push_back({a.shape, a.id.toStdString(), {}});
     r.proxyFaces = request.proxyFaces;
     r.optimizer.seed = request.seed;
     r.optimizer.threads = request.threads;
@@ -113,7 +113,7 @@ QStringList removalLines(const zm::DesignReport& report) {
     return out;
 }
 
-std::shared_ptr<DesignResult> designResultFrom(const zm::DesignOutcome& outcome, const DesignRequest& request) {
+std::shared_ptr<DesignResult> designResultFrom(const zm::DesignOutcome& outcome, const DesignJobRequest& request) {
     const zm::DesignReport& report = outcome.report;
     auto result = std::make_shared<DesignResult>();
     result->baseId = request.baseId;

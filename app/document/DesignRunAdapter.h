@@ -13,9 +13,9 @@ namespace zm::doc {
 /// The engine request of a studio request: a new design, or (with `session`) "Refine from
 /// this" (a search node), "Refine from this pose" or base-shape control ("Merge this shape").
 /// Throws UsageError for a search node the session does not have.
-zm::DesignRequest engineRequest(const DesignRequest& request);
+zm::DesignRequest engineRequest(const DesignJobRequest& request);
 /// The document's result of a finished run, with the engine's report as JSON (reportJson).
-std::shared_ptr<DesignResult> designResultFrom(const zm::DesignOutcome& outcome, const DesignRequest& request);
+std::shared_ptr<DesignResult> designResultFrom(const zm::DesignOutcome& outcome, const DesignJobRequest& request);
 /// The engine report a result carries (reportJson). Throws InputError when it has none.
 zm::DesignReport designReport(const DesignResult& result);
 /// One line per base removal of the report: the user's, each automatic decision with its

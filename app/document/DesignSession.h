@@ -8,7 +8,7 @@
 //  * Re-selection: selectedNode(weights) picks the node new weights select from the cached
 //    per-term energies, without evaluating anything (selectBestNode).
 //  * "Refine from this" and "Merge this shape" are further DesignJob runs that reuse the
-//    problem and the search (DesignRequest::session).
+//    problem and the search (DesignJobRequest::session).
 //  * Base-shape control: control(...) runs BaseShapeControl on the GUI thread (≈10 ms per
 //    update) with an evaluator of its own, created on first use.
 //

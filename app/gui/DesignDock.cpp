@@ -475,7 +475,7 @@ void DesignDock::updateRemovalList() {
     }
 }
 
-void DesignDock::applyRemovalOptions(doc::DesignRequest& request) const {
+void DesignDock::applyRemovalOptions(doc::DesignJobRequest& request) const {
     request.automaticRemovals = automaticRemovals_->isChecked();
     request.removeBaseSegments.clear();
     for (int i = 0; i < removeSegments_->count(); ++i)
@@ -483,7 +483,7 @@ void DesignDock::applyRemovalOptions(doc::DesignRequest& request) const {
             request.removeBaseSegments.push_back(removeSegments_->item(i)->data(Qt::UserRole).toInt());
 }
 
-bool DesignDock::startSessionJob(doc::DesignRequest request, const QString& what) {
+bool DesignDock::startSessionJob(doc::DesignJobRequest request, const QString& what) {
     const doc::DesignResult* r = doc_->result();
     if (!r || !session() || designJob_->isRunning()) return false;
     request.session = r->session;
@@ -495,7 +495,7 @@ bool DesignDock::startSessionJob(doc::DesignRequest request, const QString& what
     return startJob(std::move(request), what);
 }
 
-bool DesignDock::startJob(doc::DesignRequest request, const QString& what) {
+bool DesignDock::startJob(doc::DesignJobRequest request, const QString& what) {
     applyRemovalOptions(request);
     const doc::DesignSetup& setup = doc_->designSetup();
     // The pins are positions in the frame of the current result: they hold for the same
@@ -551,7 +551,7 @@ bool DesignDock::togglePause() { return designJob_->isPaused() ? resumeDesign() 
 bool DesignDock::refineFromPose() {
     const doc::DesignResult* r = doc_->result();
     if (!session() || doc_->designSetup().pins.empty()) return false;
-    doc::DesignRequest request;
+    doc::DesignJobRequest request;
     request.fromPose = true;
     return startSessionJob(std::move(request), tr("Refining %1 + %2 from the pose (%n pinned handle(s))…", nullptr,
                                                   static_cast<int>(doc_->designSetup().pins.size()))
@@ -560,7 +560,7 @@ bool DesignDock::refineFromPose() {
 
 bool DesignDock::refineFromSelection() {
     if (!session() || selectedNode_ < 0) return false;
-    doc::DesignRequest request;
+    doc::DesignJobRequest request;
     request.startNode = selectedNode_;
     return startSessionJob(std::move(request), tr("Refining %1 + %2 from search node %3 (%4)…")
                                                    .arg(doc_->result()->baseName, doc_->result()->animalName)
@@ -570,7 +570,7 @@ bool DesignDock::refineFromSelection() {
 
 bool DesignDock::mergeControlled() {
     if (!session() || !control_) return false;
-    doc::DesignRequest request;
+    doc::DesignJobRequest request;
     request.mergeOnly = control_->phi;
     return startSessionJob(std::move(request), tr("Merging %1 + %2 with the controlled base shape (w_df^b = %3)…")
                                                    .arg(doc_->result()->baseName, doc_->result()->animalName)
@@ -629,7 +629,7 @@ bool DesignDock::runDesign() {
         doc::Log::warning(tr("Run design: choose a base and an animal first."));
         return false;
     }
-    doc::DesignRequest request;
+    doc::DesignJobRequest request;
     request.base = *doc_->base();
     request.animal = *doc_->animal();
     request.baseId = doc_->baseId();

@@ -143,10 +143,10 @@ private:
     void updateReselection();
     void resetControl();
     void updateRemovalList();
-    void applyRemovalOptions(doc::DesignRequest& request) const;
-    bool startSessionJob(doc::DesignRequest request, const QString& what);
+    void applyRemovalOptions(doc::DesignJobRequest& request) const;
+    bool startSessionJob(doc::DesignJobRequest request, const QString& what);
     /// Adds the document's pins and further animals, then starts the job and shows it.
-    bool startJob(doc::DesignRequest request, const QString& what);
+    bool startJob(doc::DesignJobRequest request, const QString& what);
     void updateRunActions();
     doc::DesignSession* session() const;
     EnergyWeights currentWeights() const;

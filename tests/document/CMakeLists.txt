@@ -18,3 +18,11 @@ zm_project_target(zm_save_helper)
 zm_add_qtest(test_kill_while_saving SOURCES test_kill_while_saving.cpp LIBS zm_projectfile LABELS document reliability
              TIMEOUT 300)
 add_dependencies(test_kill_while_saving zm_save_helper)
+
+# Issue 15: the same request through `zoomorph design` and through the studio's DesignJob.
+zm_add_qtest(test_design_equivalence SOURCES test_design_equivalence.cpp LIBS zm_document LABELS document TIMEOUT 900)
+add_dependencies(test_design_equivalence zoomorph)
+if(TARGET zm_plugins)
+  add_dependencies(test_design_equivalence zm_plugins)
+endif()
+target_compile_definitions(test_design_equivalence PRIVATE ZM_ZOOMORPH="$<TARGET_FILE:zoomorph>")

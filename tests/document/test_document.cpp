@@ -549,7 +549,7 @@ private slots:
         DesignJob job(plugins);
         QSignalSpy finished(&job, &DesignJob::finished);
         QSignalSpy progress(&job, &DesignJob::progress);
-        DesignRequest r;
+        DesignJobRequest r;
         r.base = *doc.base();
         r.animal = *doc.animal();
         r.baseId = doc.baseId();

@@ -394,6 +394,10 @@ private slots:
         QVERIFY(!doc()->result());
         QVERIFY(!w_->action(QStringLiteral("actionShowResult"))->isEnabled());
         QVERIFY(!w_->scene()->hasPlacement());  // the evaluation's placement was cleared by a label edit
+        // The dock starts from the design's one set of defaults, as `zoomorph design` (issue 15:
+        // automatic removals were off and the proxies 2000 faces here).
+        QVERIFY(design->automaticRemovalsBox()->isChecked());
+        QCOMPARE(design->findChild<QSpinBox*>(QStringLiteral("proxyFaces"))->value(), zm::DesignDefaults::kProxyFaces);
         const QImage before = w_->viewport()->grabImage();
         // Cancel first: nothing changes, and the button is back.
         QSignalSpy finished(design, &DesignDock::designFinished);

@@ -8,6 +8,7 @@
 #include "merge/LoopSmoothing.h"
 #include "merge/Printability.h"
 #include "quality/DesignQuality.h"
+#include "shape/SegmentName.h"
 #include "vdr/ZoneFunction.h"
 
 #include <algorithm>
@@ -65,10 +66,10 @@ AnimalDesignReport animalReport(const DesignAnimal& a, const DesignProblem& prob
 RemovalReport removalReport(const RemovalDecision& d, const Shape& base, const std::vector<const Shape*>& animals) {
     RemovalReport r;
     r.decision = d;
-    r.baseName = base.segmentName(d.baseSegment);
+    r.baseName = segmentName(base, d.baseSegment);
     if (d.animal >= 0 && d.animal < static_cast<int>(animals.size()) && d.animalSegment >= 0)
-        r.animalName = animals[d.animal]->segmentName(d.animalSegment);
-    for (int s : d.adjacentNotOverlapped) r.adjacentNotOverlappedNames.push_back(base.segmentName(s));
+        r.animalName = segmentName(*animals[d.animal], d.animalSegment);
+    for (int s : d.adjacentNotOverlapped) r.adjacentNotOverlappedNames.push_back(segmentName(base, s));
     return r;
 }
 
@@ -260,7 +261,7 @@ void Runner::report() {
     r.origin = request_.origin.empty() ? (request_.start == DesignStart::Search ? "search" : "start") : request_.origin;
     r.startFrom = request_.startFrom;
     r.requestedRemovals = request_.removeBaseSegments;
-    for (int b : r.requestedRemovals) r.requestedRemovalNames.push_back(problem.base().segmentName(b));
+    for (int b : r.requestedRemovals) r.requestedRemovalNames.push_back(segmentName(problem.base(), b));
     std::vector<const Shape*> animals = {&problem.animal()};
     for (const auto& p : further_) animals.push_back(&p->animal());
     for (const RemovalDecision& d : merged_.stats.removals) r.automaticRemovals.push_back(removalReport(d, problem.base(), animals));

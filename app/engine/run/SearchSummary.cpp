@@ -1,5 +1,7 @@
 #include "run/SearchSummary.h"
 
+#include "shape/SegmentName.h"
+
 #include <algorithm>
 #include <numeric>
 
@@ -25,7 +27,7 @@ SearchNodeReport nodeReport(const CorrespondenceSearchResult& r, int index, cons
 
 std::vector<SegmentPair> namedPairs(const DesignProblem& problem, const std::vector<std::pair<int, int>>& pairs) {
     std::vector<SegmentPair> out;
-    for (const auto& [a, b] : pairs) out.push_back({a, b, problem.animal().segmentName(a), problem.base().segmentName(b)});
+    for (const auto& [a, b] : pairs) out.push_back({a, b, segmentName(problem.animal(), a), segmentName(problem.base(), b)});
     return out;
 }
 

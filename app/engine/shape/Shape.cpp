@@ -11,11 +11,6 @@ std::vector<int> Shape::segmentIds() const {
     return ids;
 }
 
-std::string Shape::segmentName(int id) const {
-    const auto it = annotations.segments.find(id);
-    return it == annotations.segments.end() || it->second.name.empty() ? "segment " + std::to_string(id) : it->second.name;
-}
-
 VdrLabel Shape::faceLabel(int f) const {
     if (auto o = annotations.faceOverrides.find(f);
         o != annotations.faceOverrides.end() && o->second.vdr)

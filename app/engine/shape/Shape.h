@@ -21,8 +21,6 @@ struct Shape {
     VdrLabel faceLabel(int f) const;
     /// Salience of face f: per-face override, else its segment's flag.
     bool faceSalient(int f) const;
-    /// The annotated name of segment `id`, or "segment ID" when it has none.
-    std::string segmentName(int id) const;
 };
 
 }  // namespace zm
