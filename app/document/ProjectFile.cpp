@@ -154,7 +154,8 @@ QJsonObject resultToJson(const DesignResult& r) {
     if (!r.quality.isEmpty()) o.insert(QStringLiteral("quality"), r.quality);
     if (!r.animals.empty()) o.insert(QStringLiteral("animals"), animalsToJson(r.animals));
     if (!r.pins.empty()) o.insert(QStringLiteral("pins"), pinsToJson(r.pins));
-    // The engine's design report, the same JSON as `zoomorph design --report` (kept as it is).
+    // The engine's design report, the same JSON as `zoomorph design --report` (as a Qt object:
+    // its keys come back sorted, the values the same).
     const QJsonDocument report = QJsonDocument::fromJson(QByteArray::fromStdString(r.reportJson));
     if (report.isObject()) o.insert(QStringLiteral("report"), report.object());
     QJsonObject mesh;

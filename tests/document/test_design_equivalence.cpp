@@ -120,8 +120,12 @@ private slots:
         saveProject(project, path);
         const ProjectContents reopened = loadProject(path);
         QVERIFY(reopened.result);
-        QCOMPARE(QString::fromStdString(designReportJson(designReport(*reopened.result)).dump()),
-                 QString::fromStdString(designReportJson(back).dump()));
+        // (Qt's JSON objects keep their keys sorted, so the order of keys, e.g. of the terms, is
+        // not kept: compared as unordered JSON.)
+        const nlohmann::json saved = nlohmann::json::parse(designReportJson(back).dump());
+        const nlohmann::json read = nlohmann::json::parse(designReportJson(designReport(*reopened.result)).dump());
+        QVERIFY(saved == read);
+        QCOMPARE(designReport(*reopened.result).quality.animalKept, back.quality.animalKept);
     }
 
     void studioReportsLooseFragments() {
