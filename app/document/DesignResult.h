@@ -51,9 +51,9 @@ struct DesignResult {
     /// Pose constraints the refinement held (handle index → position, base frame).
     std::vector<std::pair<int, zm::Vec3>> pins;
     /// The engine's structured report of the run (run/DesignReport.h) as the JSON that
-    /// `zoomorph design --report` writes (run/DesignReportJson.h), stored as it is in the
-    /// project file; empty in results saved before it existed. designReport() (document/
-    /// DesignReportOf.h) reads it back.
+    /// `zoomorph design --report` writes (run/DesignReportJson.h), stored under "report" in
+    /// the project file (as a JSON object: the values kept, the keys sorted); empty in results
+    /// saved before it existed. designReport() (document/DesignRunAdapter.h) reads it back.
     std::string reportJson;
     /// The problem, cached search and configuration behind it (not in the project file:
     /// null after reopening). Used by re-selection, "Refine from this" and base control.
