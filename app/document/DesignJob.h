@@ -1,9 +1,9 @@
 #pragma once
-// "Run design" off the GUI thread, the same pipeline as `zoomorph design`: the engine's
-// DesignProblem and DesignOptimizer (correspondence/placement search, CMA-ES refinement),
-// the full-resolution deformation of both shapes with the refined configuration, the
-// removals and volumetric merge (mergeVolumetric), loose-fragment removal and the
-// printability report. The outcome is a DesignResult for the document.
+// "Run design" off the GUI thread: the engine's DesignRun (run/DesignRun.h), the very
+// pipeline and defaults of `zoomorph design` (search, refinement, full-resolution
+// deformation, further animals, removals and merge, loose fragments, printability,
+// quality). document/DesignRunAdapter.h translates the request and the outcome; the
+// result is a DesignResult for the document, carrying the engine's report.
 //
 // Progress: per stage and per refinement generation (percent + text); the best energy of
 // every generation so far is in `history()` for a live plot. Cancel sets the engine's
@@ -11,23 +11,24 @@
 // `finished(Cancelled)` at once and the worker's late result is dropped. Every engine or
 // plugin failure becomes `finished(Failed)` with its message.
 //
-// Pause: the worker stops at its next safe point — after a batch of search nodes or a
-// CMA-ES generation, between merge stages — and waits there without evaluating anything
+// Pause (the engine's RunControl): the worker stops at its next safe point — after a batch
+// of search nodes or a CMA-ES generation, between merge stages — and waits there without evaluating anything
 // until resume() (it continues from the same state: the same seed gives the same design
 // as a run never paused, as long as the search's 60 s time budget is not the limit) or
-// cancel(). Several animals (Fig. 19a, DesignRequest::moreAnimals): each later animal is
+// cancel(). Several animals (Fig. 19a, DesignJobRequest::moreAnimals): each later animal is
 // searched and refined against the base the earlier ones left (base scales frozen, base
 // segments already paired excluded), as `zoomorph design --animal A --animal B` does.
 #include "document/DesignResult.h"
 #include "document/DesignSession.h"
 #include "document/EnergyJob.h"
 
+#include "run/DesignRequest.h"
+#include "run/RunControl.h"
+
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 
-#include <atomic>
-#include <condition_variable>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -37,16 +38,16 @@
 namespace zm::doc {
 
 /// A further animal of a design with several animals.
-struct DesignAnimal {
+struct DesignJobAnimal {
     zm::Shape shape;
     QString id;  ///< project id, copied into the report
 };
 
-struct DesignRequest {
+struct DesignJobRequest {
     zm::Shape base, animal;
     QString baseId, animalId;     ///< project ids, copied into the result
     EnergyWeights weights;
-    int proxyFaces = 3000;        ///< proxies of both shapes (ProblemOptions)
+    int proxyFaces = zm::DesignDefaults::kProxyFaces;  ///< proxies of both shapes (ProblemOptions)
     int generations = 150;        ///< refinement generations at most
     std::uint64_t seed = 1;
     int threads = 2;
@@ -58,14 +59,14 @@ struct DesignRequest {
     int startNode = -1;
     std::optional<Configuration> mergeOnly;
     std::vector<int> removeBaseSegments;  ///< base segments the user removes (MergeInputs)
-    bool automaticRemovals = false;       ///< the three conditions of Sec. 7.3
+    bool automaticRemovals = zm::DesignDefaults::kAutomaticRemovals;  ///< the three conditions of Sec. 7.3
     /// Pose constraints (Section 9): animal handles held at these positions (base frame)
     /// in the search and the refinement of the first animal.
     std::map<int, zm::Vec3> pinnedHandles;
     /// With `session`: refine the session's configuration with the pinned handles moved
     /// to their positions ("Refine from this pose") instead of a search node.
     bool fromPose = false;
-    std::vector<DesignAnimal> moreAnimals;  ///< designed after the first, in this order
+    std::vector<DesignJobAnimal> moreAnimals;  ///< designed after the first, in this order
 };
 
 struct DesignJobResult {
@@ -83,7 +84,7 @@ public:
     ~DesignJob() override;
 
     /// Starts the design; false when one is already running.
-    bool start(DesignRequest request);
+    bool start(DesignJobRequest request);
     void cancel();
     bool isRunning() const { return running_; }
     /// Asks the worker to stop at its next safe point; false when nothing runs or it is
@@ -108,15 +109,9 @@ signals:
 
 private:
     struct Shared {
-        std::atomic<bool> cancel{false};
-        mutable std::mutex mutex;  // history, the pause state
+        zm::RunControl control;    // cancel, pause, safe points
+        mutable std::mutex mutex;  // history
         std::vector<double> history;
-        std::condition_variable wake;
-        bool pause = false, waiting = false;
-        long long steps = 0;
-        /// At a safe point: counts it and waits while paused (until resume or cancel).
-        void checkpoint();
-        void setPaused(bool on);
     };
     std::shared_ptr<PluginService> plugins_;
     std::unique_ptr<QFutureWatcher<DesignJobResult>> watcher_;

@@ -104,7 +104,7 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     proxyFaces_->setObjectName(QStringLiteral("proxyFaces"));
     proxyFaces_->setRange(200, 50000);
     proxyFaces_->setSingleStep(500);
-    proxyFaces_->setValue(2000);
+    proxyFaces_->setValue(zm::DesignDefaults::kProxyFaces);  // the design's one default, as `zoomorph design`
     proxyFaces_->setToolTip(tr("Faces of the decimated proxies the energy is computed on (both shapes)"));
     form->addRow(tr("Proxy faces:"), proxyFaces_);
     ev->addLayout(form);
@@ -233,6 +233,7 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     auto* rmv = new QVBoxLayout(removals);
     automaticRemovals_ = new QCheckBox(tr("Remove covered base segments automatically"), removals);
     automaticRemovals_->setObjectName(QStringLiteral("automaticRemovals"));
+    automaticRemovals_->setChecked(zm::DesignDefaults::kAutomaticRemovals);  // on, as in `zoomorph design`
     automaticRemovals_->setToolTip(tr("Remove a base segment when the animal segment on it covers it, no gash is revealed and "
                                       "its neighbours are overlapped; every decision is written to the Log"));
     rmv->addWidget(automaticRemovals_);
@@ -474,7 +475,7 @@ void DesignDock::updateRemovalList() {
     }
 }
 
-void DesignDock::applyRemovalOptions(doc::DesignRequest& request) const {
+void DesignDock::applyRemovalOptions(doc::DesignJobRequest& request) const {
     request.automaticRemovals = automaticRemovals_->isChecked();
     request.removeBaseSegments.clear();
     for (int i = 0; i < removeSegments_->count(); ++i)
@@ -482,7 +483,7 @@ void DesignDock::applyRemovalOptions(doc::DesignRequest& request) const {
             request.removeBaseSegments.push_back(removeSegments_->item(i)->data(Qt::UserRole).toInt());
 }
 
-bool DesignDock::startSessionJob(doc::DesignRequest request, const QString& what) {
+bool DesignDock::startSessionJob(doc::DesignJobRequest request, const QString& what) {
     const doc::DesignResult* r = doc_->result();
     if (!r || !session() || designJob_->isRunning()) return false;
     request.session = r->session;
@@ -494,7 +495,7 @@ bool DesignDock::startSessionJob(doc::DesignRequest request, const QString& what
     return startJob(std::move(request), what);
 }
 
-bool DesignDock::startJob(doc::DesignRequest request, const QString& what) {
+bool DesignDock::startJob(doc::DesignJobRequest request, const QString& what) {
     applyRemovalOptions(request);
     const doc::DesignSetup& setup = doc_->designSetup();
     // The pins are positions in the frame of the current result: they hold for the same
@@ -550,7 +551,7 @@ bool DesignDock::togglePause() { return designJob_->isPaused() ? resumeDesign() 
 bool DesignDock::refineFromPose() {
     const doc::DesignResult* r = doc_->result();
     if (!session() || doc_->designSetup().pins.empty()) return false;
-    doc::DesignRequest request;
+    doc::DesignJobRequest request;
     request.fromPose = true;
     return startSessionJob(std::move(request), tr("Refining %1 + %2 from the pose (%n pinned handle(s))…", nullptr,
                                                   static_cast<int>(doc_->designSetup().pins.size()))
@@ -559,7 +560,7 @@ bool DesignDock::refineFromPose() {
 
 bool DesignDock::refineFromSelection() {
     if (!session() || selectedNode_ < 0) return false;
-    doc::DesignRequest request;
+    doc::DesignJobRequest request;
     request.startNode = selectedNode_;
     return startSessionJob(std::move(request), tr("Refining %1 + %2 from search node %3 (%4)…")
                                                    .arg(doc_->result()->baseName, doc_->result()->animalName)
@@ -569,7 +570,7 @@ bool DesignDock::refineFromSelection() {
 
 bool DesignDock::mergeControlled() {
     if (!session() || !control_) return false;
-    doc::DesignRequest request;
+    doc::DesignJobRequest request;
     request.mergeOnly = control_->phi;
     return startSessionJob(std::move(request), tr("Merging %1 + %2 with the controlled base shape (w_df^b = %3)…")
                                                    .arg(doc_->result()->baseName, doc_->result()->animalName)
@@ -628,7 +629,7 @@ bool DesignDock::runDesign() {
         doc::Log::warning(tr("Run design: choose a base and an animal first."));
         return false;
     }
-    doc::DesignRequest request;
+    doc::DesignJobRequest request;
     request.base = *doc_->base();
     request.animal = *doc_->animal();
     request.baseId = doc_->baseId();
