@@ -67,6 +67,8 @@ int selectBestNode(const CorrespondenceSearchResult& result, const EnergyWeights
     return best;
 }
 
+// Longer than most: the pair-group rules and the alignments of each group's pairs share the
+// per-turn side tests (animalSide, baseSide), so they stay in one place.
 CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, EvaluatorPool& pool,
                                            const CorrespondenceSearchOptions& options)
     : problem_(problem), pool_(pool), options_(options) {
@@ -253,35 +255,9 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
             targets.push_back(toDeformerFrame(aligned + options_.surfacePull * (nearest - aligned)));
         }
     }
-    // The rigid start: the rest animal translated by the mean motion of the paired points.
-    Vec3 shift = Vec3::Zero();
-    for (std::size_t k = 0; k < sources.size(); ++k) shift += targets[k] - sources[k];
-    shift /= static_cast<double>(sources.size());
-    const std::vector<Vec3> restHandles = evaluator.deformer().restHandles();
-    std::vector<Vec3> initial = restHandles;
-    std::vector<bool> pinned(initial.size(), false);
-    for (Vec3& u : initial) u += shift;
-    for (const auto& [h, position] : options_.pinnedHandles)
-        if (h >= 0 && h < static_cast<int>(initial.size())) initial[h] = toDeformerFrame(position), pinned[h] = true;
-
-    // Targets that cannot be reached without breaking the skeleton (C(φ_a) = ∞: a chair's
-    // legs spread wider than a horse's can bend them) are blended towards the rigid start:
-    // the largest λ in {1, ¾, ½, ¼} whose fit is valid is kept; a correspondence invalid
-    // even at ¼ keeps that pose and has infinite energy (pruned).
-    std::vector<Vec3> blended(targets.size()), handles = initial;
-    bool fitted = false;
-    for (double lambda : options_.targetBlends) {
-        for (std::size_t k = 0; k < targets.size(); ++k) {
-            const Vec3 start = sources[k] + shift;
-            blended[k] = start + lambda * (targets[k] - start);
-        }
-        std::vector<Vec3> trial;
-        if (!evaluator.deformer().fitHandles(ids, blended, initial, pinned, trial)) break;
-        fitted = true;
-        handles = trial;
-        if (evaluator.deformer().valid({handles.data(), handles.size()})) break;
-    }
-    if (!fitted) handles = initial;  // a deformer without fitting: the rigid start
+    std::map<int, Vec3> pins;  // in the deformer's frame
+    for (const auto& [h, position] : options_.pinnedHandles) pins[h] = toDeformerFrame(position);
+    const std::vector<Vec3> handles = fitPose(ids, sources, targets, pins, evaluator);
     // How far the pose is from realising c: the RMS distance (over the paired points, in
     // units of the base diagonal) between where the fitted animal puts them and where the
     // local transforms aim them (before the surface pull).
@@ -294,6 +270,37 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     for (const auto& [h, position] : options_.pinnedHandles)
         if (h >= 0 && h < static_cast<int>(out.animalHandles.size())) out.animalHandles[h] = position;
     return true;
+}
+
+std::vector<Vec3> CorrespondenceSearch::fitPose(const std::vector<int>& ids, const std::vector<Vec3>& sources,
+                                                const std::vector<Vec3>& targets, const std::map<int, Vec3>& pins,
+                                                EnergyEvaluator& evaluator) const {
+    // The rigid start: the rest animal translated by the mean motion of the paired points.
+    Vec3 shift = Vec3::Zero();
+    for (std::size_t k = 0; k < sources.size(); ++k) shift += targets[k] - sources[k];
+    shift /= static_cast<double>(std::max<std::size_t>(sources.size(), 1));
+    std::vector<Vec3> initial = evaluator.deformer().restHandles();
+    std::vector<bool> pinned(initial.size(), false);
+    for (Vec3& u : initial) u += shift;
+    for (const auto& [h, position] : pins)
+        if (h >= 0 && h < static_cast<int>(initial.size())) initial[h] = position, pinned[h] = true;
+
+    // Targets that cannot be reached without breaking the skeleton (C(φ_a) = ∞: a chair's
+    // legs spread wider than a horse's can bend them) are blended towards the rigid start:
+    // the largest λ in {1, ¾, ½, ¼} whose fit is valid is kept; a correspondence invalid
+    // even at ¼ keeps that pose and has infinite energy (pruned).
+    std::vector<Vec3> blended(targets.size()), handles = initial;
+    for (double lambda : options_.targetBlends) {
+        for (std::size_t k = 0; k < targets.size(); ++k) {
+            const Vec3 start = sources[k] + shift;
+            blended[k] = start + lambda * (targets[k] - start);
+        }
+        std::vector<Vec3> trial;
+        if (!evaluator.deformer().fitHandles(ids, blended, initial, pinned, trial)) break;  // no fitting: the rigid start
+        handles = trial;
+        if (evaluator.deformer().valid({handles.data(), handles.size()})) break;
+    }
+    return handles;
 }
 
 double CorrespondenceSearch::scaleFor(const Pairs& pairs, int turn) const {

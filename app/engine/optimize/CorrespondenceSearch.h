@@ -179,6 +179,10 @@ private:
     /// Where a local transform sends an animal point, on the (possibly deformed) base.
     Vec3 alignedTarget(int turn, int a, int b, const Vec3& restPoint, const std::vector<PartTransform>* baseParts) const;
     int denseBaseSegment(int b) const;
+    /// The deformer's handles that best take the points `ids` (rest positions `sources`) to
+    /// `targets`, all in the deformer's frame, with `pins` held; see the .cpp for the blend.
+    std::vector<Vec3> fitPose(const std::vector<int>& ids, const std::vector<Vec3>& sources, const std::vector<Vec3>& targets,
+                              const std::map<int, Vec3>& pins, EnergyEvaluator& evaluator) const;
     /// φ_b for a correspondence (BaseFit.h); also returns the similarity on that base.
     std::vector<double> fitBase(const std::vector<std::pair<int, int>>& pairs, int turn, Similarity& similarity) const;
 };
