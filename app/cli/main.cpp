@@ -51,8 +51,8 @@ commands:
         plugins found on the search paths and their status (loaded, refused, failed, disabled)
 
 --terms LIST chooses the energy terms of design, search, refine and energy: "a,b" exactly
-these, "+id" / "-id" the defaults (the paper's five and attachment) with / without a term,
-e.g. --terms +stability for the example plugin (see `zoomorph plugins`).
+these, "+id" / "-id" the defaults (the paper's five, attachment, coincidence and standing)
+with / without a term, e.g. --terms +stability for the example plugin (see `zoomorph plugins`).
 
 SHAPE is a mesh file (its NAME.seg / NAME_0.seg and NAME.shape.json are read when
 present) or the name of a default-library shape (see `zoomorph library list`).

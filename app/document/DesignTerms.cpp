@@ -36,6 +36,9 @@ QList<DesignTerm> designTerms() {
         } else if (q == QLatin1String("coincidence")) {
             t.label = tr("Coincidence");
             t.description = tr("Rewards the animal's parts lying on the base's parts (the implicit correspondence of Section 7.1)");
+        } else if (q == QLatin1String("standing")) {
+            t.label = tr("Standing");
+            t.description = tr("Keeps the merged object's centre of mass well inside what it rests on, so that it does not tip over");
         }
         terms.append(t);
     }

@@ -14,7 +14,7 @@ function(zm_engine_module name)
   zm_project_target(zm_${name})
 endfunction()
 
-zm_engine_module(geometry DEPENDS Eigen3::Eigen)   # core/ is header-only, included via geometry
+zm_engine_module(geometry DEPENDS Eigen3::Eigen zm_sdk)   # core/ is header-only, included via geometry
 zm_engine_module(io       DEPENDS zm_geometry PRIVATE_DEPENDS assimp::assimp)
 zm_engine_module(shape    DEPENDS zm_geometry zm_io PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 zm_engine_module(raster   DEPENDS zm_geometry zm_shape PRIVATE_DEPENDS ZLIB::ZLIB)

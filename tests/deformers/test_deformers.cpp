@@ -65,6 +65,7 @@ public:
     sdk::ArrayView<Eigen::Vector3d> animalDistanceGradient() override { return {}; }
     sdk::ArrayView<int> registrationSamples() override { return {}; }
     double sceneDiagonal() override { return 1; }
+    Eigen::Vector3d up() override { return Eigen::Vector3d::UnitY(); }
     const sdk::SalientVisibility& salientVisibility() override { return visibility_; }
 
 private:

@@ -159,12 +159,12 @@ private slots:
         QCOMPARE(doc.undoStack()->text(1), QStringLiteral("Set weight of Registration to 4"));
         doc.undoStack()->undo();
         QCOMPARE(doc.weight(term), 2.5);
-        // All design terms (the paper's five + attachment + coincidence) are reported with defaults.
+        // All design terms (the paper's five + attachment + coincidence + standing) are reported with defaults.
         const auto w = doc.weights();
         for (const DesignTerm& t : designTerms()) QVERIFY2(w.contains(t.id), qPrintable(t.id));
-        QCOMPARE(designTerms().size(), 7);
-        QCOMPARE(designTerms().last().id, QStringLiteral("coincidence"));
-        QCOMPARE(designTerms().last().label, QStringLiteral("Coincidence"));
+        QCOMPARE(designTerms().size(), 8);
+        QCOMPARE(designTerms().last().id, QStringLiteral("standing"));
+        QCOMPARE(designTerms().last().label, QStringLiteral("Standing"));
     }
 
     void segmentLabelEditsUndo() {

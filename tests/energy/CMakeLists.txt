@@ -1,7 +1,7 @@
 set(_p ${CMAKE_SOURCE_DIR}/plugins)
 zm_add_qtest(test_energy_terms SOURCES test_energy_terms.cpp
   ${_p}/energy-base-deformation/BaseDeformationTerm.cpp ${_p}/energy-gash/GashTerm.cpp
-  ${_p}/energy-attachment/AttachmentTerm.cpp ${_p}/energy-coincidence/CoincidenceTerm.cpp
+  ${_p}/energy-attachment/AttachmentTerm.cpp ${_p}/energy-coincidence/CoincidenceTerm.cpp ${_p}/energy-standing/StandingTerm.cpp
   ${_p}/energy-registration/RegistrationTerm.cpp ${_p}/energy-visual-salience/VisualSalienceTerm.cpp
   LIBS zm_sdk)
 target_include_directories(test_energy_terms PRIVATE ${_p})

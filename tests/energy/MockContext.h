@@ -20,6 +20,7 @@ public:
     zm::sdk::SalientVisibility visibility;
     bool valid = true;
     double geodesicDiameter = 1, normalizer = 1, diagonal = 1;
+    Eigen::Vector3d upVector = Eigen::Vector3d::UnitY();
 
     /// Builds the CSR adjacency from an undirected edge list over n vertices.
     void setEdges(int n, const std::vector<std::pair<int, int>>& edges) {
@@ -58,6 +59,7 @@ public:
     zm::sdk::ArrayView<Eigen::Vector3d> animalDistanceGradient() override { return v(gradient); }
     zm::sdk::ArrayView<int> registrationSamples() override { return v(samples); }
     double sceneDiagonal() override { return diagonal; }
+    Eigen::Vector3d up() override { return upVector; }
     const zm::sdk::SalientVisibility& salientVisibility() override { return visibility; }
 };
 

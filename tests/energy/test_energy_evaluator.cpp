@@ -38,7 +38,7 @@ private slots:
     void restConfiguration() {
         const Configuration rest = evaluator_->restConfiguration();
         const EnergyBreakdown e = evaluator_->evaluate(rest);
-        QCOMPARE(e.terms.size(), designEnergyTerms().size());  // the paper's five + attachment
+        QCOMPARE(e.terms.size(), designEnergyTerms().size());  // the paper's five + attachment, coincidence, standing
         QVERIFY(e.term("attachment") >= 0 && e.term("attachment") <= 5);  // in [0, penalty]
         QVERIFY2(std::abs(e.term("animal-deformation")) < 1e-9, qPrintable(QString::number(e.term("animal-deformation"))));
         QCOMPARE(e.term("base-deformation"), 0.0);

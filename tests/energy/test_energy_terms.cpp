@@ -7,6 +7,7 @@
 #include "energy-base-deformation/BaseDeformationTerm.h"
 #include "energy-gash/GashTerm.h"
 #include "energy-registration/RegistrationTerm.h"
+#include "energy-standing/StandingTerm.h"
 #include "energy-visual-salience/VisualSalienceTerm.h"
 
 #include <QtTest>
@@ -15,6 +16,20 @@
 
 using namespace zm;
 using zmtest::MockContext;
+
+namespace {
+/// An axis-aligned box [lo, hi] as 12 outward triangles, appended to (vertices, faces).
+void addBox(std::vector<Eigen::Vector3d>& vertices, std::vector<Eigen::Vector3i>& faces, const Eigen::Vector3d& lo,
+            const Eigen::Vector3d& hi) {
+    const int o = static_cast<int>(vertices.size());
+    for (int k = 0; k < 8; ++k) vertices.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& q : quads) {
+        faces.emplace_back(o + q[0], o + q[1], o + q[2]);
+        faces.emplace_back(o + q[0], o + q[2], o + q[3]);
+    }
+}
+}  // namespace
 
 class TestEnergyTerms : public QObject {
     Q_OBJECT
@@ -136,6 +151,41 @@ private slots:
         // No animal near the base at all.
         c.zones = {-1, -1, 1};
         QCOMPARE(t.evaluate(c, p), 2.0);
+    }
+
+    void standingMeasuresTheMarginOfTheCentreOfMass() {
+        // The base is the unit cube on the ground; the animal a unit cube of the same volume.
+        // Support polygon: the base's bottom square; margin m over the footprint diagonal;
+        // E_st = max(0, 0.05 − m) / 0.05.
+        plugins::StandingTerm t;
+        const sdk::ParameterValues p = sdk::defaultsOf(t.parameters());
+        auto energyWithAnimalAt = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& up) {
+            MockContext c;
+            c.upVector = up;
+            auto place = [&](Eigen::Vector3d v) {  // y up in the layout below; z up when asked
+                return up.z() > 0 ? Eigen::Vector3d(v.x(), v.z(), v.y()) : v;
+            };
+            std::vector<Eigen::Vector3d> bv, av;
+            addBox(bv, c.baseFaces, {0, 0, 0}, {1, 1, 1});
+            addBox(av, c.faces, lo, lo + Eigen::Vector3d::Ones());
+            for (auto& v : bv) c.baseVertices.push_back(place(v));
+            for (auto& v : av) c.deformedVertices.push_back(place(v));
+            if (up.z() > 0)  // the permutation mirrors the boxes: turn their faces back outward
+                for (auto* f : {&c.baseFaces, &c.faces})
+                    for (auto& tri : *f) std::swap(tri[1], tri[2]);
+            return t.evaluate(c, p);
+        };
+        // On top of the base: centre (0.5, 0.5), 0.5 inside; footprint diagonal √2 → m = 0.354: 0.
+        QCOMPARE(energyWithAnimalAt({0, 1, 0}, Eigen::Vector3d::UnitY()), 0.0);
+        // Beside it, off the ground: the centre of mass x = (0.5 + 1.5) / 2 = 1 is on the
+        // support square's edge: m = 0, E = 1.
+        QVERIFY(std::abs(energyWithAnimalAt({1, 0.5, 0}, Eigen::Vector3d::UnitY()) - 1.0) < 1e-9);
+        // Further out: x = (0.5 + 2) / 2 = 1.25, 0.25 outside; footprint [0, 2.5] × [0, 1],
+        // diagonal √7.25: m = −0.25 / √7.25, E = (0.05 − m) / 0.05.
+        const double m = -0.25 / std::sqrt(7.25), expected = (0.05 - m) / 0.05;
+        QVERIFY(std::abs(energyWithAnimalAt({1.5, 0.5, 0}, Eigen::Vector3d::UnitY()) - expected) < 1e-9);
+        // The same scene with +z up (EvaluationContext::up): the same energy.
+        QVERIFY(std::abs(energyWithAnimalAt({1.5, 0.5, 0}, Eigen::Vector3d::UnitZ()) - expected) < 1e-9);
     }
 };
 

@@ -508,6 +508,7 @@ private slots:
         // The design's weights select the node the result was refined from.
         QVERIFY(design->slider(QStringLiteral("attachment")));   // the extension terms have sliders
         QVERIFY(design->slider(QStringLiteral("coincidence")));
+        QVERIFY(design->slider(QStringLiteral("standing")));
         QCOMPARE(design->selectedNode(), session.startNode);
         QCOMPARE(design->selectedNode(), argmin(weights()));
         QVERIFY(design->reselectLabel()->text().contains(QStringLiteral("correspondence:")));

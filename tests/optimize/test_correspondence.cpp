@@ -343,6 +343,55 @@ private slots:
                 QVERIFY(!n.terms.empty());
             }
         QCOMPARE(turns.size(), search.turns().size());
+
+        // Named left to left, the four legs cross the mirror plane once the horse is half
+        // turned: they are evaluated under the turns that keep each pair on its side only.
+        std::vector<std::pair<int, int>> legs;
+        for (const char* name : {"leg-front-left", "leg-front-right", "leg-back-left", "leg-back-right"})
+            legs.push_back({segmentByName(horse, name), segmentByName(chair, name)});
+        std::sort(legs.begin(), legs.end());
+        o.seedCorrespondences = {legs};
+        CorrespondenceSearch legSearch(problem, pool, o);
+        const CorrespondenceSearchResult lr = legSearch.run();
+        std::set<int> legTurns;
+        for (const CorrespondenceNode& n : lr.nodes)
+            if (n.pairs == legs) {
+                legTurns.insert(n.turn);
+                QVERIFY(!n.terms.empty());
+            }
+        QVERIFY(!legTurns.empty());
+        QVERIFY(legTurns.size() < legSearch.turns().size());
+        // A left leg on a left leg and a left leg on a right leg cross under every turn: a
+        // clear error, not a silent search without the designer's pairs.
+        std::vector<std::pair<int, int>> crossing{{segmentByName(horse, "leg-front-left"), segmentByName(chair, "leg-front-left")},
+                                                  {segmentByName(horse, "leg-back-left"), segmentByName(chair, "leg-back-right")}};
+        std::sort(crossing.begin(), crossing.end());
+        o.seedCorrespondences = {crossing};
+        CorrespondenceSearch crossingSearch(problem, pool, o);
+        QVERIFY_THROWS_EXCEPTION(UsageError, crossingSearch.run());
+    }
+
+    void theExpansionReachesThreeGroupCorrespondences() {
+        // Each expansion adds the parent's best `branching` groups (half by their own score,
+        // half by agreeing with the parent on one similarity). With every group as a child
+        // (~60 per turn for the chair and the cow) the default budget ends on the second
+        // level and torso/udder -> seat with the legs on the legs is never met.
+        const ProblemOptions po = smallProxies();
+        DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("cow"), po);
+        EvaluatorPool pool(problem, host_, 2);
+        auto deepest = [&](int branching) {
+            CorrespondenceSearchOptions o;
+            o.branching = branching;
+            const CorrespondenceSearchResult r = CorrespondenceSearch(problem, pool, o).run();
+            int depth = 0;
+            for (const CorrespondenceNode& n : r.nodes) depth = std::max(depth, n.feasible() ? n.depth : 0);
+            return depth;
+        };
+        const int full = deepest(0), limited = deepest(8);
+        qInfo("deepest feasible node within %d nodes: %d groups (every group a child), %d (8 children)",
+              CorrespondenceSearchOptions{}.nodeBudget, full, limited);
+        QVERIFY(limited >= 3);
+        QVERIFY(limited > full);
     }
 
     void deformationNormalizerIsTheMedianOverTheSearch() {

@@ -74,6 +74,7 @@ public:
     zm::sdk::ArrayView<Vector3d> animalDistanceGradient() override { return {}; }
     zm::sdk::ArrayView<int> registrationSamples() override { return {}; }
     double sceneDiagonal() override { return diagonal; }
+    Eigen::Vector3d up() override { return Eigen::Vector3d::UnitY(); }
     const zm::sdk::SalientVisibility& salientVisibility() override { return visibility; }
 };
 

@@ -3,6 +3,8 @@
 #include "core/Error.h"
 #include "pluginhost/PluginHost.h"
 
+#include <zoomorph/sdk/Version.h>
+
 #include <QtTest>
 
 #include <algorithm>
@@ -34,6 +36,7 @@ public:
     sdk::ArrayView<Eigen::Vector3d> animalDistanceGradient() override { return {}; }
     sdk::ArrayView<int> registrationSamples() override { return {}; }
     double sceneDiagonal() override { return 1; }
+    Eigen::Vector3d up() override { return Eigen::Vector3d::UnitY(); }
     const sdk::SalientVisibility& salientVisibility() override { return visibility_; }
 
 private:
@@ -84,7 +87,7 @@ private slots:
         QVERIFY(r);
         QVERIFY2(r->status == PluginRecord::Status::Refused, r->message.c_str());
         // The library does not exist: refusing it proves the manifest was checked first.
-        QVERIFY2(QString::fromStdString(r->message).contains("needs SDK 7.0 to 7.9, this Zoomorph has SDK 1.0"),
+        QVERIFY2(QString::fromStdString(r->message).contains(QStringLiteral("needs SDK 7.0 to 7.9, this Zoomorph has SDK " ZOOMORPH_SDK_VERSION_STRING)),
                  r->message.c_str());
     }
 
@@ -92,7 +95,7 @@ private slots:
         const PluginRecord* r = find(host_, "test.oldsdk");
         QVERIFY(r);
         QVERIFY2(r->status == PluginRecord::Status::Refused, r->message.c_str());
-        QVERIFY2(QString::fromStdString(r->message).contains("refused SDK 1.0"), r->message.c_str());
+        QVERIFY2(QString::fromStdString(r->message).contains(QStringLiteral("refused SDK " ZOOMORPH_SDK_VERSION_STRING)), r->message.c_str());
     }
 
     void missingLibraryAndBrokenManifest() {

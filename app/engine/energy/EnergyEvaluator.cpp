@@ -18,6 +18,7 @@ std::vector<std::string> designEnergyTerms() {
     std::vector<std::string> terms = paperEnergyTerms();
     terms.push_back("attachment");
     terms.push_back("coincidence");
+    terms.push_back("standing");
     return terms;
 }
 
@@ -144,6 +145,11 @@ public:
         for (const Vec3& v : animalDeformed_) box.extend(v);
         for (const Vec3& v : baseDeformed_) box.extend(v);
         return box.diagonal().norm();
+    }
+    Eigen::Vector3d up() override {
+        Eigen::Vector3d u = Eigen::Vector3d::Zero();
+        u[problem_.base().annotations.up.axis] = problem_.base().annotations.up.sign;
+        return u;
     }
     const sdk::SalientVisibility& salientVisibility() override {
         if (!haveVisibility_) {

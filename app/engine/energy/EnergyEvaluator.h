@@ -37,8 +37,9 @@ struct EnergyBreakdown {
 /// The five terms of the paper, in the order of Eq. (2).
 std::vector<std::string> paperEnergyTerms();
 /// The terms a design uses by default: the paper's five, "attachment" (one-piece results,
-/// the animal shown; plugins/energy-attachment/AttachmentTerm.h) and "coincidence" (parts of
-/// the animal on parts of the base; plugins/energy-coincidence/CoincidenceTerm.h).
+/// the animal shown; plugins/energy-attachment/AttachmentTerm.h), "coincidence" (parts of
+/// the animal on parts of the base; plugins/energy-coincidence/CoincidenceTerm.h) and
+/// "standing" (the result stands on its own; plugins/energy-standing/StandingTerm.h).
 std::vector<std::string> designEnergyTerms();
 
 class EnergyEvaluator {

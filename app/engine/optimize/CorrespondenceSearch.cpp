@@ -33,6 +33,12 @@ int nearestOf(const Vec3& p, const std::vector<int>& ids, const std::vector<Vec3
     return best;
 }
 
+std::string describePairs(const Pairs& pairs) {
+    std::string text;
+    for (const auto& [a, b] : pairs) text += (text.empty() ? "" : ",") + std::to_string(a) + "=" + std::to_string(b);
+    return text;
+}
+
 const SegmentPoints* findSegment(const std::vector<SegmentPoints>& segments, int id) {
     for (const SegmentPoints& s : segments)
         if (s.id == id) return &s;
@@ -334,6 +340,19 @@ CorrespondenceSearch::Similarity CorrespondenceSearch::similarityFor(const Pairs
     return s;
 }
 
+double CorrespondenceSearch::similarityResidual(const Pairs& pairs, int turn) const {
+    const Similarity s = similarityFor(pairs, turn, nullptr);
+    const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
+    double sq = 0;
+    std::size_t count = 0;
+    for (const auto& [a, b] : pairs)
+        for (int v : evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment)) {
+            sq += (s.apply(turned(rest[v], turn)) - alignedTarget(turn, a, b, rest[v], nullptr)).squaredNorm();
+            ++count;
+        }
+    return count == 0 ? 0.0 : std::sqrt(sq / static_cast<double>(count)) / problem_.base().mesh.bounds().diagonal().norm();
+}
+
 Vec3 CorrespondenceSearch::alignedTarget(int turn, int a, int b, const Vec3& restPoint,
                                          const std::vector<PartTransform>* baseParts) const {
     const Vec3 onRestBase = alignment(turn, a, b).map.apply(turned(restPoint, turn));
@@ -451,8 +470,18 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         std::sort(seed.begin(), seed.end());
         std::set<int> baseSegments;
         for (const auto& [a, b] : seed) baseSegments.insert(b);
+        // Under a turn that puts an animal segment on the other side of the base's mirror
+        // plane than its paired base segment (a left leg on the right chair leg once the
+        // horse faces the other way) the pair has no alignment: that turn is skipped.
+        auto admitted = [&](int turn) {
+            return std::all_of(seed.begin(), seed.end(),
+                               [&](const std::pair<int, int>& p) { return alignments_.count({turn, p.first, p.second}) > 0; });
+        };
+        bool anyTurn = false;
         for (std::size_t i = 0; i < rootCount; ++i) {
-            if (r.nodes[i].placement || !seen.insert({r.nodes[i].turn, seed}).second) continue;
+            if (r.nodes[i].placement || !admitted(r.nodes[i].turn)) continue;
+            anyTurn = true;
+            if (!seen.insert({r.nodes[i].turn, seed}).second) continue;
             CorrespondenceNode n;
             n.turn = r.nodes[i].turn;
             n.parent = static_cast<int>(i);
@@ -460,6 +489,9 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
             n.pairs = seed;
             r.nodes.push_back(n);
         }
+        if (!anyTurn)
+            throw UsageError("", "the correspondence " + describePairs(seed) +
+                                     " pairs segments across the mirror plane under every turn (or names an excluded base segment)");
     }
     pool_.setDeformationNormalizer(1.0);
     evaluateNodes(0);
@@ -480,6 +512,10 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
             if (t.id == "animal-deformation") t.value /= r.deformationNormalizer;
     pool_.setDeformationNormalizer(r.deformationNormalizer);
     r.expanded = static_cast<int>(turns_.size());
+    // Each group's own score: the total of its level-1 node (a pair's promise on its own).
+    std::map<std::pair<int, Pairs>, double> groupScore;
+    for (const CorrespondenceNode& n : r.nodes)
+        if (n.depth == 1 && n.parent >= 0 && !n.placement) groupScore[{n.turn, n.pairs}] = n.total(options_.weights);
 
     // Best-first expansion within the budgets.
     while (true) {
@@ -506,16 +542,42 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         // pushed through furniture, not as its parts becoming the base's parts.
         std::set<int> usedA, usedB;
         for (const auto& [a, b] : parent.pairs) usedA.insert(a), usedB.insert(b);
-        const std::size_t from = r.nodes.size();
+        // The candidate groups: no clash, not yet seen, feasible on their own (a group whose
+        // own node is pruned prunes every correspondence that contains it), best first.
+        struct Candidate {
+            double own = 0, residual = 0;
+            Pairs merged;
+        };
+        std::vector<Candidate> candidates;
         for (const Pairs& g : groups_.at(parent.turn)) {
-            if (static_cast<int>(r.nodes.size()) >= options_.nodeBudget) break;
             bool clash = false;
             for (const auto& [a, b] : g) clash |= usedA.count(a) > 0 || usedB.count(b) > 0;
             if (clash) continue;
+            const auto score = groupScore.find({parent.turn, g});
+            const double own = score == groupScore.end() ? kInf : score->second;
+            if (!std::isfinite(own)) continue;
             Pairs merged = parent.pairs;
             merged.insert(merged.end(), g.begin(), g.end());
             std::sort(merged.begin(), merged.end());
-            if (!seen.insert({parent.turn, merged}).second) continue;
+            if (seen.count({parent.turn, merged})) continue;
+            candidates.push_back({own, 0.0, std::move(merged)});
+        }
+        if (options_.branching > 0 && static_cast<int>(candidates.size()) > options_.branching) {
+            // Half by the groups' own scores, the rest by consistency with the parent.
+            auto byOwn = [](const Candidate& x, const Candidate& y) { return x.own < y.own; };
+            std::stable_sort(candidates.begin(), candidates.end(), byOwn);
+            const std::size_t keepOwn = (options_.branching + 1) / 2;
+            for (std::size_t k = keepOwn; k < candidates.size(); ++k)
+                candidates[k].residual = similarityResidual(candidates[k].merged, parent.turn);
+            std::stable_sort(candidates.begin() + keepOwn, candidates.end(),
+                             [](const Candidate& x, const Candidate& y) { return x.residual < y.residual; });
+            candidates.resize(options_.branching);
+        }
+        const std::size_t from = r.nodes.size();
+        for (Candidate& candidate : candidates) {
+            Pairs& merged = candidate.merged;
+            if (static_cast<int>(r.nodes.size()) >= options_.nodeBudget) break;
+            seen.insert({parent.turn, merged});
             CorrespondenceNode child;
             child.turn = parent.turn;
             child.parent = pick;

@@ -78,6 +78,15 @@ struct CorrespondenceSearchOptions {
     int nodeBudget = 240;            ///< nodes evaluated (roots included)
     double timeBudgetSeconds = 60;   ///< stop expanding after this long
     int maxDepth = 4;                ///< pair groups in one correspondence
+    /// Children per expansion: a node is extended by at most `branching` of the groups it
+    /// does not clash with, half of them those whose own level-1 nodes scored best, the
+    /// rest those that agree best with the parent's pairs on one similarity
+    /// (similarityResidual: the pairs of a good correspondence place the animal
+    /// consistently — torso -> seat with legs -> legs — where an inconsistent one must
+    /// bend it). 0 extends it by every group. With a full fan-out (~60 groups per turn for
+    /// a chair and a cow) the budget was spent on the second level and three-group
+    /// correspondences (torso -> seat + legs -> legs) were never reached.
+    int branching = 8;
     int pointsPerSegment = 40;       ///< vertices of each paired segment given to fitHandles
     /// Non-rigid step of the alignment: the fraction of the way each aligned point is
     /// pulled onto the nearest point of its base segment (0: the local transform only).
@@ -155,6 +164,10 @@ public:
     };
     Similarity similarityFor(const std::vector<std::pair<int, int>>& pairs, int turn,
                              const std::vector<PartTransform>* baseParts) const;
+    /// How far the pairs are from one similarity: the RMS distance (base diagonals) between
+    /// the paired points under similarityFor(pairs, turn, nullptr) and their local
+    /// transforms' targets. What the deformer would have to bend; no fit is run.
+    double similarityResidual(const std::vector<std::pair<int, int>>& pairs, int turn) const;
     /// The local transform of (animal segment a, base segment b) under a turn.
     const SegmentAlignment& alignment(int turn, int animalSegment, int baseSegment) const;
     /// The pair groups allowed under a turn (see the header comment).

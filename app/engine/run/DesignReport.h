@@ -27,6 +27,8 @@ struct SearchNodeReport {
     int node = -1;
     std::string kind;  ///< "placement", "root" or "correspondence"
     int turn = 0;
+    int depth = 0;    ///< pair groups (CorrespondenceNode::depth)
+    int parent = -1;  ///< the node it was expanded from, -1 for roots and placements
     double animalScale = 1;
     double fitResidual = 0;  ///< CorrespondenceNode::fitResidual
     double total = 0;

@@ -42,6 +42,8 @@ json nodeJson(const SearchNodeReport& n) {
     o["node"] = n.node;
     o["kind"] = n.kind;
     o["turn"] = n.turn;
+    o["depth"] = n.depth;
+    o["parent"] = n.parent;
     o["animalScale"] = n.animalScale;
     o["fitResidual"] = n.fitResidual;
     o["total"] = number(n.total);
@@ -55,6 +57,8 @@ SearchNodeReport nodeFrom(const json& j) {
     n.node = j.at("node").get<int>();
     n.kind = j.at("kind").get<std::string>();
     n.turn = j.at("turn").get<int>();
+    n.depth = j.value("depth", 0);
+    n.parent = j.value("parent", -1);
     n.animalScale = j.at("animalScale").get<double>();
     n.fitResidual = j.value("fitResidual", 0.0);
     n.total = numberFrom(j.at("total"));

@@ -17,6 +17,8 @@ SearchNodeReport nodeReport(const CorrespondenceSearchResult& r, int index, cons
     o.node = index;
     o.kind = n.placement ? "placement" : (n.pairs.empty() ? "root" : "correspondence");
     o.turn = n.turn;
+    o.depth = n.depth;
+    o.parent = n.parent;
     o.animalScale = n.phi.animalScale;
     o.fitResidual = n.fitResidual;
     o.total = n.total(weights);

@@ -65,6 +65,11 @@ public:
     /// Eq. (6) inputs: eight cameras on a horizontal ring; animal geometry in restricted
     /// zones is not rendered.
     virtual const SalientVisibility& salientVisibility() = 0;
+
+    // --- SDK 1.1 (appended: plugins built against 1.0 keep their vtable layout) ---
+    /// The base's up direction (its annotations' up axis and sign): unit, axis-aligned. The
+    /// ground is the plane below both shapes orthogonal to it.
+    virtual Eigen::Vector3d up() = 0;
 };
 
 }  // namespace zm::sdk
