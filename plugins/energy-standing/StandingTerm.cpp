@@ -65,26 +65,29 @@ StandingAnalysis analyseStanding(sdk::EvaluationContext& context, double contact
 
     s.centreOfMass = centreOfMass(massOf(base), massOf(animal));
 
-    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+    // Animal geometry in a restricted zone is carved away by the merge (Section 7.3): it
+    // holds nothing up, so the ground and the contacts come from the base and the free
+    // animal vertices only (the footprint and the height from everything).
+    const auto zones = context.animalVertexZones();
+    auto canTouch = [&](bool isAnimal, std::size_t v) { return !isAnimal || v >= zones.size || zones[v] >= 0; };
+    double lowest = std::numeric_limits<double>::infinity(), bottom = lowest, highest = -lowest;
     Eigen::AlignedBox2d footprint;
-    auto scan = [&](const sdk::MeshView& m) {
-        for (const Eigen::Vector3d& p : m.vertices) {
+    auto scan = [&](const sdk::MeshView& m, bool isAnimal) {
+        for (std::size_t v = 0; v < m.vertices.size; ++v) {
+            const Eigen::Vector3d& p = m.vertices[v];
             const double h = sign * p[upAxis];
-            lowest = std::min(lowest, h), highest = std::max(highest, h);
+            bottom = std::min(bottom, h), highest = std::max(highest, h);
+            if (canTouch(isAnimal, v)) lowest = std::min(lowest, h);
             footprint.extend(Eigen::Vector2d(p[a0], p[a1]));
         }
     };
-    scan(base), scan(animal);
-    const double band = contactBand * (highest - lowest);
-    // Animal geometry in a restricted zone is carved away by the merge (Section 7.3): it
-    // holds nothing up, so only free animal vertices can be contacts.
-    const auto zones = context.animalVertexZones();
+    scan(base, false), scan(animal, true);
+    const double band = contactBand * (highest - bottom);
     std::vector<Eigen::Vector2d> contacts;
     auto touch = [&](const sdk::MeshView& m, bool isAnimal) {
         for (std::size_t v = 0; v < m.vertices.size; ++v) {
-            if (isAnimal && v < zones.size && zones[v] < 0) continue;
             const Eigen::Vector3d& p = m.vertices[v];
-            if (sign * p[upAxis] <= lowest + band) contacts.emplace_back(p[a0], p[a1]);
+            if (canTouch(isAnimal, v) && sign * p[upAxis] <= lowest + band) contacts.emplace_back(p[a0], p[a1]);
         }
     };
     touch(base, false), touch(animal, true);

@@ -11,9 +11,9 @@
 //                      volume (open, flat) both are weighted by their area instead.
 //   ground, contacts   along the base's up direction u (EvaluationContext::up): the lowest
 //                      vertex of either shape is the ground g; every vertex within
-//                      `contact-band` × the scene's height of g touches it, except animal
-//                      vertices in restricted zones (r = −1 of Eq. 1: the merge carves them
-//                      away, so they hold nothing up).
+//                      `contact-band` × the scene's height of g touches it. Animal vertices
+//                      in restricted zones (r = −1 of Eq. 1) are neither ground nor contact:
+//                      the merge carves them away, so they hold nothing up.
 //   support polygon S  the convex hull of the contacts projected onto the ground plane.
 //   margin m           the signed distance of c's projection to S's boundary (> 0 inside)
 //                      over the footprint diagonal (the diagonal of both shapes' bounding

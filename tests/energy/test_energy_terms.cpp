@@ -186,6 +186,19 @@ private slots:
         QVERIFY(std::abs(energyWithAnimalAt({1.5, 0.5, 0}, Eigen::Vector3d::UnitY()) - expected) < 1e-9);
         // The same scene with +z up (EvaluationContext::up): the same energy.
         QVERIFY(std::abs(energyWithAnimalAt({1.5, 0.5, 0}, Eigen::Vector3d::UnitZ()) - expected) < 1e-9);
+
+        // A 2 × 1 × 1 animal beside the base reaching half a unit below it: centre of mass
+        // x = (1 · 0.5 + 2 · 2) / 3 = 1.5; footprint [0, 3] × [0, 1], diagonal √10. Free, its
+        // bottom is the ground and holds it up (0.5 inside: m = 0.5 / √10, E = 0); in a
+        // restricted zone the merge carves it away, the base's bottom is the ground and the
+        // centre is 0.5 outside (E = (0.05 + 0.5 / √10) / 0.05).
+        MockContext c;
+        addBox(c.baseVertices, c.baseFaces, {0, 0, 0}, {1, 1, 1});
+        addBox(c.deformedVertices, c.faces, {1, -0.5, 0}, {3, 0.5, 1});
+        c.zones.assign(c.deformedVertices.size(), 1);
+        QCOMPARE(t.evaluate(c, p), 0.0);
+        c.zones.assign(c.deformedVertices.size(), -1);
+        QVERIFY(std::abs(t.evaluate(c, p) - (0.05 + 0.5 / std::sqrt(10.0)) / 0.05) < 1e-9);
     }
 };
 

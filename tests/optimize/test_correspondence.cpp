@@ -374,24 +374,37 @@ private slots:
     void theExpansionReachesThreeGroupCorrespondences() {
         // Each expansion adds the parent's best `branching` groups (half by their own score,
         // half by agreeing with the parent on one similarity). With every group as a child
-        // (~60 per turn for the chair and the cow) the default budget ends on the second
-        // level and torso/udder -> seat with the legs on the legs is never met.
-        const ProblemOptions po = smallProxies();
-        DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("cow"), po);
-        EvaluatorPool pool(problem, host_, 2);
-        auto deepest = [&](int branching) {
-            CorrespondenceSearchOptions o;
-            o.branching = branching;
-            const CorrespondenceSearchResult r = CorrespondenceSearch(problem, pool, o).run();
-            int depth = 0;
-            for (const CorrespondenceNode& n : r.nodes) depth = std::max(depth, n.feasible() ? n.depth : 0);
-            return depth;
+        // (~60 per turn for the chair and the cow, next to 52 rigid placements) the design's
+        // default budget is spread over few expansions: without the standing term the
+        // chair + cow design was the cow hanging from the chair's back by its front legs;
+        // with it, every-group expansion reaches four groups but a worse node (E 3.61)
+        // than 8 children per expansion (E 3.15, legs -> legs with the udder on the seat).
+        DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("cow"), ProblemOptions{});
+        auto search = [&](int branching) {
+            OptimizerOptions o;  // the design's defaults (budget, placements, terms)
+            o.searchBranching = branching;
+            return DesignOptimizer(problem, host_, o).searchCorrespondence({}, nullptr);
         };
-        const int full = deepest(0), limited = deepest(8);
-        qInfo("deepest feasible node within %d nodes: %d groups (every group a child), %d (8 children)",
-              CorrespondenceSearchOptions{}.nodeBudget, full, limited);
-        QVERIFY(limited >= 3);
-        QVERIFY(limited > full);
+        const CorrespondenceSearchResult full = search(0), limited = search(8);
+        auto deepest = [](const CorrespondenceSearchResult& r) {
+            int d = 0;
+            for (const CorrespondenceNode& n : r.nodes) d = std::max(d, n.feasible() ? n.depth : 0);
+            return d;
+        };
+        auto legsOnLegs = [&](const CorrespondenceNode& n) {
+            int legs = 0;
+            for (const auto& [a, b] : n.pairs)
+                legs += problem.animal().annotations.segments.at(a).name.rfind("leg", 0) == 0 &&
+                        problem.base().annotations.segments.at(b).name.rfind("leg", 0) == 0;
+            return legs;
+        };
+        qInfo("best node: %d groups, %d legs on legs, E %.3f (every group a child, deepest %d); %d groups, %d legs on "
+              "legs, E %.3f (8 children, deepest %d)",
+              full.bestNode().depth, legsOnLegs(full.bestNode()), full.bestNode().total({}), deepest(full),
+              limited.bestNode().depth, legsOnLegs(limited.bestNode()), limited.bestNode().total({}), deepest(limited));
+        QVERIFY(limited.bestNode().depth >= 3);
+        QCOMPARE(legsOnLegs(limited.bestNode()), 4);
+        QVERIFY(limited.bestNode().total({}) < full.bestNode().total({}));
     }
 
     void deformationNormalizerIsTheMedianOverTheSearch() {

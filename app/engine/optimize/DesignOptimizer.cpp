@@ -72,6 +72,7 @@ CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::func
     o.nodeBudget = options_.searchNodeBudget;
     o.timeBudgetSeconds = options_.searchSeconds;
     o.maxDepth = options_.searchMaxDepth;
+    o.branching = options_.searchBranching;
     o.weights = options_.weights;
     o.excludedBaseSegments = options_.excludedBaseSegments;
     o.pinnedHandles = options_.pinnedHandles;

@@ -41,6 +41,7 @@ struct OptimizerOptions {
     int searchNodeBudget = 240;
     double searchSeconds = 60;
     int searchMaxDepth = 4;
+    int searchBranching = 8;  ///< CorrespondenceSearchOptions::branching (0: every group)
     bool placementRoots = true;  ///< score the rigid placements alongside the tree
     /// Range of the animal's scale σ (relative to its placement: the animal's diagonal
     /// equal to the base's, AnimalPlacement.h). The search takes σ from the correspondence
