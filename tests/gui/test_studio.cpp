@@ -578,11 +578,16 @@ private slots:
         design->baseStiffnessSlider()->setValue(1000);
         const doc::DesignSession::ControlOutcome stiff = *design->controlOutcome();
         qInfo("base control w=10: %d steps in %.1f ms, E_df %g", stiff.iterations, stiff.seconds * 1000, stiff.energy.total);
-        qInfo("base scale spread: %.4f stretched, %.4f soft, %.4f stiff", spread(ss->configuration), spread(soft.phi),
-              spread(stiff.phi));
+        const double softBase = soft.energy.term("base-deformation"), stiffBase = stiff.energy.term("base-deformation");
+        qInfo("base scale spread: %.4f stretched, %.4f soft, %.4f stiff; E_df^b %.4f soft, %.4f stiff", spread(ss->configuration),
+              spread(soft.phi), spread(stiff.phi), softBase, stiffBase);
         // The control continues from where the last slider value left the scales: the soft
-        // base (w = 0) adapts further to the animal, the stiff one (w = 10) pulls it back.
-        QVERIFY(spread(stiff.phi) < spread(soft.phi) - 1e-3);
+        // base (w = 0) adapts further to the animal, the stiff one (w = 10) pulls it back
+        // towards its design (Fig. 15): less base deformation E_df^b (Eq. 4). (The spread of
+        // the log-scales is printed but not asserted: Eq. 4 weighs segments by their size,
+        // and with the chair + horse of the branching search the stiff base's range grew
+        // while its E_df^b fell.)
+        QVERIFY2(stiffBase < softBase - 1e-4, qPrintable(QString("E_df^b %1 stiff vs %2 soft").arg(stiffBase).arg(softBase)));
         QVERIFY(stiff.preview.vertices != soft.preview.vertices);
         QVERIFY(w_->viewport()->grabImage() != softImage);
         QVERIFY(design->mergeControlButton()->isEnabled());
