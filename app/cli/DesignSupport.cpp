@@ -66,7 +66,7 @@ void markWritingOutputs() {
 void declareDesignOptions(ArgParser& p) {
     p.option("base").option("animal", true).option("weights").option("seed").option("threads").option("generations")
         .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("refine-step")
-        .option("search-nodes").option("search-seconds").option("search-depth").option("search-branching").option("pose").option("terms")
+        .option("search-nodes").option("search-seconds").option("search-depth").option("search-branching").flag("placements-compete").option("pose").option("terms")
         .option("correspondence");
 }
 
@@ -80,6 +80,7 @@ OptimizerOptions optimizerOptionsFrom(const ArgParser& p) {
     o.searchSeconds = p.number("search-seconds", o.searchSeconds, 0, 1e6);
     o.searchMaxDepth = static_cast<int>(p.number("search-depth", o.searchMaxDepth, 1, 64));
     o.searchBranching = static_cast<int>(p.number("search-branching", o.searchBranching, 0, 1e6));
+    o.placementsCompete = p.has("placements-compete");
     if (p.has("weights")) o.weights = parseWeights(p.value("weights"));
     if (p.has("terms")) o.terms = parseTermList(p.value("terms"), designEnergyTerms());
     return o;

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 
@@ -468,11 +469,14 @@ private slots:
             for (const auto& [a, b] : n.pairs) QVERIFY(as.insert(a).second);
         }
         QCOMPARE(r.pruned, infeasible);
-        // Re-selection from the cache equals a brute-force argmin for new weights.
+        // Re-selection from the cache equals a brute-force argmin, over the nodes with a
+        // correspondence, for new weights.
         const EnergyWeights w{{"registration", 5.0}, {"gash", 0.1}};
         int brute = -1;
         for (int i = 0; i < static_cast<int>(r.nodes.size()); ++i)
-            if (r.nodes[i].feasible() && (brute < 0 || r.nodes[i].total(w) < r.nodes[brute].total(w))) brute = i;
+            if (!r.nodes[i].pairs.empty() && r.nodes[i].feasible() && (brute < 0 || r.nodes[i].total(w) < r.nodes[brute].total(w)))
+                brute = i;
+        QVERIFY(brute >= 0);
         QCOMPARE(selectBestNode(r, w), brute);
         // The cached total is the weighted sum of the terms (hand check on the best node).
         const CorrespondenceNode& n = r.nodes[brute];
@@ -484,6 +488,37 @@ private slots:
         const EnergyBreakdown e = pool[0].evaluate(n.phi, w);
         QVERIFY2(std::abs(e.total - n.total(w)) < 1e-6 * std::max(1.0, std::abs(e.total)),
                  qPrintable(QString("%1 vs %2").arg(e.total).arg(n.total(w))));
+    }
+
+    // Section 7.1 selects φ̂ with its correspondence ĉ: a node without one (a root or a rigid
+    // placement) wins only when no correspondence is feasible, or when placements compete.
+    void aPlacementIsOnlyTheFallbackOfTheSelection() {
+        auto node = [](std::vector<std::pair<int, int>> pairs, bool placement, double deformation, double coincidence) {
+            CorrespondenceNode n;
+            n.pairs = std::move(pairs);
+            n.depth = n.pairs.empty() ? 0 : 1;
+            n.placement = placement;
+            n.terms = {{"animal-deformation", "", 1, deformation}, {"coincidence", "", 1, coincidence}};
+            return n;
+        };
+        CorrespondenceSearchResult r;
+        r.nodes.push_back(node({}, false, 0.0, 1.9));               // root: 1.9
+        r.nodes.push_back(node({}, true, 0.0, 1.7));                // placement: 1.7, lowest
+        r.nodes.push_back(node({{0, 1}}, false, 1.0, 1.4));         // correspondence: 2.4
+        r.nodes.push_back(node({{0, 2}, {1, 3}}, false, 1.1, 1.2)); // correspondence: 2.3
+        QCOMPARE(selectBestNode(r, {}), 3);
+        // New weights re-select among the correspondences: 3 x 1.0 + 1.4 = 4.4 < 3 x 1.1 + 1.2 = 4.5.
+        QCOMPARE(selectBestNode(r, {{"animal-deformation", 3.0}}), 2);
+        r.placementsCompete = true;
+        QCOMPARE(selectBestNode(r, {}), 1);
+        r.placementsCompete = false;
+        // Every correspondence invalid (C(φ_a) = ∞ of Eq. 3): the placement is the fallback.
+        r.nodes[2].terms[0].value = r.nodes[3].terms[0].value = std::numeric_limits<double>::infinity();
+        QCOMPARE(selectBestNode(r, {}), 1);
+        r.nodes[1].terms[1].value = std::numeric_limits<double>::infinity();
+        QCOMPARE(selectBestNode(r, {}), 0);
+        r.nodes[0].terms[1].value = std::numeric_limits<double>::infinity();
+        QCOMPARE(selectBestNode(r, {}), -1);
     }
 };
 

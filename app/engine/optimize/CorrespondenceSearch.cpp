@@ -64,13 +64,18 @@ double CorrespondenceNode::total(const EnergyWeights& weights) const {
 bool CorrespondenceNode::feasible() const { return std::isfinite(total({})); }
 
 int selectBestNode(const CorrespondenceSearchResult& result, const EnergyWeights& weights) {
-    int best = -1;
-    double bestTotal = kInf;
-    for (int i = 0; i < static_cast<int>(result.nodes.size()); ++i) {
-        const double t = result.nodes[i].total(weights);
-        if (t < bestTotal) bestTotal = t, best = i;
-    }
-    return best;
+    auto lowest = [&](bool needsCorrespondence) {
+        int best = -1;
+        double bestTotal = kInf;
+        for (int i = 0; i < static_cast<int>(result.nodes.size()); ++i) {
+            if (needsCorrespondence && result.nodes[i].pairs.empty()) continue;
+            const double t = result.nodes[i].total(weights);
+            if (t < bestTotal) bestTotal = t, best = i;
+        }
+        return best;
+    };
+    const int withCorrespondence = result.placementsCompete ? -1 : lowest(true);
+    return withCorrespondence >= 0 ? withCorrespondence : lowest(false);
 }
 
 // Longer than most: the pair-group rules and the alignments of each group's pairs share the
@@ -404,6 +409,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     r.animalSymmetry = animalSymmetry_;
     r.baseSymmetry = baseSymmetry_;
     r.turns = turns_;
+    r.placementsCompete = options_.placementsCompete;
     std::set<std::pair<int, Pairs>> seen;
     auto checkCancel = [&] {
         if (cancel && cancel->load()) throw CancelledError();

@@ -37,6 +37,14 @@
 //    the median over the whole search.
 //  * Every node keeps its per-term energies, so new weights re-select φ̂ at once
 //    (selectBestNode; Section 8, "Correspondence Search").
+//  * φ̂ is the lowest-energy node *with a correspondence* (Section 7.1: "we select the
+//    configuration φ̂ with the lowest energy and the associated correspondence ĉ"; the
+//    search rests on the implicit correspondence of zoomorphic shapes). The roots and the
+//    rigid placements deform nothing, so under D_m of Eq. (3) — the median deformation,
+//    which every correspondence pays about once — they undercut correspondences by ~1 and
+//    won 17 of 70 suite pairs with the animal beside, under or inside the base (issue 14,
+//    session 7). They are the fallback when no correspondence is feasible, or compete on
+//    energy alone with placementsCompete.
 #include "energy/Configuration.h"
 #include "energy/EnergyEvaluator.h"
 #include "optimize/AlignmentClearance.h"
@@ -78,6 +86,9 @@ struct CorrespondenceSearchOptions {
     int nodeBudget = 240;            ///< nodes evaluated (roots included)
     double timeBudgetSeconds = 60;   ///< stop expanding after this long
     int maxDepth = 4;                ///< pair groups in one correspondence
+    /// Let the roots and rigid placements (no correspondence) win on energy alone; by
+    /// default they are chosen only when no correspondence is feasible (header comment).
+    bool placementsCompete = false;
     /// Children per expansion: a node is extended by at most `branching` of the groups it
     /// does not clash with, half of them those whose own level-1 nodes scored best, the
     /// rest those that agree best with the parent's pairs on one similarity
@@ -122,11 +133,13 @@ struct CorrespondenceSearchResult {
     double seconds = 0;
     BilateralSymmetry animalSymmetry, baseSymmetry;
     std::vector<int> turns;            ///< the root turns
+    bool placementsCompete = false;    ///< the selection rule the search ran with (selectBestNode)
     const CorrespondenceNode& bestNode() const { return nodes.at(best); }
 };
 
-/// Re-selection for new weights from the cached per-term energies (no evaluation):
-/// the feasible node with the lowest total, -1 when there is none.
+/// Re-selection for new weights from the cached per-term energies (no evaluation): the
+/// feasible node with a correspondence with the lowest total; when there is none (or with
+/// result.placementsCompete) the feasible node with the lowest total; -1 when no node is feasible.
 int selectBestNode(const CorrespondenceSearchResult& result, const EnergyWeights& weights);
 
 struct SearchProgress {

@@ -43,6 +43,9 @@ struct OptimizerOptions {
     int searchMaxDepth = 4;
     int searchBranching = 8;  ///< CorrespondenceSearchOptions::branching (0: every group)
     bool placementRoots = true;  ///< score the rigid placements alongside the tree
+    /// CorrespondenceSearchOptions::placementsCompete: by default the placements are only
+    /// the fallback when no correspondence is feasible.
+    bool placementsCompete = false;
     /// Range of the animal's scale σ (relative to its placement: the animal's diagonal
     /// equal to the base's, AnimalPlacement.h). The search takes σ from the correspondence
     /// within it; the refinement stays within refineScaleBand of that. Measured on the
