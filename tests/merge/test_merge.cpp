@@ -168,6 +168,34 @@ private slots:
         QCOMPARE(printabilityReport(r.mesh).topology.components, 1);
     }
 
+    void keepsALegOnTheFloorWhosePartnerDoesNotReachIt() {  // condition 4 (support)
+        // The animal part overlaps the leg and the seat (conditions 1-3 hold) but ends at
+        // y = 0.3, above the floor at y = 0: without the leg the design would stand on
+        // nothing (the default chair + dog tipped this way). Band: max(h, 1 % of 2) = 0.02.
+        MergeInputs in = columnBase();
+        addAnimal(in, Vec3(-0.3, 0.3, -0.3), Vec3(0.3, 1.4, 0.3), true);
+        const MergeResult r = mergeVolumetric(in, coarse());
+        const RemovalDecision* d = decisionFor(r, kLeg);
+        QVERIFY(d);
+        QVERIFY(d->adjacentNotOverlapped.empty() && !d->revealsGash && !d->manyToOne);
+        QVERIFY(d->removesSupport);
+        QVERIFY(!d->removed);
+        QVERIFY(std::abs(minY(r.mesh)) < 0.03);  // the leg still carries it
+        // Ending 0.01 above the floor (inside the band) the animal reaches it: removed.
+        MergeInputs reaching = columnBase();
+        addAnimal(reaching, Vec3(-0.3, 0.01, -0.3), Vec3(0.3, 1.4, 0.3), true);
+        const RemovalDecision* e = decisionFor(mergeVolumetric(reaching, coarse()), kLeg);
+        QVERIFY(e);
+        QVERIFY(!e->removesSupport);
+        QVERIFY(e->removed);
+        // A leg along the y axis pointing down (up = -y): the "floor" is the top, y = 2,
+        // which the leg does not touch, so nothing is taken away.
+        in.up = UpAxis{1, -1};
+        const RemovalDecision* f = decisionFor(mergeVolumetric(in, coarse()), kLeg);
+        QVERIFY(f);
+        QVERIFY(!f->removesSupport);
+    }
+
     void keepsALegThatHidesAGash() {  // condition 1
         // The leg is a restricted zone (β = 0.05): the animal part is carved where it
         // passes through the leg, and that cut lies inside the leg. Removing the leg would

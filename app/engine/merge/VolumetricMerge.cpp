@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -177,8 +178,44 @@ double segmentArea(const TriangleMesh& mesh, const std::vector<int>& faceSegment
     return area;
 }
 
-/// Section 7.3's three conditions for every base segment paired by a correspondence, and
-/// condition 1 read for the base as well (no large exposed cut, exposedBaseCut).
+/// Where the design stands: the lowest point along `up` of the base and of the kept
+/// (not restricted) animal vertices, and the band above it that counts as on the floor.
+struct Floor {
+    double level = 0, band = 0;
+    bool touches(const Vec3& p, const Vec3& up) const { return up.dot(p) <= level + band; }
+};
+
+Floor designFloor(const MergeInputs& in, const ZoneField& zones, double voxelSize) {
+    const Vec3 up = in.up.vector();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec3& v : in.base.vertices) lo = std::min(lo, up.dot(v)), hi = std::max(hi, up.dot(v));
+    const double baseLow = lo;
+    for (const TriangleMesh& animal : in.animals)
+        for (const Vec3& v : animal.vertices)
+            if (up.dot(v) < lo && zones.zone(v) >= 0) lo = up.dot(v);
+    return {lo, std::max(voxelSize, 0.01 * (hi - baseLow))};
+}
+
+/// Condition (4): b is on the floor and no kept vertex of animal segment a is.
+bool removesSupport(const MergeInputs& in, std::size_t animal, int a, int b, const Floor& floor, const ZoneField& zones) {
+    const Vec3 up = in.up.vector();
+    bool baseOnFloor = false;
+    for (std::size_t f = 0; f < in.base.faces.size() && !baseOnFloor; ++f)
+        if (in.baseFaceSegments[f] == b)
+            for (int v : in.base.faces[f]) baseOnFloor = baseOnFloor || floor.touches(in.base.vertices[v], up);
+    if (!baseOnFloor) return false;
+    const TriangleMesh& mesh = in.animals[animal];
+    const std::vector<int>& segments = in.animalFaceSegments[animal];
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+        if (segments[f] == a)
+            for (int v : mesh.faces[f])
+                if (floor.touches(mesh.vertices[v], up) && zones.zone(mesh.vertices[v]) >= 0) return false;
+    return true;
+}
+
+/// Section 7.3's three conditions for every base segment paired by a correspondence,
+/// condition 1 read for the base as well (no large exposed cut, exposedBaseCut), and the
+/// support condition (removesSupport).
 std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGrid& base, const Int32Grid& baseClosest,
                                             const std::vector<FloatGrid::Ptr>& animals,
                                             const std::vector<Int32Grid::Ptr>& animalClosest,
@@ -191,6 +228,7 @@ std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGr
     }
     const auto& xform = base.transform();
     auto baseAcc = base.getConstAccessor();
+    const Floor floor = designFloor(in, zones, base.voxelSize()[0]);
     std::vector<RemovalDecision> decisions;
     for (std::size_t k = 0; k < animals.size() && k < in.correspondences.size(); ++k) {
         const TriangleMesh& animal = in.animals[k];
@@ -244,7 +282,9 @@ std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGr
                 d.exposedCutArea = exposedBaseCut(base, baseClosest, in.baseFaceSegments, b, animals);
                 d.revealsBaseCut = d.exposedCutArea > 0.25 * segmentArea(in.base, in.baseFaceSegments, b);
             }
-            d.removed = !d.manyToOne && !d.functional && !d.revealsGash && d.adjacentNotOverlapped.empty() && !d.revealsBaseCut;
+            d.removesSupport = removesSupport(in, k, a, b, floor, zones);
+            d.removed = !d.manyToOne && !d.functional && !d.revealsGash && d.adjacentNotOverlapped.empty() && !d.revealsBaseCut &&
+                        !d.removesSupport;
             decisions.push_back(d);
         }
     }

@@ -21,7 +21,11 @@
 //       default vase + bird removed the vase's outer "body" and showed the voxel boundary
 //       to its "inside" as the whole vase. Nor is a segment with a restricted label
 //       removed (RemovalDecision::functional): a stool's seat paired with a dog's torso
-//       was removed with its sitting space.
+//       was removed with its sitting space. Nor is a segment that carries the design on
+//       the floor replaced by an animal segment that does not reach it
+//       (RemovalDecision::removesSupport): the default chair + dog removed the chair's
+//       back legs for the dog's shorter front legs and the result tipped backwards
+//       (margin -0.24 of the footprint; issue 14, session 7).
 //     Animal removals use effectiveBaseLabels(): paired Finite Free parts that the
 //     animal really replaces lose their finite shells (vdr/ReplacedSegments.h).
 //     Every decision and its reasons are reported (MergeStats::removals).
@@ -62,6 +66,7 @@ struct MergeInputs {
     std::vector<std::vector<int>> animalFaceSegments;
     std::vector<std::vector<std::pair<int, int>>> correspondences;
     bool automaticRemovals = false;
+    UpAxis up;                           ///< the base's up axis: where the floor is (removesSupport)
 };
 
 /// The labels Eq. (1) is evaluated with: baseFaceLabels with the Finite Free parts that
@@ -84,6 +89,9 @@ struct RemovalDecision {
     /// that no animal hides, larger than a quarter of b's area (checked when 1-3 hold).
     bool revealsBaseCut = false;
     double exposedCutArea = 0;
+    /// b touches the floor (the design's lowest point, within max(voxel, 1 % of the base's
+    /// height)) and no kept vertex of a does: removing b would take away a support.
+    bool removesSupport = false;
     bool removed = false;
 };
 

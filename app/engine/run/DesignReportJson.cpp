@@ -75,6 +75,7 @@ json removalJson(const RemovalReport& r) {
     j["animalName"] = r.animalName;
     j["adjacentNotOverlappedNames"] = r.adjacentNotOverlappedNames;
     j["revealsBaseCut"] = d.revealsBaseCut;
+    j["removesSupport"] = d.removesSupport;
     j["exposedCutArea"] = d.exposedCutArea;
     return j;
 }
@@ -92,6 +93,7 @@ RemovalReport removalFrom(const json& j) {
     d.adjacentNotOverlapped = j.at("adjacentNotOverlapped").get<std::vector<int>>();
     d.animal = j.at("animal").get<int>();
     d.revealsBaseCut = j.at("revealsBaseCut").get<bool>();
+    d.removesSupport = j.value("removesSupport", false);  // absent in reports before session 7
     d.exposedCutArea = j.at("exposedCutArea").get<double>();
     r.baseName = j.at("baseName").get<std::string>();
     r.animalName = j.at("animalName").get<std::string>();

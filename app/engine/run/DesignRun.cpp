@@ -204,6 +204,7 @@ void Runner::deformFirst() {
     in_.animals = {out_.deformedAnimals[0]};
     in_.removeBaseSegments = request_.removeBaseSegments;
     in_.automaticRemovals = request_.automaticRemovals;
+    in_.up = base.annotations.up;
     in_.animalFaceSegments = {problem.animal().faceSegments};
     in_.correspondences = {out_.configuration.correspondence};
     salience_ = {faceSalience(problem.animal())};
