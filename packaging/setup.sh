@@ -19,6 +19,11 @@ PACKAGES=(
   zlib1g-dev libsqlite3-dev
   # GUI tests without a display
   xvfb xauth libgl1-mesa-dri mesa-utils
+  # batch design across machines: `mpirun ... zoomorph batch --mpi` (OpenMPI; optional in
+  # CMake, but the project builds and tests it: tests/batch/test_batch_mpi)
+  openmpi-bin libopenmpi-dev
+  # the batch gallery (OUT/index.html) tested in a real headless browser (tests/batch/test_batch_gallery)
+  chromium chromium-driver
   # packages (packaging/package-test.sh): dpkg-shlibdeps for the .deb's Depends, and
   # `file`, which CPack's DEB generator uses to find the ELF files
   dpkg-dev file

@@ -32,5 +32,6 @@ int runRank(const Args& args);
 int runSearch(const Args& args);
 int runRefine(const Args& args);
 int runAnnotate(const Args& args);
+int runBatch(const Args& args);
 
 }  // namespace zm::cli

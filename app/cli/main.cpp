@@ -41,6 +41,9 @@ commands:
         index a folder of shapes (SQLite: graphs, thumbnails, kernel scores; only changes re-indexed)
   rank --library DIR [--base NAME | --animal NAME] [--top K] [--json]
         base/animal pairs ranked by the graph walk kernel (Section 5.1)
+  batch (--library DIR [--top K] | --pairs FILE) -o OUT [--jobs N] [--threads T] [--mpi] [-- DESIGN OPTIONS...]
+        many designs: mesh, report and picture per pair in OUT/BASE+ANIMAL/, manifest OUT/batch.json
+        and batch.csv, gallery OUT/index.html; resumable; under mpirun with --mpi (docs/batch.md)
   render SHAPE -o PICTURE.png [--view three-quarter|front|side|top] [--size WxH] [--colour segments|labels|salience|plain]
         picture of a shape rendered without a display
   energy --base SHAPE --animal SHAPE [--config PHI.json] [--weights TERM=W,...] [--terms LIST] [--json]
@@ -77,6 +80,7 @@ int dispatch(const std::string& command, const zm::cli::Args& rest) {
     if (command == "search") return runSearch(rest);
     if (command == "refine") return runRefine(rest);
     if (command == "annotate") return runAnnotate(rest);
+    if (command == "batch") return runBatch(rest);
     throw zm::UsageError("", "unknown command '" + command + "' (see zoomorph --help)");
 }
 

@@ -43,3 +43,20 @@ zm_engine_module(annotate DEPENDS zm_shape zm_graph zm_deform zm_proxy PRIVATE_D
 target_compile_definitions(zm_annotate PRIVATE CGAL_EIGEN3_ENABLED)  # MCF skeleton uses Eigen
 zm_engine_module(catalog  DEPENDS zm_graph zm_annotate zm_shape zm_raster PRIVATE_DEPENDS SQLite::SQLite3 nlohmann_json::nlohmann_json)
 target_link_libraries(zm_engine INTERFACE zm_graph zm_annotate zm_catalog)
+
+# Batch design (issue 17, docs/batch.md): pairs from the ranking or a list, each through a
+# `zoomorph design` child process; manifest, resume, gallery, contact sheet.
+zm_engine_module(batch    DEPENDS zm_run zm_catalog zm_raster zm_io PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+target_link_libraries(zm_engine INTERFACE zm_batch)
+# The same batch across the ranks of an MPI job, when MPI is there (OpenMPI from Debian:
+# libopenmpi-dev, openmpi-bin). MPI is included by batchmpi/MpiBatch.cpp only.
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  zm_engine_module(batchmpi DEPENDS zm_batch PRIVATE_DEPENDS MPI::MPI_C nlohmann_json::nlohmann_json)
+  target_compile_definitions(zm_batchmpi PUBLIC ZM_HAVE_MPI=1)
+  target_link_libraries(zm_engine INTERFACE zm_batchmpi)
+  set(ZM_HAVE_MPI ON CACHE INTERNAL "zoomorph batch --mpi is built")
+else()
+  message(STATUS "Zoomorph: MPI not found, `zoomorph batch --mpi` is not built (apt-get install libopenmpi-dev openmpi-bin)")
+  set(ZM_HAVE_MPI OFF CACHE INTERNAL "zoomorph batch --mpi is built")
+endif()

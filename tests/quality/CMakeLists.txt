@@ -2,10 +2,10 @@ zm_add_qtest(test_design_quality SOURCES test_design_quality.cpp LIBS zm_quality
 
 # The suite's own pieces: suite.json and the hand-written annotations of the real pairs
 # (checked against the benchmark meshes when ../shared is there), the thresholds.
-add_library(zm_quality_suite STATIC suite/Subprocess.cpp suite/RealShapes.cpp suite/SuiteReport.cpp
-                                    suite/ContactSheet.cpp suite/BitmapFont.cpp)
+# The subprocess runner and the contact sheet are the engine's (app/engine/batch), shared with `zoomorph batch`.
+add_library(zm_quality_suite STATIC suite/RealShapes.cpp suite/SuiteReport.cpp)
 target_include_directories(zm_quality_suite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(zm_quality_suite PUBLIC zm_raster zm_io zm_shape nlohmann_json::nlohmann_json)
+target_link_libraries(zm_quality_suite PUBLIC zm_batch zm_raster zm_io zm_shape nlohmann_json::nlohmann_json)
 zm_project_target(zm_quality_suite)
 zm_add_qtest(test_quality_suite SOURCES test_quality_suite.cpp LIBS zm_quality_suite zm_shape TIMEOUT 300)
 target_compile_definitions(test_quality_suite PRIVATE ZM_QUALITY_PAIRS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/pairs")

@@ -5,9 +5,9 @@
 // Writes a table (markdown, CSV, JSON) with the medians and issue 14's thresholds, and a
 // contact sheet of every result. A failing pair is reported with its message; it never
 // stops the suite. `bash packaging/dev.sh quality [args]` builds and runs it.
-#include "suite/ContactSheet.h"
+#include "batch/ContactSheet.h"
 #include "suite/RealShapes.h"
-#include "suite/Subprocess.h"
+#include "batch/Subprocess.h"
 #include "suite/SuiteReport.h"
 
 #include "io/MeshIO.h"

@@ -2,8 +2,8 @@
 // the repository's suite.json and hand-written annotations of the real pairs (against the
 // benchmark meshes when ../shared is there), clear errors for bad suite files, the
 // thresholds of issue 14, and the contact sheet's layout.
-#include "suite/BitmapFont.h"
-#include "suite/ContactSheet.h"
+#include "batch/BitmapFont.h"
+#include "batch/ContactSheet.h"
 #include "suite/RealShapes.h"
 #include "suite/SuiteReport.h"
 

@@ -1,6 +1,6 @@
 #include "RealShapes.h"
 
-#include "Subprocess.h"
+#include "batch/Subprocess.h"
 
 #include <nlohmann/json.hpp>
 

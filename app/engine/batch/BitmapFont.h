@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace zm::suite {
+namespace zm {
 
 inline constexpr int kGlyphWidth = 5, kGlyphHeight = 7, kGlyphAdvance = 6;
 
@@ -17,4 +17,4 @@ int drawText(Image& image, int x, int y, const std::string& text, Rgba colour, i
 /// Width in pixels of text drawn at scale.
 inline int textWidth(const std::string& text, int scale = 1) { return static_cast<int>(text.size()) * kGlyphAdvance * scale; }
 
-}  // namespace zm::suite
+}  // namespace zm

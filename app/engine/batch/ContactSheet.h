@@ -1,6 +1,6 @@
 #pragma once
-// The contact sheet of a suite run: one picture with every result in a labelled grid, so
-// that a designer sees the whole suite at a glance. Each tile is the result mesh rendered
+// The contact sheet of a batch or a quality-suite run: every result in a labelled grid, so
+// that a designer sees the whole run at a glance. Each tile is the result mesh rendered
 // by the engine's rasteriser (upright along the base's up axis) under a title line and a
 // line of figures; the frame is green when the pair meets the per-pair criteria, red
 // when not, and a failed pair is a grey tile with its message.
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace zm::suite {
+namespace zm {
 
 struct SheetTile {
     std::string title;             ///< e.g. "12 CHAIR+HORSE"
@@ -30,4 +30,4 @@ Image renderTilePicture(const TriangleMesh& mesh, const UpAxis& up, int width, i
 Image composeContactSheet(const std::vector<SheetTile>& tiles, const std::string& heading, int columns, int tileWidth,
                           int tileHeight);
 
-}  // namespace zm::suite
+}  // namespace zm

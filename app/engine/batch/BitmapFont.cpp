@@ -1,9 +1,9 @@
-#include "BitmapFont.h"
+#include "batch/BitmapFont.h"
 
 #include <array>
 #include <cctype>
 
-namespace zm::suite {
+namespace zm {
 namespace {
 
 struct Glyph {
@@ -91,4 +91,4 @@ int drawText(Image& image, int x, int y, const std::string& text, Rgba colour, i
     return x;
 }
 
-}  // namespace zm::suite
+}  // namespace zm

@@ -1,12 +1,12 @@
-#include "ContactSheet.h"
+#include "batch/ContactSheet.h"
 
-#include "BitmapFont.h"
+#include "batch/BitmapFont.h"
 #include "raster/ShapeRenderer.h"
 
 #include <algorithm>
 #include <stdexcept>
 
-namespace zm::suite {
+namespace zm {
 namespace {
 
 constexpr int kScale = 2;                                  // label font scale
@@ -79,4 +79,4 @@ Image composeContactSheet(const std::vector<SheetTile>& tiles, const std::string
     return sheet;
 }
 
-}  // namespace zm::suite
+}  // namespace zm

@@ -1,0 +1,190 @@
+// `zoomorph batch (--library DIR [--top K] | --pairs FILE [--library DIR]) -o OUT [--jobs N]
+//                 [--threads T] [--timeout S] [--no-retry] [--mpi] [-- DESIGN OPTIONS...]`
+// Designs many pairs (docs/batch.md): the K best of an indexed library by kernel score, or
+// the pairs of a file, each through `zoomorph design` (the engine's runDesign) in a child
+// process, N at a time here or across the ranks of `mpirun ... --mpi`; OUT/<base>+<animal>/
+// per pair, the manifest OUT/batch.json + batch.csv, the gallery OUT/index.html and
+// OUT/contact-sheet.png. Re-running skips the pairs that are done. Ctrl-C: no new pairs,
+// the ones in flight finish; Ctrl-C again interrupts them too.
+#include "ArgParser.h"
+#include "Commands.h"
+
+#include "batch/BatchPair.h"
+#include "batch/BatchRun.h"
+#include "batch/BatchSheet.h"
+#include "batch/Gallery.h"
+#include "batch/LocalExecutor.h"
+#include "core/Error.h"
+#ifdef ZM_HAVE_MPI
+#include "batchmpi/MpiBatch.h"
+#endif
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace zm::cli {
+
+namespace {
+const char* kUsage =
+    "usage: zoomorph batch (--library DIR [--top K] | --pairs FILE [--library DIR]) -o OUT [--jobs N] [--threads T]\n"
+    "                      [--timeout SECONDS] [--no-retry] [--index FILE] [--mpi] [-- DESIGN OPTIONS...]";
+
+std::atomic<int> gStop{0};
+
+void onInterrupt(int) {
+    const int level = gStop.fetch_add(1) + 1;
+    const char* msg = level == 1 ? "\n[batch] Ctrl-C: no new pairs; waiting for the pairs in flight (Ctrl-C again interrupts them)\n"
+                                 : "\n[batch] Ctrl-C again: interrupting the pairs in flight; they stay pending for a re-run\n";
+    (void)!::write(STDERR_FILENO, msg, std::char_traits<char>::length(msg));
+}
+
+struct Invocation {
+    ArgParser p;
+    std::vector<std::string> designOptions;  ///< after "--"
+};
+
+Invocation parse(const Args& args) {
+    Invocation in;
+    const auto dash = std::find(args.begin(), args.end(), "--");
+    in.designOptions.assign(dash == args.end() ? dash : dash + 1, args.end());
+    in.p.option("library").option("top").option("pairs").option("output").option("jobs").option("threads")
+        .option("timeout").option("index").flag("no-retry").flag("mpi");
+    in.p.parse(Args(args.begin(), dash));
+    const ArgParser& p = in.p;
+    if (!p.has("output") || !p.positionals().empty() || (!p.has("library") && !p.has("pairs"))) throw UsageError("", kUsage);
+    if (p.has("top") && p.has("pairs")) throw UsageError("", "give --top (pairs from the ranking) or --pairs FILE, not both");
+    for (const std::string& o : in.designOptions)
+        for (const char* own : {"--base", "--animal", "--output", "-o", "--report", "--render"})
+            if (o == own || o.rfind(std::string(own) + "=", 0) == 0)
+                throw UsageError("", "the design option " + o + " is the batch's own (it sets it for every pair)");
+    return in;
+}
+
+std::vector<BatchPair> pairsFor(const ArgParser& p, std::string& source) {
+    std::unique_ptr<LibraryIndex> index;
+    if (p.has("library")) index = std::make_unique<LibraryIndex>(p.value("library"), LibraryIndex::Mode::ReadOnly, p.value("index"));
+    if (p.has("pairs")) {
+        std::vector<BatchPair> pairs = readPairsFile(p.value("pairs"));
+        if (index) scorePairs(pairs, *index);
+        source = "--pairs " + p.value("pairs");
+        return pairs;
+    }
+    const int top = static_cast<int>(p.number("top", 10, 1, 1e9));
+    source = "--library " + p.value("library") + " --top " + std::to_string(top);
+    return rankedPairs(*index, top);
+}
+
+/// The program each pair runs: this very zoomorph.
+std::string selfPath() {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) throw IoError("/proc/self/exe", "cannot find the zoomorph program to run each pair with: " + ec.message());
+    return self.string();
+}
+
+/// Cores per design: the machine's cores over the designs that run on it at once.
+int threadsPerDesign(const ArgParser& p, int designsOnThisMachine) {
+    if (p.has("threads")) return static_cast<int>(p.number("threads", 1, 1, 64));
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return std::max(1, cores / std::max(1, designsOnThisMachine));
+}
+
+void printProgress(const BatchProgress& x) {
+    static const bool terminal = ::isatty(STDERR_FILENO);
+    if (x.last) {
+        const PairRecord& r = *x.last;
+        if (terminal) std::cerr << "\r\033[K";
+        std::cerr << "[batch] " << r.pair.name() << ": " << toString(r.status) << " in " << static_cast<int>(r.seconds) << " s ("
+                  << r.worker << ")" << (r.error.empty() ? "" : " — " + r.error) << "\n";
+    }
+    static bool first = true;
+    if (terminal) std::cerr << "\r\033[K" << progressText(x) << std::flush;
+    else if (x.last || first) std::cerr << progressText(x) << "\n";  // a log: a line per finished pair
+    first = false;
+}
+
+int finish(const BatchSummary& s, const std::string& out) {
+    if (::isatty(STDERR_FILENO)) std::cerr << "\n";
+    writeGallery(out, s.manifest);
+    const std::string sheet = writeContactSheet(out, s.manifest);
+    std::cerr << "[batch] " << s.asked << " pairs: " << s.skipped << " already done, " << s.done << " designed, " << s.failed
+              << " failed, " << s.pending << " pending; " << static_cast<int>(s.seconds) << " s\n"
+              << "wrote " << (fs::path(out) / "batch.json").string() << ", batch.csv, index.html, " << sheet << "\n";
+    if (s.failed) std::cerr << "note: failed pairs and their messages are in batch.csv; a re-run tries them again\n";
+    if (s.stopped) {
+        std::cerr << "zoomorph batch: stopped; run the same command again to do the " << s.pending << " pending pair(s)\n";
+        return kExitInterrupted;
+    }
+    return kExitOk;
+}
+
+BatchOptions optionsFor(const Invocation& in, const std::string& source, int designsHere) {
+    BatchOptions o;
+    o.outDir = in.p.value("output");
+    o.zoomorph = selfPath();
+    o.source = source;
+    o.designOptions = in.designOptions;
+    o.threadsPerDesign = threadsPerDesign(in.p, designsHere);
+    o.timeoutSeconds = in.p.number("timeout", 3600, 1, 1e7);
+    o.retryFailed = !in.p.has("no-retry");
+    o.stop = &gStop;
+    o.progress = printProgress;
+    return o;
+}
+
+#ifdef ZM_HAVE_MPI
+int runMpiBatch(const Invocation& in) {
+    MpiSession session;
+    if (session.rank() != 0) {
+        runMpiWorker(session);
+        return kExitOk;
+    }
+    std::string source;
+    const std::vector<BatchPair> pairs = pairsFor(in.p, source);
+    const int localJobs = static_cast<int>(in.p.number("jobs", 1, 0, 256));
+    // Ranks on this node (OpenMPI says how many), each running one design at a time.
+    const char* localSize = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    const int designsHere = std::max(1, (localSize ? std::atoi(localSize) - 1 : session.size() - 1) + localJobs);
+    const BatchOptions o = optionsFor(in, source, designsHere);
+    std::cerr << "[batch] MPI: " << session.size() << " rank(s), " << session.size() - 1 << " worker(s) + " << localJobs
+              << " design(s) on rank 0; " << pairs.size() << " pairs into " << o.outDir << "\n";
+    BatchSummary s;
+    {
+        const std::unique_ptr<PairExecutor> executor = makeMpiExecutor(session, localJobs);
+        s = zm::runBatch(pairs, *executor, o);
+    }
+    return finish(s, o.outDir);
+}
+#endif
+}  // namespace
+
+int runBatch(const Args& args) {
+    const Invocation in = parse(args);
+    std::signal(SIGINT, onInterrupt);
+    if (in.p.has("mpi")) {
+#ifdef ZM_HAVE_MPI
+        return runMpiBatch(in);
+#else
+        throw UsageError("", "this zoomorph was built without MPI (install libopenmpi-dev and rebuild)");
+#endif
+    }
+    std::string source;
+    const std::vector<BatchPair> pairs = pairsFor(in.p, source);
+    const int jobs = static_cast<int>(in.p.number("jobs", 1, 1, 256));
+    const BatchOptions o = optionsFor(in, source, jobs);
+    std::cerr << "[batch] " << pairs.size() << " pairs into " << o.outDir << ", " << jobs << " at a time, " << o.threadsPerDesign
+              << " thread(s) each\n";
+    LocalExecutor executor(jobs);
+    return finish(zm::runBatch(pairs, executor, o), o.outDir);
+}
+
+}  // namespace zm::cli

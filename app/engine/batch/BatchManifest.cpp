@@ -1,0 +1,206 @@
+#include "batch/BatchManifest.h"
+
+#include "core/Error.h"
+#include "io/AtomicFile.h"
+#include "run/DesignReportJson.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+namespace zm {
+
+namespace {
+constexpr const char* kFormat = "zoomorph-batch";
+
+json numberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+double numberFrom(const json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
+PairRecord::Status statusFrom(const std::string& s, const std::string& file) {
+    if (s == "pending") return PairRecord::Status::Pending;
+    if (s == "done") return PairRecord::Status::Done;
+    if (s == "failed") return PairRecord::Status::Failed;
+    throw InputError(file, "unknown pair status '" + s + "'");
+}
+
+json recordJson(const PairRecord& r) {
+    json j;
+    j["name"] = r.pair.name();
+    j["base"] = r.pair.base;
+    j["animal"] = r.pair.animal;
+    j["baseName"] = r.pair.baseName;
+    j["animalName"] = r.pair.animalName;
+    j["up"] = r.pair.up;
+    j["kernelScore"] = numberOrNull(r.pair.kernelScore);
+    j["status"] = toString(r.status);
+    j["error"] = r.error;
+    j["worker"] = r.worker;
+    j["seconds"] = r.seconds;
+    j["finishedAt"] = r.finishedAt;
+    if (r.status == PairRecord::Status::Done) {
+        j["energy"] = numberOrNull(r.energy);
+        json terms = json::object();
+        for (const auto& [id, v] : r.terms) terms[id] = numberOrNull(v);
+        j["terms"] = terms;
+        j["quality"] = qualityJson(r.quality);
+        j["faces"] = r.faces;
+        j["timings"] = {{"searchSeconds", r.searchSeconds}, {"refineSeconds", r.refineSeconds}, {"mergeSeconds", r.mergeSeconds}};
+    }
+    j["files"] = {{"mesh", r.mesh}, {"report", r.report}, {"picture", r.picture}, {"log", r.log}};
+    return j;
+}
+
+PairRecord recordFrom(const json& j, const std::string& file) {
+    PairRecord r;
+    r.pair.base = j.at("base").get<std::string>();
+    r.pair.animal = j.at("animal").get<std::string>();
+    r.pair.baseName = j.at("baseName").get<std::string>();
+    r.pair.animalName = j.at("animalName").get<std::string>();
+    r.pair.up = j.value("up", std::string("+y"));
+    r.pair.kernelScore = numberFrom(j.at("kernelScore"));
+    r.status = statusFrom(j.at("status").get<std::string>(), file);
+    r.error = j.value("error", std::string());
+    r.worker = j.value("worker", std::string());
+    r.seconds = j.value("seconds", 0.0);
+    r.finishedAt = j.value("finishedAt", std::string());
+    if (r.status == PairRecord::Status::Done) {
+        r.energy = numberFrom(j.at("energy"));
+        for (const auto& [id, v] : j.at("terms").items()) r.terms.emplace_back(id, numberFrom(v));
+        r.quality = qualityFromJson(j.at("quality"));
+        r.faces = j.at("faces").get<int>();
+        const json& t = j.at("timings");
+        r.searchSeconds = t.at("searchSeconds").get<double>();
+        r.refineSeconds = t.at("refineSeconds").get<double>();
+        r.mergeSeconds = t.at("mergeSeconds").get<double>();
+    }
+    const json& f = j.at("files");
+    r.mesh = f.at("mesh").get<std::string>();
+    r.report = f.at("report").get<std::string>();
+    r.picture = f.at("picture").get<std::string>();
+    r.log = f.at("log").get<std::string>();
+    return r;
+}
+
+/// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string csvField(const std::string& s) {
+    if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
+std::string csvNumber(double v) {
+    if (!std::isfinite(v)) return "";
+    std::ostringstream o;
+    o.precision(8);
+    o << v;
+    return o.str();
+}
+}  // namespace
+
+std::string toString(PairRecord::Status s) {
+    switch (s) {
+        case PairRecord::Status::Pending: return "pending";
+        case PairRecord::Status::Done: return "done";
+        case PairRecord::Status::Failed: return "failed";
+    }
+    return "pending";
+}
+
+PairRecord* BatchManifest::find(const std::string& name) {
+    for (PairRecord& r : records)
+        if (r.pair.name() == name) return &r;
+    return nullptr;
+}
+
+int BatchManifest::count(PairRecord::Status s) const {
+    int n = 0;
+    for (const PairRecord& r : records) n += r.status == s;
+    return n;
+}
+
+std::string manifestPath(const std::string& outDir) { return (fs::path(outDir) / "batch.json").string(); }
+
+std::string manifestJsonText(const BatchManifest& m) {
+    json j;
+    j["format"] = kFormat;
+    j["version"] = BatchManifest::kFormatVersion;
+    j["source"] = m.source;
+    j["designOptions"] = m.designOptions;
+    j["summary"] = {{"pairs", m.records.size()},
+                    {"done", m.count(PairRecord::Status::Done)},
+                    {"failed", m.count(PairRecord::Status::Failed)},
+                    {"pending", m.count(PairRecord::Status::Pending)}};
+    j["pairs"] = json::array();
+    for (const PairRecord& r : m.records) j["pairs"].push_back(recordJson(r));
+    return j.dump(2) + "\n";
+}
+
+std::string manifestCsvText(const BatchManifest& m) {
+    // The term columns: every term id any done pair has, in first-seen order.
+    std::vector<std::string> termIds;
+    for (const PairRecord& r : m.records)
+        for (const auto& [id, v] : r.terms)
+            if (std::find(termIds.begin(), termIds.end(), id) == termIds.end()) termIds.push_back(id);
+    std::ostringstream o;
+    o << "name,base,animal,status,kernelScore,energy";
+    for (const std::string& id : termIds) o << ",E_" << csvField(id);
+    o << ",animalKept,salientKept,coincidence,intrusion,stands,standMarginRelative,pieces,closed,manifold,"
+         "normalDeviationP90Degrees,faces,seconds,worker,mesh,report,picture,error\n";
+    for (const PairRecord& r : m.records) {
+        const bool done = r.status == PairRecord::Status::Done;
+        o << csvField(r.pair.name()) << ',' << csvField(r.pair.base) << ',' << csvField(r.pair.animal) << ','
+          << toString(r.status) << ',' << csvNumber(r.pair.kernelScore) << ',' << (done ? csvNumber(r.energy) : "");
+        for (const std::string& id : termIds) {
+            std::string v;
+            for (const auto& [tid, value] : r.terms)
+                if (tid == id) v = csvNumber(value);
+            o << ',' << v;
+        }
+        const DesignQuality& q = r.quality;
+        if (done)
+            o << ',' << csvNumber(q.animalKept) << ',' << csvNumber(q.salientKept) << ',' << csvNumber(q.coincidence) << ','
+              << csvNumber(q.intrusion) << ',' << (q.stands ? 1 : 0) << ',' << csvNumber(q.standMarginRelative) << ','
+              << q.pieces << ',' << (q.closed ? 1 : 0) << ',' << (q.manifold ? 1 : 0) << ','
+              << csvNumber(q.normalDeviationP90Degrees) << ',' << r.faces;
+        else
+            o << ",,,,,,,,,,,";
+        o << ',' << csvNumber(r.seconds) << ',' << csvField(r.worker) << ',' << csvField(r.mesh) << ',' << csvField(r.report)
+          << ',' << csvField(r.picture) << ',' << csvField(r.error) << '\n';
+    }
+    return o.str();
+}
+
+void writeManifest(const std::string& outDir, const BatchManifest& m) {
+    const std::string csv = manifestCsvText(m), text = manifestJsonText(m);
+    writeFileAtomically((fs::path(outDir) / "batch.csv").string(), [&](std::ostream& out) { out << csv; });
+    writeFileAtomically(manifestPath(outDir), [&](std::ostream& out) { out << text; });
+}
+
+BatchManifest readManifest(const std::string& outDir) {
+    const std::string path = manifestPath(outDir);
+    BatchManifest m;
+    if (!fs::exists(path)) return m;
+    try {
+        const json j = json::parse(readFileToString(path));
+        if (j.value("format", std::string()) != kFormat) throw InputError(path, "is not a zoomorph batch manifest");
+        if (j.at("version").get<int>() > BatchManifest::kFormatVersion)
+            throw InputError(path, "was written by a newer zoomorph (manifest version " + j.at("version").dump() + ")");
+        m.source = j.value("source", std::string());
+        m.designOptions = j.value("designOptions", std::vector<std::string>{});
+        for (const json& p : j.at("pairs")) m.records.push_back(recordFrom(p, path));
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw InputError(path, std::string("is not a valid batch manifest: ") + e.what());
+    }
+    return m;
+}
+
+}  // namespace zm

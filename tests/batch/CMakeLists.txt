@@ -1,0 +1,23 @@
+# Batch design (issue 17, docs/batch.md).
+# Pieces without designs: pairs files, the ranking's top K, manifest JSON/CSV round trip,
+# resume bookkeeping, a failing child process, the contact sheet.
+zm_add_qtest(test_batch_manifest SOURCES test_batch_manifest.cpp LIBS zm_batch LABELS batch TIMEOUT 120)
+
+# The real `zoomorph batch` on small default pairs: manifest, meshes, gallery, a failing
+# pair, kill and resume without redoing a pair, two local jobs.
+zm_add_qtest(test_batch_cli SOURCES test_batch_cli.cpp LIBS zm_batch LABELS batch TIMEOUT 1200)
+add_dependencies(test_batch_cli zoomorph)
+target_compile_definitions(test_batch_cli PRIVATE ZM_ZOOMORPH="$<TARGET_FILE:zoomorph>")
+
+# The same across three MPI ranks (mpirun --oversubscribe; as root it needs --allow-run-as-root).
+if(ZM_HAVE_MPI)
+  find_program(ZM_MPIRUN NAMES mpirun mpiexec)
+  zm_add_qtest(test_batch_mpi SOURCES test_batch_mpi.cpp LIBS zm_batch LABELS batch TIMEOUT 1200)
+  add_dependencies(test_batch_mpi zoomorph)
+  target_compile_definitions(test_batch_mpi PRIVATE ZM_ZOOMORPH="$<TARGET_FILE:zoomorph>" ZM_MPIRUN="${ZM_MPIRUN}")
+endif()
+
+# The gallery page in a real headless browser (Debian's chromium): loads, every picture
+# shows, sorting works; skips with the reason when chromium is not installed.
+zm_add_qtest(test_batch_gallery SOURCES test_batch_gallery.cpp LIBS zm_batch LABELS batch TIMEOUT 300)
+

@@ -1,0 +1,67 @@
+// `mpirun -n 3 zoomorph batch --pairs FILE -o OUT --mpi` (the real executable, three small
+// default pairs at small budgets): rank 0 hands the pairs out and writes the manifest; every
+// pair is done, its mesh watertight; each of the three ranks designed one; a re-run under
+// MPI skips them all.
+#include "BatchTestSupport.h"
+
+#include "batch/BatchManifest.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <filesystem>
+#include <set>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace zm;
+using namespace zm::batchtest;
+
+class TestBatchMpi : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+    std::string at(const std::string& name) const { return (fs::path(tmp_.path().toStdString()) / name).string(); }
+
+    static QStringList mpirun(int ranks) {
+        // --oversubscribe: more ranks than the machine's cores; as root OpenMPI also
+        // refuses to start without --allow-run-as-root.
+        QStringList a{"--oversubscribe", "-n", QString::number(ranks)};
+        if (::geteuid() == 0) a.prepend("--allow-run-as-root");
+        return a;
+    }
+
+private slots:
+    void initTestCase() {
+        if (!fs::exists(ZM_MPIRUN)) QSKIP("mpirun not found (apt-get install openmpi-bin)");
+    }
+
+    void threeRanksDesignThreePairs() {
+        writeText(at("pairs.txt"), "stool,dog\nmug,octopus\ntable,cow\n");
+        const QString out = QString::fromStdString(at("out"));
+        const QStringList args = mpirun(3) + QStringList{QStringLiteral(ZM_ZOOMORPH), "batch", "--pairs",
+                                                         QString::fromStdString(at("pairs.txt")), "-o", out, "--mpi"} +
+                                 smallBudget();
+        Run r = run(QStringLiteral(ZM_MPIRUN), args);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains("MPI: 3 rank(s), 2 worker(s) + 1 design(s) on rank 0"), qPrintable(r.err));
+
+        const BatchManifest m = readManifest(out.toStdString());
+        QCOMPARE(m.records.size(), std::size_t(3));
+        std::set<std::string> workers;
+        for (const PairRecord& rec : m.records) {
+            checkDonePair(out.toStdString(), rec);
+            workers.insert(rec.worker);
+        }
+        // Handed out dynamically: with three pairs and three places to run, each ran one.
+        QVERIFY2(workers == (std::set<std::string>{"rank 0 local 1", "rank 1", "rank 2"}), (*workers.begin() + " ...").c_str());
+        QVERIFY(fs::exists(out.toStdString() + "/index.html"));
+        QVERIFY(fs::exists(out.toStdString() + "/contact-sheet.png"));
+
+        r = run(QStringLiteral(ZM_MPIRUN), args);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains("3 already done, 0 designed"), qPrintable(r.err));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestBatchMpi)
+#include "test_batch_mpi.moc"
