@@ -6,7 +6,7 @@ file(GLOB ZM_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${C
 list(REMOVE_ITEM ZM_GUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(zm_studio STATIC ${ZM_GUI_SOURCES} ${ZM_SOURCE_ROOT}/resources/zoomorph.qrc)
 target_include_directories(zm_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(zm_studio PUBLIC zm_document zm_render zm_graph Qt6::Widgets Qt6::Concurrent Qt6::Svg)
+target_link_libraries(zm_studio PUBLIC zm_document zm_render zm_graph zm_batch Qt6::Widgets Qt6::Concurrent Qt6::Svg)
 zm_project_target(zm_studio)
 
 add_executable(zoomorph-studio main.cpp)

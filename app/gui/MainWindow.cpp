@@ -1,5 +1,6 @@
 #include "gui/MainWindow.h"
 
+#include "gui/BatchDock.h"
 #include "gui/DesignDock.h"
 #include "gui/GashOverlay.h"
 #include "gui/LabelsDock.h"
@@ -192,8 +193,14 @@ void MainWindow::createDocks() {
     undoView->setEmptyLabel(tr("<opened>"));
     undoDock_->setWidget(undoView);
     monitor_ = new MonitorDock(this);
+    batch_ = new BatchDock(this);
+    connect(batch_, &BatchDock::pairActivated, this, &MainWindow::openBatchPair);
 
     addDockWidget(Qt::LeftDockWidgetArea, library_);
+    addDockWidget(Qt::LeftDockWidgetArea, batch_);
+    tabifyDockWidget(library_, batch_);
+    batch_->hide();  // shown by File ▸ Open Batch
+    library_->raise();
     addDockWidget(Qt::RightDockWidgetArea, design_);
     addDockWidget(Qt::RightDockWidgetArea, labels_);
     tabifyDockWidget(design_, labels_);
@@ -233,6 +240,8 @@ void MainWindow::createMenus() {
                     projectFilter() + QStringLiteral(";;") + doc::meshFileFilter());
                 if (!path.isEmpty()) openPath(path);
             });
+    connect(addAction(file, QStringLiteral("actionOpenBatch"), tr("Open &Batch…"), QKeySequence(tr("Ctrl+Shift+B"))),
+            &QAction::triggered, this, [this] { openBatch(); });
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     recentMenu_->setObjectName(QStringLiteral("recentMenu"));
     file->addSeparator();
@@ -337,7 +346,7 @@ void MainWindow::createMenus() {
     QMenu* docks = view->addMenu(tr("&Docks"));
     for (QDockWidget* d : {static_cast<QDockWidget*>(library_), static_cast<QDockWidget*>(labels_),
                            static_cast<QDockWidget*>(design_), undoDock_, static_cast<QDockWidget*>(log_),
-                           static_cast<QDockWidget*>(monitor_)})
+                           static_cast<QDockWidget*>(monitor_), static_cast<QDockWidget*>(batch_)})
         docks->addAction(d->toggleViewAction());
     connect(addAction(view, QStringLiteral("actionResetLayout"), tr("Reset &Layout"), {}), &QAction::triggered, this,
             &MainWindow::resetLayout);
@@ -663,6 +672,7 @@ void MainWindow::raiseDock(const QString& name) {
     else if (name == QLatin1String("undo")) d = undoDock_;
     else if (name == QLatin1String("log")) d = log_;
     else if (name == QLatin1String("monitor")) d = monitor_;
+    else if (name == QLatin1String("batch")) d = batch_;
     if (!d) return;
     d->show();
     d->raise();

@@ -37,6 +37,7 @@ class Viewport;
 
 namespace zm::gui {
 
+class BatchDock;
 class DesignDock;
 class GashOverlay;
 class LabelsDock;
@@ -74,6 +75,7 @@ public:
     LogDock* logDock() const { return log_; }
     QDockWidget* undoDock() const { return undoDock_; }
     MonitorDock* monitorDock() const { return monitor_; }
+    BatchDock* batchDock() const { return batch_; }
     QAction* action(const QString& objectName) const;
 
     // ---- files (false = failed or cancelled; failures are shown and logged)
@@ -89,6 +91,12 @@ public:
     bool exportResult(const QString& path = {});
     /// Imports a mesh into the library and the design. Empty path: ask.
     bool importMesh(const QString& path = {}, bool wait = false);
+    /// File ▸ Open Batch: a `zoomorph batch` folder (or its batch.json) in the Batch dock.
+    /// Empty path: ask. (gui/BatchOpening.cpp)
+    bool openBatch(const QString& path = {});
+    /// A pair of the batch as a new project: its base and animal, and its result read from
+    /// the pair's mesh and report (no design is run).
+    bool openBatchPair(const QString& base, const QString& animal, const QString& meshPath, const QString& reportPath);
     /// A default-library name or a mesh file, as the base or the animal.
     bool useShape(const QString& nameOrPath, bool asAnimal);
     /// A library entry by its source (role decides base or animal).
@@ -96,7 +104,7 @@ public:
 
     void setColorMode(render::SceneColorMode mode);
     void setStandardView(render::StandardView view);
-    /// "library", "labels", "design", "undo", "log", "monitor".
+    /// "library", "labels", "design", "undo", "log", "monitor", "batch".
     void raiseDock(const QString& name);
     void resetLayout();
 
@@ -151,6 +159,7 @@ private:
     LogDock* log_ = nullptr;
     QDockWidget* undoDock_ = nullptr;
     MonitorDock* monitor_ = nullptr;
+    BatchDock* batch_ = nullptr;
     SceneController* controller_ = nullptr;
     GashOverlay* gash_ = nullptr;
     QMenu* recentMenu_ = nullptr;

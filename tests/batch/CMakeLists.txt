@@ -21,3 +21,7 @@ endif()
 # shows, sorting works; skips with the reason when chromium is not installed.
 zm_add_qtest(test_batch_gallery SOURCES test_batch_gallery.cpp LIBS zm_batch LABELS batch TIMEOUT 300)
 
+# The studio's File ▸ Open Batch: the Batch dock and opening a pair with its result.
+if(TARGET zm_studio)
+  zm_add_qtest(test_batch_studio SOURCES test_batch_studio.cpp LIBS zm_studio LABELS batch gui GUI TIMEOUT 300)
+endif()
