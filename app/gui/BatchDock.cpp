@@ -52,7 +52,7 @@ bool BatchDock::openBatch(const QString& path, QString* error) {
     const QFileInfo info(path);
     const QString dir = info.isDir() ? info.absoluteFilePath() : info.absolutePath();
     try {
-        zm::BatchManifest m = zm::readManifest(dir.toStdString());
+        zm::BatchManifest m = zm::readBatchManifest(dir.toStdString());
         if (m.records.empty()) {
             if (error) *error = tr("%1: no batch manifest (batch.json) there").arg(QDir(dir).filePath(QStringLiteral("batch.json")));
             return false;

@@ -36,7 +36,7 @@ private slots:
         QVERIFY2(r.err.contains("2 at a time, 1 thread(s) each"), qPrintable(r.err));
         QVERIFY2(r.err.contains("pairs/min"), qPrintable(r.err));
 
-        const BatchManifest m = readManifest(out.toStdString());
+        const BatchManifest m = readBatchManifest(out.toStdString());
         QCOMPARE(m.records.size(), std::size_t(3));
         QCOMPARE(m.count(PairRecord::Status::Done), 2);
         QCOMPARE(m.designOptions, (std::vector<std::string>{"--search-nodes", "24", "--generations", "3", "--proxy-faces", "600"}));
@@ -73,7 +73,7 @@ private slots:
             QTest::qWait(200);
             QVERIFY2(batch.state() == QProcess::Running, qPrintable(QString::fromUtf8(batch.readAllStandardError())));
             try {
-                for (const PairRecord& rec : readManifest(out.toStdString()).records)
+                for (const PairRecord& rec : readBatchManifest(out.toStdString()).records)
                     if (rec.status == PairRecord::Status::Done) firstDone = rec.pair.name();
             } catch (const std::exception&) {
                 QFAIL("the manifest was unreadable while the batch ran (it must be written atomically)");
@@ -82,7 +82,7 @@ private slots:
         QVERIFY(!firstDone.empty());
         ::kill(static_cast<pid_t>(batch.processId()), SIGKILL);
         batch.waitForFinished();
-        const BatchManifest killed = readManifest(out.toStdString());
+        const BatchManifest killed = readBatchManifest(out.toStdString());
         QCOMPARE(killed.records.size(), std::size_t(3));
         QVERIFY(killed.count(PairRecord::Status::Done) >= 1);
         QVERIFY(killed.count(PairRecord::Status::Done) < 3);
@@ -98,7 +98,7 @@ private slots:
         r = run(zoomorph(), args);
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.err.contains(QString("%1 already done").arg(finishedAt.size())), qPrintable(r.err));
-        const BatchManifest m = readManifest(out.toStdString());
+        const BatchManifest m = readBatchManifest(out.toStdString());
         QCOMPARE(m.count(PairRecord::Status::Done), 3);
         for (const PairRecord& rec : m.records) {
             checkDonePair(out.toStdString(), rec);

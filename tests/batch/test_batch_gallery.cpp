@@ -93,7 +93,7 @@ private slots:
                 Image(64, 48, Rgba{static_cast<std::uint8_t>(r.energy * 50), 120, 200, 255})
                     .writePng((fs::path(out_) / r.picture).string());
         }
-        writeManifest(out_, m);
+        writeBatchManifest(out_, m);
         writeGallery(out_, m, "Gallery test");
     }
 

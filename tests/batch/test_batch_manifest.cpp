@@ -162,8 +162,8 @@ private slots:
         failed.error = "exit 1: mug.ply: bad \"header\", line 3";
         m.records = {done, failed};
         fs::create_directories(at("manifest"));
-        writeManifest(at("manifest").string(), m);
-        BatchManifest back = readManifest(at("manifest").string());
+        writeBatchManifest(at("manifest").string(), m);
+        BatchManifest back = readBatchManifest(at("manifest").string());
         QCOMPARE(back.records.size(), std::size_t(2));
         QCOMPARE(back.source, m.source);
         QCOMPARE(back.designOptions, m.designOptions);
@@ -190,12 +190,12 @@ private slots:
         fs::create_directories(at("notmanifest"));
         writeText(at("notmanifest/batch.json"), "{\"format\": \"something else\"}");
         try {
-            readManifest(at("notmanifest").string());
+            readBatchManifest(at("notmanifest").string());
             QFAIL("accepted a file that is not a manifest");
         } catch (const InputError& e) {
             QVERIFY2(std::string(e.what()).find("notmanifest/batch.json") != std::string::npos, e.what());
         }
-        QVERIFY(readManifest(at("no-such-folder").string()).records.empty());
+        QVERIFY(readBatchManifest(at("no-such-folder").string()).records.empty());
     }
 
     void failuresAreRecordedAndTheBatchGoesOn() {
@@ -209,7 +209,7 @@ private slots:
         QCOMPARE(s.ran, 5);
         QCOMPARE(s.done, 2);
         QCOMPARE(s.failed, 3);
-        BatchManifest m = readManifest(o.outDir);
+        BatchManifest m = readBatchManifest(o.outDir);
         QVERIFY((m.find("stool+dog")->status) == PairRecord::Status::Done);
         QCOMPARE(m.find("stool+dog")->energy, 1.25);
         QCOMPARE(m.find("stool+dog")->quality.coincidence, 0.25);
@@ -231,14 +231,14 @@ private slots:
             LocalExecutor ex(1);
             runBatch({pair("stool", "dog"), pair("bad-base", "cat")}, ex, o);
         }
-        const std::string firstFinished = readManifest(o.outDir).find("stool+dog")->finishedAt;
+        const std::string firstFinished = readBatchManifest(o.outDir).find("stool+dog")->finishedAt;
         const auto meshTime = fs::last_write_time(fs::path(o.outDir) / "stool+dog/result.ply");
         QTest::qWait(1100);  // finishedAt has one-second resolution
         LocalExecutor ex(1);
         BatchSummary s = runBatch({pair("stool", "dog"), pair("bad-base", "cat"), pair("mug", "octopus")}, ex, o);
         QCOMPARE(s.skipped, 1);
         QCOMPARE(s.ran, 2);  // the failed pair again, and the new one
-        BatchManifest m = readManifest(o.outDir);
+        BatchManifest m = readBatchManifest(o.outDir);
         QCOMPARE(m.find("stool+dog")->finishedAt, firstFinished);
         QVERIFY(fs::last_write_time(fs::path(o.outDir) / "stool+dog/result.ply") == meshTime);
         QVERIFY((m.find("mug+octopus")->status) == PairRecord::Status::Done);
@@ -270,7 +270,7 @@ private slots:
         QVERIFY(s.stopped);
         QCOMPARE(s.done, 2);  // the two in flight finished
         QCOMPARE(s.pending, 2);
-        const BatchManifest m = readManifest(o.outDir);
+        const BatchManifest m = readBatchManifest(o.outDir);
         QCOMPARE(m.count(PairRecord::Status::Pending), 2);
 
         // Stop level 2 interrupts the ones in flight: SIGINT ends the stand-in (exit 130 is

@@ -45,7 +45,7 @@ private slots:
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.err.contains("MPI: 3 rank(s), 2 worker(s) + 1 design(s) on rank 0"), qPrintable(r.err));
 
-        const BatchManifest m = readManifest(out.toStdString());
+        const BatchManifest m = readBatchManifest(out.toStdString());
         QCOMPARE(m.records.size(), std::size_t(3));
         std::set<std::string> workers;
         for (const PairRecord& rec : m.records) {

@@ -87,7 +87,7 @@ private slots:
         failed.status = PairRecord::Status::Failed;
         failed.error = "exit 1: chair.ply: not a mesh";
         m.records.push_back(failed);
-        writeManifest(out_.string(), m);
+        writeBatchManifest(out_.string(), m);
 
         MainWindow::Options o;
         o.restoreLayout = false;

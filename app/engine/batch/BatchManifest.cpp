@@ -125,7 +125,7 @@ int BatchManifest::count(PairRecord::Status s) const {
     return n;
 }
 
-std::string manifestPath(const std::string& outDir) { return (fs::path(outDir) / "batch.json").string(); }
+std::string batchManifestPath(const std::string& outDir) { return (fs::path(outDir) / "batch.json").string(); }
 
 std::string manifestJsonText(const BatchManifest& m) {
     json j;
@@ -177,14 +177,14 @@ std::string manifestCsvText(const BatchManifest& m) {
     return o.str();
 }
 
-void writeManifest(const std::string& outDir, const BatchManifest& m) {
+void writeBatchManifest(const std::string& outDir, const BatchManifest& m) {
     const std::string csv = manifestCsvText(m), text = manifestJsonText(m);
     writeFileAtomically((fs::path(outDir) / "batch.csv").string(), [&](std::ostream& out) { out << csv; });
-    writeFileAtomically(manifestPath(outDir), [&](std::ostream& out) { out << text; });
+    writeFileAtomically(batchManifestPath(outDir), [&](std::ostream& out) { out << text; });
 }
 
-BatchManifest readManifest(const std::string& outDir) {
-    const std::string path = manifestPath(outDir);
+BatchManifest readBatchManifest(const std::string& outDir) {
+    const std::string path = batchManifestPath(outDir);
     BatchManifest m;
     if (!fs::exists(path)) return m;
     try {

@@ -46,12 +46,12 @@ struct BatchManifest {
 };
 
 /// OUT/batch.json
-std::string manifestPath(const std::string& outDir);
+std::string batchManifestPath(const std::string& outDir);
 /// Writes OUT/batch.json and OUT/batch.csv atomically. Throws IoError naming the file.
-void writeManifest(const std::string& outDir, const BatchManifest& m);
+void writeBatchManifest(const std::string& outDir, const BatchManifest& m);
 /// Reads OUT/batch.json; an empty manifest when there is none. Throws InputError naming the
 /// file when it is not a batch manifest.
-BatchManifest readManifest(const std::string& outDir);
+BatchManifest readBatchManifest(const std::string& outDir);
 
 /// The manifest as JSON and as CSV (one header line, one line per record).
 std::string manifestJsonText(const BatchManifest& m);

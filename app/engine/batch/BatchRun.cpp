@@ -79,11 +79,11 @@ BatchSummary runBatch(const std::vector<BatchPair>& pairs, PairExecutor& executo
     BatchSummary s;
     s.asked = static_cast<int>(pairs.size());
     BatchManifest& m = s.manifest;
-    m = readManifest(o.outDir);
+    m = readBatchManifest(o.outDir);
     m.source = o.source;
     m.designOptions = o.designOptions;
     std::deque<int> todo = mergeRecords(m, pairs, o, s.skipped);
-    writeManifest(o.outDir, m);
+    writeBatchManifest(o.outDir, m);
 
     BatchProgress p;
     p.total = static_cast<int>(todo.size());
@@ -115,7 +115,7 @@ BatchSummary runBatch(const std::vector<BatchPair>& pairs, PairExecutor& executo
                 r.error = std::string("could not start: ") + e.what();
                 r.finishedAt = utcNow();
                 ++p.finished, ++p.failed;
-                writeManifest(o.outDir, m);
+                writeBatchManifest(o.outDir, m);
                 report(&r);
             }
         }
@@ -133,7 +133,7 @@ BatchSummary runBatch(const std::vector<BatchPair>& pairs, PairExecutor& executo
         ++s.ran;
         if (r.status != PairRecord::Status::Pending) ++p.finished;
         if (r.status == PairRecord::Status::Failed) ++p.failed;
-        writeManifest(o.outDir, m);
+        writeBatchManifest(o.outDir, m);
         report(&r);
     }
     s.stopped = stopLevel(o) > 0;
