@@ -2,6 +2,7 @@
 // CSV, resume bookkeeping, failing and crashing pairs, stop, the contact sheet. The pairs
 // run through a stand-in for `zoomorph design` (a shell script that copies a finished
 // design's files, or fails as told) so that the bookkeeping is tested fast and exactly.
+#include "batch/BatchLock.h"
 #include "batch/BatchManifest.h"
 #include "batch/BatchPair.h"
 #include "batch/BatchRun.h"
@@ -283,6 +284,26 @@ private slots:
         const BatchSummary s2 = runBatch({pair("slow-c", "dog"), pair("slow-d", "dog")}, ex2, o);
         QVERIFY(s2.stopped);
         QCOMPARE(s2.done, 0);
+    }
+
+    void aSecondBatchInTheSameFolderIsRefused() {
+        const std::string fake = writeFakeZoomorph(at("fake5"));
+        BatchOptions o = options("run5", fake);
+        fs::create_directories(o.outDir);
+        {
+            const BatchLock held(o.outDir);  // as a batch running in another process would
+            LocalExecutor ex(1);
+            try {
+                runBatch({pair("stool", "dog")}, ex, o);
+                QFAIL("a second batch ran in a locked folder");
+            } catch (const IoError& e) {
+                QVERIFY2(std::string(e.what()).find("run5/.batch.lock: another zoomorph batch is running") != std::string::npos,
+                         e.what());
+            }
+            QVERIFY(!fs::exists(fs::path(o.outDir) / "batch.json"));  // nothing was touched
+        }
+        LocalExecutor ex(1);
+        QCOMPARE(runBatch({pair("stool", "dog")}, ex, o).done, 1);  // free again
     }
 
     void progressLineSaysRateAndTimeLeft() {

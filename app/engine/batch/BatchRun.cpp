@@ -1,5 +1,6 @@
 #include "batch/BatchRun.h"
 
+#include "batch/BatchLock.h"
 #include "batch/PairJob.h"
 #include "core/Error.h"
 
@@ -75,6 +76,7 @@ BatchSummary runBatch(const std::vector<BatchPair>& pairs, PairExecutor& executo
     std::error_code ec;
     fs::create_directories(o.outDir, ec);
     if (ec) throw IoError(o.outDir, "cannot create the output folder: " + ec.message());
+    const BatchLock lock(o.outDir);
 
     BatchSummary s;
     s.asked = static_cast<int>(pairs.size());

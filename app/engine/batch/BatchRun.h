@@ -58,7 +58,8 @@ struct BatchSummary {
     BatchManifest manifest;  ///< as written last
 };
 
-/// Runs the pairs (above). Throws IoError when OUT or the manifest cannot be written,
+/// Runs the pairs (above), holding OUT/.batch.lock (batch/BatchLock.h). Throws IoError when
+/// another batch runs in OUT, when OUT or the manifest cannot be written,
 /// InputError when an existing OUT/batch.json is not a batch manifest.
 BatchSummary runBatch(const std::vector<BatchPair>& pairs, PairExecutor& executor, const BatchOptions& options);
 
