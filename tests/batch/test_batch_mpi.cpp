@@ -1,7 +1,8 @@
 // `mpirun -n 3 zoomorph batch --pairs FILE -o OUT --mpi` (the real executable, three small
-// default pairs at small budgets): rank 0 hands the pairs out and writes the manifest; every
-// pair is done, its mesh watertight; each of the three ranks designed one; a re-run under
-// MPI skips them all.
+// default pairs at small budgets and one that cannot be designed): rank 0 hands the pairs
+// out and writes the manifest; the three pairs are done, their meshes watertight, one on
+// each rank; the fourth failed with its message and did not stop the batch; a re-run under
+// MPI skips the done pairs.
 #include "BatchTestSupport.h"
 
 #include "batch/BatchManifest.h"
@@ -36,7 +37,7 @@ private slots:
     }
 
     void threeRanksDesignThreePairs() {
-        writeText(at("pairs.txt"), "stool,dog\nmug,octopus\ntable,cow\n");
+        writeText(at("pairs.txt"), "stool,dog\nmug,octopus\ntable,cow\nno-such-shape,dog\n");
         const QString out = QString::fromStdString(at("out"));
         const QStringList args = mpirun(3) + QStringList{QStringLiteral(ZM_ZOOMORPH), "batch", "--pairs",
                                                          QString::fromStdString(at("pairs.txt")), "-o", out, "--mpi"} +
@@ -46,20 +47,27 @@ private slots:
         QVERIFY2(r.err.contains("MPI: 3 rank(s), 2 worker(s) + 1 design(s) on rank 0"), qPrintable(r.err));
 
         const BatchManifest m = readBatchManifest(out.toStdString());
-        QCOMPARE(m.records.size(), std::size_t(3));
+        QCOMPARE(m.records.size(), std::size_t(4));
         std::set<std::string> workers;
         for (const PairRecord& rec : m.records) {
-            checkDonePair(out.toStdString(), rec);
             workers.insert(rec.worker);
+            if (rec.pair.baseName == "no-such-shape") continue;
+            checkDonePair(out.toStdString(), rec);
         }
-        // Handed out dynamically: with three pairs and three places to run, each ran one.
-        QVERIFY2(workers == (std::set<std::string>{"rank 0 local 1", "rank 1", "rank 2"}), (*workers.begin() + " ...").c_str());
+        // The pair that cannot be designed failed with its message, on whichever rank; the
+        // batch went on.
+        const PairRecord& failed = m.records[3];
+        QVERIFY(failed.status == PairRecord::Status::Failed);
+        QVERIFY2(failed.error.find("no-such-shape") != std::string::npos, failed.error.c_str());
+        // Handed out dynamically: the three first pairs started at once on the three places.
+        QVERIFY2(workers.count("rank 1") && workers.count("rank 2") && workers.count("rank 0 local 1"),
+                 (*workers.begin() + " ...").c_str());
         QVERIFY(fs::exists(out.toStdString() + "/index.html"));
         QVERIFY(fs::exists(out.toStdString() + "/contact-sheet.png"));
 
         r = run(QStringLiteral(ZM_MPIRUN), args);
         QVERIFY2(r.code == 0, qPrintable(r.err));
-        QVERIFY2(r.err.contains("3 already done, 0 designed"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("3 already done, 0 designed, 1 failed"), qPrintable(r.err));  // the failed pair is tried again
     }
 };
 
