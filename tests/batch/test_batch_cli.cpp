@@ -1,7 +1,7 @@
 // `zoomorph batch` as a user runs it (the real executable, small default-library pairs at
 // small budgets): a pairs file with two local jobs and a pair that cannot be designed; an
 // indexed library's top pairs, killed after the first pair and re-run, which finishes the
-// rest without redoing a pair; usage errors.
+// rest without redoing a pair; Ctrl-C, which lets the pair in flight finish; usage errors.
 #include "BatchTestSupport.h"
 
 #include "batch/BatchManifest.h"
@@ -105,6 +105,37 @@ private slots:
             if (finishedAt.count(rec.pair.name())) QCOMPARE(rec.finishedAt, finishedAt[rec.pair.name()]);  // not redone
         }
         QVERIFY(fs::exists(out.toStdString() + "/index.html"));
+    }
+
+    void ctrlCFinishesThePairInFlightAndStops() {
+        writeText(at("pairs-int.txt"), "stool,dog\nmug,octopus\n");
+        const QString out = QString::fromStdString(at("out3"));
+        const QStringList args =
+            QStringList{"batch", "--pairs", QString::fromStdString(at("pairs-int.txt")), "-o", out, "--jobs", "1"} + smallBudget();
+        QProcess batch;
+        batch.start(zoomorph(), args);
+        QVERIFY(batch.waitForStarted());
+        // Ctrl-C once the first pair's design runs.
+        const std::string log = out.toStdString() + "/stool+dog/design.log";
+        for (int waited = 0; waited < 60000 && !fs::exists(log); waited += 50) QTest::qWait(50);
+        QVERIFY(fs::exists(log));
+        ::kill(static_cast<pid_t>(batch.processId()), SIGINT);
+        QVERIFY(batch.waitForFinished(600000));
+        const QString err = QString::fromUtf8(batch.readAllStandardError());
+        QCOMPARE(batch.exitCode(), 130);
+        QVERIFY2(err.contains("no new pairs; waiting for the pairs in flight"), qPrintable(err));
+        BatchManifest m = readBatchManifest(out.toStdString());
+        QVERIFY2(m.records[0].status == PairRecord::Status::Done, qPrintable(err));  // the pair in flight finished
+        QVERIFY(m.records[1].status == PairRecord::Status::Pending);                  // the next never started
+        QVERIFY(!fs::exists(out.toStdString() + "/mug+octopus"));
+        QVERIFY(fs::exists(out.toStdString() + "/index.html"));
+        const std::string finished = m.records[0].finishedAt;
+
+        const Run r = run(zoomorph(), args);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        m = readBatchManifest(out.toStdString());
+        QCOMPARE(m.count(PairRecord::Status::Done), 2);
+        QCOMPARE(m.records[0].finishedAt, finished);
     }
 
     void usageErrors() {
