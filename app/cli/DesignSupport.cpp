@@ -67,10 +67,11 @@ void declareDesignOptions(ArgParser& p) {
     p.option("base").option("animal", true).option("weights").option("seed").option("threads").option("generations")
         .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("refine-step")
         .option("search-nodes").option("search-seconds").option("search-depth").option("search-branching").option("pose").option("terms")
+        .option("param", true)
         .option("correspondence");
 }
 
-OptimizerOptions optimizerOptionsFrom(const ArgParser& p) {
+OptimizerOptions optimizerOptionsFrom(const ArgParser& p, const PluginHost& host) {
     OptimizerOptions o;
     o.seed = static_cast<std::uint64_t>(p.number("seed", 1, 0, 1e18));
     o.maxGenerations = static_cast<int>(p.number("generations", 150, 0, 100000));
@@ -81,7 +82,8 @@ OptimizerOptions optimizerOptionsFrom(const ArgParser& p) {
     o.searchMaxDepth = static_cast<int>(p.number("search-depth", o.searchMaxDepth, 1, 64));
     o.searchBranching = static_cast<int>(p.number("search-branching", o.searchBranching, 0, 1e6));
     if (p.has("weights")) o.weights = parseWeights(p.value("weights"));
-    if (p.has("terms")) o.terms = parseTermList(p.value("terms"), designEnergyTerms());
+    o.terms = termsOption(p, host);  // the defaults, in their order, without --terms
+    o.termParameters = paramOptions(p, host, o.terms);
     return o;
 }
 
@@ -91,7 +93,9 @@ DesignSetup prepareDesign(const ArgParser& p, bool allowSeveralAnimals) {
         throw UsageError("", "this command takes one --animal (zoomorph design accepts several)");
     DesignSetup s;
     s.request.proxyFaces = static_cast<int>(p.number("proxy-faces", DesignDefaults::kProxyFaces, 0, 1e7));
-    s.request.optimizer = optimizerOptionsFrom(p);
+    s.host = std::make_unique<PluginHost>();
+    loadPlugins(*s.host, p.values("plugin-path"));
+    s.request.optimizer = optimizerOptionsFrom(p, *s.host);  // usage errors before the shapes are loaded
     s.base = resolveShapeArgument(p.value("base"), {p.value("base-seg"), ""});
     s.animal = resolveShapeArgument(p.values("animal")[0], {p.value("animal-seg"), ""});
     for (std::size_t k = 1; k < p.values("animal").size(); ++k) s.moreAnimals.push_back(resolveShapeArgument(p.values("animal")[k]));
@@ -99,8 +103,6 @@ DesignSetup prepareDesign(const ArgParser& p, bool allowSeveralAnimals) {
     s.request.baseId = s.base.meshPath;
     s.request.animals.push_back({s.animal.shape, s.animal.meshPath, {}});
     for (const LoadedShape& a : s.moreAnimals) s.request.animals.push_back({a.shape, a.meshPath, {}});
-    s.host = std::make_unique<PluginHost>();
-    loadPlugins(*s.host, p.values("plugin-path"));
     std::cerr << "[prepare] " << s.base.shape.name << " + " << s.animal.shape.name << "\n";
     s.problem = prepareDesignProblem(s.request);
     return s;

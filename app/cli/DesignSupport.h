@@ -21,15 +21,17 @@ namespace zm::cli {
 
 /// Declares --base --animal --weights --seed --threads --generations --proxy-faces
 /// --plugin-path --base-seg --animal-seg --refine-step --search-nodes --search-seconds
-/// --search-depth --pose --terms on p.
+/// --search-depth --pose --terms --param on p.
 void declareDesignOptions(ArgParser& p);
-OptimizerOptions optimizerOptionsFrom(const ArgParser& p);
+/// The options; --terms and --param are read against the loaded plugins of `host`.
+OptimizerOptions optimizerOptionsFrom(const ArgParser& p, const PluginHost& host);
 
 struct DesignSetup {
     LoadedShape base, animal;
     std::vector<LoadedShape> moreAnimals;  ///< the second and later --animal (design only)
     std::unique_ptr<PluginHost> host;
-    /// The shapes (ids: their mesh paths), --proxy-faces and the optimizer options.
+    /// The shapes (ids: their mesh paths), --proxy-faces and the optimizer options (with the
+    /// run's terms and --param values checked against the loaded plugins).
     DesignRequest request;
     std::shared_ptr<const DesignProblem> problem;  ///< the first animal's, prepared by the engine
 };

@@ -1,5 +1,5 @@
 // `zoomorph energy --base SHAPE --animal SHAPE [--config PHI.json] [--weights T=W,...]
-//                  [--terms a,b | +c,-d] [--proxy-faces N] [--json]`
+//                  [--terms a,b | +c,-d] [--param TERM.NAME=VALUE ...] [--proxy-faces N] [--json]`
 // Prints every term of the configuration energy (Eq. 2) for a configuration (default: the
 // animal at rest, placed on the base, undeformed).
 #include "ArgParser.h"
@@ -23,24 +23,24 @@ namespace zm::cli {
 int runEnergy(const Args& args) {
     ArgParser p;
     p.option("base").option("animal").option("config").option("weights").option("terms").option("proxy-faces")
-        .option("base-seg").option("animal-seg").option("plugin-path", true).option("benchmark").flag("json");
+        .option("base-seg").option("animal-seg").option("plugin-path", true).option("benchmark").option("param", true).flag("json");
     p.parse(args);
     if (!p.has("base") || !p.has("animal") || !p.positionals().empty())
-        throw UsageError("", "usage: zoomorph energy --base SHAPE --animal SHAPE [--config PHI.json] [--weights TERM=W,...] [--json]");
+        throw UsageError("", "usage: zoomorph energy --base SHAPE --animal SHAPE [--config PHI.json] [--weights TERM=W,...] [--terms LIST] [--param TERM.NAME=VALUE] [--json]");
     const LoadedShape base = resolveShapeArgument(p.value("base"), {p.value("base-seg"), ""});
     const LoadedShape animal = resolveShapeArgument(p.value("animal"), {p.value("animal-seg"), ""});
     ProblemOptions options;
     const int proxy = static_cast<int>(p.number("proxy-faces", 4000, 0, 1e7));
     options.baseProxyFaces = options.animalProxyFaces = proxy;
     const EnergyWeights weights = p.has("weights") ? parseWeights(p.value("weights")) : EnergyWeights{};
-    const std::vector<std::string> terms =
-        p.has("terms") ? parseTermList(p.value("terms"), designEnergyTerms()) : designEnergyTerms();
 
     PluginHost host;
     loadPlugins(host, p.values("plugin-path"));
+    const std::vector<std::string> terms = termsOption(p, host);
+    const TermParameters parameters = paramOptions(p, host, terms);
     const auto start = std::chrono::steady_clock::now();
     DesignProblem problem(base.shape, animal.shape, options);
-    EnergyEvaluator evaluator(problem, host, terms);
+    EnergyEvaluator evaluator(problem, host, terms, parameters);
     Configuration phi = p.has("config") ? readConfiguration(p.value("config")) : evaluator.restConfiguration();
     const EnergyBreakdown e = evaluator.evaluate(phi, weights);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

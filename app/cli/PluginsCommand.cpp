@@ -1,6 +1,8 @@
 // `zoomorph plugins [--json] [--path DIR ...]`
 // Lists every plugin manifest found on the search paths with its status: loaded, refused
-// (incompatible, checked before loading), failed (could not load/register) or disabled.
+// (incompatible, checked before loading), failed (could not load/register) or disabled;
+// then the energy terms as their manifests describe them, with the parameters each declares
+// (what --param TERM.NAME=VALUE accepts).
 #include "ArgParser.h"
 #include "Commands.h"
 
@@ -12,6 +14,54 @@
 #include <iostream>
 
 namespace zm::cli {
+
+namespace {
+const char* typeName(sdk::ParameterSpec::Type t) {
+    switch (t) {
+        case sdk::ParameterSpec::Type::Real: return "real";
+        case sdk::ParameterSpec::Type::Integer: return "integer";
+        case sdk::ParameterSpec::Type::Boolean: return "boolean";
+        case sdk::ParameterSpec::Type::Choice: return "choice";
+    }
+    return "?";
+}
+
+nlohmann::ordered_json termsJson(const PluginHost& host) {
+    auto list = nlohmann::ordered_json::array();
+    for (const EnergyTermInfo& t : host.energyTerms()) {
+        auto parameters = nlohmann::ordered_json::array();
+        for (const sdk::ParameterSpec& s : t.parameters)
+            parameters.push_back({{"name", s.name}, {"label", s.label}, {"type", typeName(s.type)}, {"default", s.defaultValue},
+                                  {"minimum", s.minimum}, {"maximum", s.maximum}, {"choices", s.choices}, {"help", s.help}});
+        list.push_back({{"id", t.id}, {"plugin", t.pluginId}, {"label", t.label}, {"equation", t.description.equation},
+                        {"description", t.description.description}, {"defaultOn", t.description.defaultOn},
+                        {"order", t.description.order}, {"parameters", parameters}});
+    }
+    return list;
+}
+
+void printTerms(const PluginHost& host) {
+    std::cout << "energy terms (* = on by default):
+";
+    for (const EnergyTermInfo& t : host.energyTerms()) {
+        std::cout << (t.description.defaultOn ? "  * " : "    ") << t.id << "	" << t.label;
+        if (!t.description.equation.empty()) std::cout << " (" << t.description.equation << ")";
+        std::cout << "
+";
+        for (const sdk::ParameterSpec& s : t.parameters) {
+            std::cout << "        --param " << t.id << "." << s.name << "=" << typeName(s.type) << " (default " << s.defaultValue;
+            if (s.type == sdk::ParameterSpec::Type::Choice) {
+                std::cout << "; choices";
+                for (const std::string& c : s.choices) std::cout << " " << c;
+            } else if (s.type != sdk::ParameterSpec::Type::Boolean) {
+                std::cout << ", range [" << s.minimum << ", " << s.maximum << "]";
+            }
+            std::cout << ")
+";
+        }
+    }
+}
+}  // namespace
 
 int runPlugins(const Args& args) {
     ArgParser p;
@@ -30,6 +80,7 @@ int runPlugins(const Args& args) {
             list.push_back({{"id", r.manifest.id}, {"name", r.manifest.name}, {"version", r.manifest.version},
                             {"manifest", r.manifest.path}, {"status", toString(r.status)}, {"message", r.message},
                             {"energyTerms", r.energyTerms}, {"deformers", r.deformers}});
+        j["terms"] = termsJson(host);
         std::cout << j.dump(2) << "\n";
         return kExitOk;
     }
@@ -44,6 +95,7 @@ int runPlugins(const Args& args) {
         if (!r.message.empty()) std::cout << "\n\t" << r.message;
         std::cout << "\n";
     }
+    printTerms(host);
     return kExitOk;
 }
 

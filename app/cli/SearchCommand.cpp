@@ -22,11 +22,11 @@ int runSearch(const Args& args) {
     if (!p.has("base") || !p.has("animal") || !p.has("output") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph search --base SHAPE --animal SHAPE -o PHI.json [--report R.json] [--weights T=W,...] "
                              "[--search-nodes N] [--search-seconds S] [--search-depth D] [--search-branching B] [--top K] [--node N]");
-    OptimizerOptions options = optimizerOptionsFrom(p);
-    options.placementRoots = !p.has("no-placements");
     const int top = static_cast<int>(p.number("top", 10, 0, 1e6));
     installInterruptHandler("search");
     DesignSetup setup = prepareDesign(p);
+    OptimizerOptions options = setup.request.optimizer;
+    options.placementRoots = !p.has("no-placements");
     options.pinnedHandles = posePins(p, *setup.problem);
     options.seedCorrespondences = requestedCorrespondences(p, *setup.problem);
     DesignOptimizer optimizer(*setup.problem, *setup.host, options);
@@ -74,9 +74,9 @@ int runRefine(const Args& args) {
     if (!p.has("base") || !p.has("animal") || !p.has("configuration") || !p.has("output") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph refine --base SHAPE --animal SHAPE --configuration PHI.json -o REFINED.json "
                              "[--report R.json] [--seed N] [--generations N] [--weights T=W,...]");
-    const OptimizerOptions options = optimizerOptionsFrom(p);
     installInterruptHandler("refine");
     DesignSetup setup = prepareDesign(p);
+    const OptimizerOptions& options = setup.request.optimizer;
     const Configuration start = readConfigurationFor(p.value("configuration"), *setup.problem);
     DesignOptimizer optimizer(*setup.problem, *setup.host, options);
     if (start.deformationNormalizer > 0) optimizer.pool().setDeformationNormalizer(start.deformationNormalizer);
@@ -86,7 +86,7 @@ int runRefine(const Args& args) {
         BaseShapeControl control(*setup.problem, optimizer.pool()[0], start);
         const EnergyBreakdown before = optimizer.pool()[0].evaluateDeformationOnly(start, [&] {
             EnergyWeights x = options.weights;
-            x["base-deformation"] = w;
+            for (const std::string& id : optimizer.pool()[0].baseRegulariserIds()) x[id] = w;  // E_df^b (Eq. 4)
             return x;
         }());
         const BaseControlUpdate u = control.update(w, options.weights, 50);

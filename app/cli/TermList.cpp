@@ -1,5 +1,7 @@
 #include "TermList.h"
 
+#include "ArgParser.h"
+
 #include "core/Error.h"
 
 #include <algorithm>
@@ -34,6 +36,23 @@ std::vector<std::string> parseTermList(const std::string& text, const std::vecto
     }
     if (terms.empty()) throw UsageError("", "option --terms: no term left");
     return terms;
+}
+
+std::vector<std::string> termsOption(const ArgParser& p, const PluginHost& host) {
+    const std::vector<std::string> defaults = host.defaultEnergyTermIds();
+    return p.has("terms") ? parseTermList(p.value("terms"), defaults) : defaults;
+}
+
+TermParameters paramOptions(const ArgParser& p, const PluginHost& host, const std::vector<std::string>& terms) {
+    TermParameters values;
+    for (const std::string& assignment : p.values("param")) {
+        try {
+            addTermParameter(host, terms, assignment, values);
+        } catch (const UsageError& e) {
+            throw UsageError("", std::string("option --param: ") + e.what());
+        }
+    }
+    return values;
 }
 
 }  // namespace zm::cli

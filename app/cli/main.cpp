@@ -18,7 +18,7 @@ commands:
   design --base SHAPE --animal SHAPE -o RESULT.ply [--render P.png] [--report R.json] [--export-parts DIR]
          [--weights TERM=W,...] [--seed N] [--voxel SIZE] [--generations N] [--remove-base-segment ID]
          [--start PHI.json] [--search-nodes N] [--search-seconds S] [--smooth] [--no-auto-remove]
-         [--terms +stability] [--pose PHI.json]
+         [--terms +stability] [--param TERM.NAME=VALUE] [--pose PHI.json]
          [--correspondence ANIMAL=BASE,...]
         the main job: search, refinement, removals and volumetric merge, end to end
   search --base SHAPE --animal SHAPE -o PHI.json [--report R.json] [--weights TERM=W,...] [--search-nodes N]
@@ -43,7 +43,7 @@ commands:
         base/animal pairs ranked by the graph walk kernel (Section 5.1)
   render SHAPE -o PICTURE.png [--view three-quarter|front|side|top] [--size WxH] [--colour segments|labels|salience|plain]
         picture of a shape rendered without a display
-  energy --base SHAPE --animal SHAPE [--config PHI.json] [--weights TERM=W,...] [--terms LIST] [--json]
+  energy --base SHAPE --animal SHAPE [--config PHI.json] [--weights TERM=W,...] [--terms LIST] [--param TERM.NAME=VALUE] [--json]
         every term of the configuration energy E(phi, w) (Eq. 2) for a configuration
   zone --base SHAPE --points FILE [--json]
         the zone r(p) of Eq. (1) for each point of FILE (1 free, -1 restricted)
@@ -53,6 +53,8 @@ commands:
 --terms LIST chooses the energy terms of design, search, refine and energy: "a,b" exactly
 these, "+id" / "-id" the defaults (the paper's five, attachment, coincidence and standing)
 with / without a term, e.g. --terms +stability for the example plugin (see `zoomorph plugins`).
+--param TERM.NAME=VALUE (repeatable) sets a parameter a term declares, e.g. --param coincidence.reach=0.05;
+`zoomorph plugins` lists every term's parameters with their ranges.
 
 SHAPE is a mesh file (its NAME.seg / NAME_0.seg and NAME.shape.json are read when
 present) or the name of a default-library shape (see `zoomorph library list`).

@@ -100,6 +100,8 @@ void design(QPromise<DesignJobResult>& promise, std::shared_ptr<PluginService> p
         session->configuration = outcome.configuration;
         session->startNode = outcome.report.startNode;
         session->weights = request.weights;
+        for (const TermSetting& t : outcome.report.terms) session->terms.push_back(t.id);
+        session->termParameters = request.termParameters;
         session->plugins = plugins;
         result->session = session;
         result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -47,6 +47,8 @@ struct DesignJobRequest {
     zm::Shape base, animal;
     QString baseId, animalId;     ///< project ids, copied into the result
     EnergyWeights weights;
+    std::vector<std::string> terms;  ///< the run's energy terms; empty: the plugins' defaults
+    TermParameters termParameters;   ///< values of the terms' declared parameters
     int proxyFaces = zm::DesignDefaults::kProxyFaces;  ///< proxies of both shapes (ProblemOptions)
     int generations = 150;        ///< refinement generations at most
     std::uint64_t seed = 1;

@@ -96,6 +96,8 @@ zm::DesignRequest engineRequest(const DesignJobRequest& request) {
     r.optimizer.threads = request.threads;
     r.optimizer.maxGenerations = request.generations;
     r.optimizer.weights = request.weights;
+    r.optimizer.terms = request.terms;
+    r.optimizer.termParameters = request.termParameters;
     r.removeBaseSegments = request.removeBaseSegments;
     r.automaticRemovals = request.automaticRemovals;
     r.merge.voxelSize = request.voxelSize;

@@ -63,7 +63,7 @@ QString DesignSession::pairsText(const DesignProblem& problem, const std::vector
 DesignSession::ControlOutcome DesignSession::control(PluginHost& host, double baseWeight, const EnergyWeights& weights) {
     const auto t0 = std::chrono::steady_clock::now();
     if (!evaluator_) {
-        evaluator_ = std::make_unique<EnergyEvaluator>(*problem, host);
+        evaluator_ = std::make_unique<EnergyEvaluator>(*problem, host, terms, termParameters);
         const double dm = configuration.deformationNormalizer > 0 ? configuration.deformationNormalizer
                                                                   : (search ? search->deformationNormalizer : 0);
         if (dm > 0) evaluator_->setDeformationNormalizer(dm);

@@ -47,6 +47,8 @@ struct DesignSession {
     Configuration configuration;  ///< what the result was merged from
     int startNode = -1;           ///< the search node the refinement started from
     EnergyWeights weights;        ///< the weights of the run
+    std::vector<std::string> terms;  ///< the terms of the run (empty: the plugins' defaults)
+    TermParameters termParameters;   ///< and their parameter values
     /// The plugins the base-control evaluator uses (set by DesignJob); null: destroyed
     /// directly (sessions made by hand in tests, without plugins).
     std::shared_ptr<PluginService> plugins;

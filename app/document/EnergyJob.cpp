@@ -1,5 +1,7 @@
 #include "document/EnergyJob.h"
 
+#include "document/DesignTerms.h"
+
 #include "energy/DesignProblem.h"
 #include "pluginhost/PluginHost.h"
 
@@ -43,7 +45,7 @@ void evaluate(QPromise<EnergyResult>& promise, std::shared_ptr<PluginService> pl
         options.baseProxyFaces = options.animalProxyFaces = request.proxyFaces;
         DesignProblem problem(request.base, request.animal, options);
         if (!stage(55, tr("Binding the deformer and the energy terms…"))) return;
-        EnergyEvaluator evaluator(problem, plugins->host());
+        EnergyEvaluator evaluator(problem, plugins->host(), request.terms, request.termParameters);
         if (!stage(70, tr("Evaluating the energy terms…"))) return;
         const Configuration phi = evaluator.restConfiguration();
         result.breakdown = evaluator.evaluate(phi, request.weights);
@@ -75,6 +77,7 @@ PluginService::PluginService(const QStringList& extraFolders) : host_(std::make_
     std::vector<std::string> paths = PluginHost::defaultSearchPaths(PluginHost::executableDir());
     for (const QString& f : extraFolders) paths.push_back(f.toStdString());
     host_->loadFrom(paths);
+    setDesignTerms(designTermsOf(*host_));  // the Design dock's term controls come from these
 }
 
 PluginService::~PluginService() {

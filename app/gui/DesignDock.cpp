@@ -2,6 +2,7 @@
 
 #include "gui/AnimalsPanel.h"
 #include "gui/PosePanel.h"
+#include "gui/TermParameterPanel.h"
 
 #include "document/DesignTerms.h"
 #include "document/Log.h"
@@ -59,11 +60,22 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     auto* w = new QWidget(scroll);
     auto* v = new QVBoxLayout(w);
 
-    // ---- weights
+    // ---- weights: one row per energy term the plugins provide (their manifests' labels and
+    // descriptions); the check box says whether a design uses the term (the default-on terms
+    // start checked), so a third-party term such as the example "stability" can be chosen.
     auto* weights = new QGroupBox(tr("Energy weights w (Eq. 2)"), w);
     auto* grid = new QGridLayout(weights);
     int row = 0;
-    for (const doc::DesignTerm& t : doc::designTerms()) {
+    const QList<doc::DesignTerm> terms = plugins ? doc::designTermsOf(plugins->host()) : doc::designTerms();
+    for (const doc::DesignTerm& t : terms) {
+        auto* use = new QCheckBox(weights);
+        use->setObjectName(QStringLiteral("termEnabled_") + t.id);
+        use->setChecked(t.defaultOn);
+        use->setToolTip(t.defaultOn ? tr("Use %1 in the design (on by default)").arg(t.label)
+                                    : tr("Use %1 in the design (off by default)").arg(t.label));
+        enabled_.insert(t.id, use);
+        termOrder_ << t.id;
+        if (t.baseRegulariser && baseRegulariser_.isEmpty()) baseRegulariser_ = t.id;
         auto* label = new QLabel(t.label, weights);
         label->setToolTip(t.description);
         auto* slider = new QSlider(Qt::Horizontal, weights);
@@ -77,9 +89,10 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
         spin->setDecimals(2);
         spin->setSingleStep(0.1);
         spin->setKeyboardTracking(false);
-        grid->addWidget(label, row, 0);
-        grid->addWidget(slider, row, 1);
-        grid->addWidget(spin, row, 2);
+        grid->addWidget(use, row, 0);
+        grid->addWidget(label, row, 1);
+        grid->addWidget(slider, row, 2);
+        grid->addWidget(spin, row, 3);
         ++row;
         sliders_.insert(t.id, slider);
         spins_.insert(t.id, spin);
@@ -95,6 +108,21 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this, id](double value) { doc_->setWeight(id, value); });
     }
     v->addWidget(weights);
+
+    // ---- the terms' parameters, generated from the schemas they declare (hidden until asked for)
+    termParameters_ = new TermParameterPanel(terms, w);
+    if (!termParameters_->isEmpty()) {
+        auto* box = new QGroupBox(tr("Term parameters"), w);
+        box->setObjectName(QStringLiteral("termParametersBox"));
+        box->setCheckable(true);
+        box->setChecked(false);
+        box->setToolTip(tr("The parameters each energy term declares; a changed value applies to the next evaluation or design"));
+        auto* bl = new QVBoxLayout(box);
+        bl->addWidget(termParameters_);
+        termParameters_->setVisible(false);
+        connect(box, &QGroupBox::toggled, termParameters_, &QWidget::setVisible);
+        v->addWidget(box);
+    }
 
     // ---- evaluation
     auto* eval = new QGroupBox(tr("Evaluate"), w);
@@ -363,6 +391,19 @@ doc::DesignSession* DesignDock::session() const {
     return r && r->session && r->session->problem && r->session->search ? r->session.get() : nullptr;
 }
 
+std::vector<std::string> DesignDock::selectedTerms() const {
+    std::vector<std::string> ids;
+    for (const QString& id : termOrder_)
+        if (enabled_.value(id)->isChecked()) ids.push_back(id.toStdString());
+    return ids;
+}
+
+TermParameters DesignDock::selectedTermParameters() const {
+    QStringList ids;
+    for (const std::string& id : selectedTerms()) ids << QString::fromStdString(id);
+    return termParameters_->values(ids);
+}
+
 EnergyWeights DesignDock::currentWeights() const {
     EnergyWeights out;
     const QMap<QString, double> w = doc_->weights();
@@ -405,7 +446,8 @@ void DesignDock::resetControl() {
     control_.reset();
     {
         const QSignalBlocker b(baseStiffness_);
-        baseStiffness_->setValue(static_cast<int>(std::lround(doc_->weight(QStringLiteral("base-deformation")) * kSliderSteps)));
+        const double w = baseRegulariser_.isEmpty() ? doc::kDefaultWeight : doc_->weight(baseRegulariser_);
+        baseStiffness_->setValue(static_cast<int>(std::lround(w * kSliderSteps)));
     }
     const bool available = session() != nullptr && !designJob_->isRunning();
     baseStiffness_->setEnabled(available);
@@ -490,6 +532,8 @@ bool DesignDock::startSessionJob(doc::DesignJobRequest request, const QString& w
     request.baseId = r->baseId;
     request.animalId = r->animalId;
     request.weights = currentWeights();
+    request.terms = selectedTerms();
+    request.termParameters = selectedTermParameters();
     request.generations = generations_->value();
     request.seed = static_cast<std::uint64_t>(seed_->value());
     return startJob(std::move(request), what);
@@ -604,6 +648,8 @@ bool DesignDock::evaluate() {
     request.animal = *doc_->animal();
     const QMap<QString, double> w = doc_->weights();
     for (auto it = w.cbegin(); it != w.cend(); ++it) request.weights[it.key().toStdString()] = it.value();
+    request.terms = selectedTerms();
+    request.termParameters = selectedTermParameters();
     request.proxyFaces = proxyFaces_->value();
     evaluatedPair_ = tr("%1 + %2").arg(QString::fromStdString(doc_->base()->name), QString::fromStdString(doc_->animal()->name));
     if (!job_->start(std::move(request))) return false;
@@ -636,6 +682,8 @@ bool DesignDock::runDesign() {
     request.animalId = doc_->animalId();
     const QMap<QString, double> w = doc_->weights();
     for (auto it = w.cbegin(); it != w.cend(); ++it) request.weights[it.key().toStdString()] = it.value();
+    request.terms = selectedTerms();
+    request.termParameters = selectedTermParameters();
     request.proxyFaces = proxyFaces_->value();
     request.generations = generations_->value();
     request.seed = static_cast<std::uint64_t>(seed_->value());

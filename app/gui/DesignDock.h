@@ -26,6 +26,7 @@
 
 #include <QDockWidget>
 #include <QMap>
+#include <QStringList>
 
 #include <memory>
 #include <optional>
@@ -50,6 +51,7 @@ class ShapeCatalog;
 namespace zm::gui {
 
 class AnimalsPanel;
+class TermParameterPanel;
 class PosePanel;
 
 class DesignDock : public QDockWidget {
@@ -59,6 +61,14 @@ public:
 
     QSlider* slider(const QString& term) const { return sliders_.value(term); }
     QDoubleSpinBox* spinBox(const QString& term) const { return spins_.value(term); }
+    /// Whether a design uses the term (checked: it does; the default-on terms start checked).
+    QCheckBox* termCheck(const QString& term) const { return enabled_.value(term); }
+    /// The controls generated from the terms' parameter schemas.
+    TermParameterPanel* termParameters() const { return termParameters_; }
+    /// The checked terms in term-list order, and the parameter values changed for them:
+    /// what the next evaluation or design uses.
+    std::vector<std::string> selectedTerms() const;
+    TermParameters selectedTermParameters() const;
     QPushButton* evaluateButton() const { return evaluate_; }
     QPushButton* cancelButton() const { return cancel_; }
     QTableWidget* resultsTable() const { return results_; }
@@ -153,6 +163,10 @@ private:
 
     doc::ProjectDocument* doc_;
     doc::EnergyJob* job_;
+    QMap<QString, QCheckBox*> enabled_;
+    QStringList termOrder_;     ///< term ids in term-list order
+    QString baseRegulariser_;   ///< the term base-shape control weighs (EnergyTerm::isBaseRegulariser)
+    TermParameterPanel* termParameters_ = nullptr;
     QMap<QString, QSlider*> sliders_;
     QMap<QString, QDoubleSpinBox*> spins_;
     QMap<QString, bool> dragging_;

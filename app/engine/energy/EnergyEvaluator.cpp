@@ -10,18 +10,6 @@
 
 namespace zm {
 
-std::vector<std::string> paperEnergyTerms() {
-    return {"animal-deformation", "base-deformation", "registration", "visual-salience", "gash"};
-}
-
-std::vector<std::string> designEnergyTerms() {
-    std::vector<std::string> terms = paperEnergyTerms();
-    terms.push_back("attachment");
-    terms.push_back("coincidence");
-    terms.push_back("standing");
-    return terms;
-}
-
 double EnergyBreakdown::term(const std::string& id) const {
     for (const TermValue& t : terms)
         if (t.id == id && !t.disabled) return t.value;
@@ -231,14 +219,25 @@ private:
          haveValid_ = false, haveScales_ = false;
 };
 
-EnergyEvaluator::EnergyEvaluator(const DesignProblem& problem, PluginHost& host, std::vector<std::string> termIds)
+EnergyEvaluator::EnergyEvaluator(const DesignProblem& problem, PluginHost& host, std::vector<std::string> termIds,
+                                 const TermParameters& parameters)
     : problem_(problem) {
+    if (termIds.empty()) termIds = host.defaultEnergyTermIds();
+    if (termIds.empty())
+        throw UsageError("", "no energy terms: no loaded plugin provides a default term (see `zoomorph plugins`)");
+    checkTermParameters(host, termIds, parameters);
     deformer_ = host.createDeformer(problem.deformerId());
     sdk::ParameterValues deformerParams = sdk::defaultsOf(deformer_->parameters());
     for (const auto& [name, value] : problem.options().deformerParameters) deformerParams.set(name, value);
     deformer_->bind(problem.proxyRig(), deformerParams);
     for (const std::string& id : termIds) terms_.push_back(host.createEnergyTerm(id));
     termParameters_.resize(terms_.size());
+    prepared_.assign(terms_.size(), false);
+    for (const auto& [id, values] : parameters) {
+        sdk::ParameterValues v;
+        for (const auto& [name, value] : values) v.set(name, value);
+        setTermParameters(id, v);
+    }
     state_ = std::make_unique<State>(problem_, *deformer_, deformationNormalizer_);
 }
 
@@ -260,9 +259,23 @@ void EnergyEvaluator::setTermParameters(const std::string& termId, const sdk::Pa
     for (std::size_t i = 0; i < terms_.size(); ++i)
         if (terms_[i]->id() == termId) {
             termParameters_[i] = values;
+            prepared_[i] = false;
             return;
         }
     throw UsageError("", "no energy term '" + termId + "' in this evaluation");
+}
+
+std::vector<std::string> EnergyEvaluator::termIds() const {
+    std::vector<std::string> ids;
+    for (const auto& t : terms_) ids.push_back(t->id());
+    return ids;
+}
+
+std::vector<std::string> EnergyEvaluator::baseRegulariserIds() const {
+    std::vector<std::string> ids;
+    for (const auto& t : terms_)
+        if (t->isBaseRegulariser()) ids.push_back(t->id());
+    return ids;
 }
 
 EnergyBreakdown EnergyEvaluator::evaluate(const Configuration& phi, const EnergyWeights& weights) {
@@ -286,12 +299,14 @@ EnergyBreakdown EnergyEvaluator::run(const Configuration& phi, const EnergyWeigh
         TermValue tv;
         tv.id = term.id();
         tv.label = term.label();
+        tv.normalisedBySearchDm = term.normalisedBySearchDm();
         auto w = weights.find(tv.id);
         tv.weight = w == weights.end() ? 1.0 : w->second;
         if (tv.weight == 0) {  // weight 0: the term does not matter; skip its cost
             out.terms.push_back(tv);
             continue;
         }
+        if (!prepared_[i]) prepared_[i] = term.prepare(*state_, termParameters_[i]);  // once per problem (SDK 1.1)
         const std::optional<double> value = term.evaluate(*state_, termParameters_[i]);
         if (!value) {
             tv.disabled = true;

@@ -11,6 +11,7 @@
 #include "energy/Configuration.h"
 #include "energy/DesignProblem.h"
 #include "pluginhost/PluginHost.h"
+#include "pluginhost/TermParameters.h"
 
 #include <memory>
 #include <string>
@@ -24,6 +25,8 @@ struct TermValue {
     double value = 0;     ///< unweighted E_t
     bool disabled = false;
     std::string message;  ///< why it is disabled
+    /// The term divides by D_m (EnergyTerm::normalisedBySearchDm, Eq. 3): the search rescales it.
+    bool normalisedBySearchDm = false;
 };
 
 struct EnergyBreakdown {
@@ -34,19 +37,16 @@ struct EnergyBreakdown {
     double term(const std::string& id) const;
 };
 
-/// The five terms of the paper, in the order of Eq. (2).
-std::vector<std::string> paperEnergyTerms();
-/// The terms a design uses by default: the paper's five, "attachment" (one-piece results,
-/// the animal shown; plugins/energy-attachment/AttachmentTerm.h), "coincidence" (parts of
-/// the animal on parts of the base; plugins/energy-coincidence/CoincidenceTerm.h) and
-/// "standing" (the result stands on its own; plugins/energy-standing/StandingTerm.h).
-std::vector<std::string> designEnergyTerms();
-
 class EnergyEvaluator {
 public:
-    /// termIds: which energy terms to use (default: the paper's five). Throws UsageError
-    /// for an unknown term or deformer, InputError when the deformer cannot bind.
-    EnergyEvaluator(const DesignProblem& problem, PluginHost& host, std::vector<std::string> termIds = designEnergyTerms());
+    /// termIds: which energy terms to use; empty: the loaded plugins' default terms
+    /// (PluginHost::defaultEnergyTermIds: the paper's five, attachment, coincidence and
+    /// standing with the built-in plugins). parameters: values for the terms' declared
+    /// parameters (the rest take their defaults). Throws UsageError for an unknown term or
+    /// deformer, no term at all, or a parameter the terms do not declare or a value out of
+    /// its range; InputError when the deformer cannot bind.
+    EnergyEvaluator(const DesignProblem& problem, PluginHost& host, std::vector<std::string> termIds = {},
+                    const TermParameters& parameters = {});
     ~EnergyEvaluator();
 
     /// φ with the animal and base at rest (handles at the placed rest handles, scales 1).
@@ -60,8 +60,13 @@ public:
     /// D_m of Eq. (3) (set by the correspondence search; default: see the .cpp).
     void setDeformationNormalizer(double dm) { deformationNormalizer_ = dm; }
     double deformationNormalizer() const { return deformationNormalizer_; }
-    /// Per-term parameter values (defaults apply for unset ones).
+    /// Per-term parameter values (defaults apply for unset ones); the term is prepared again.
     void setTermParameters(const std::string& termId, const sdk::ParameterValues& values);
+    /// The ids of the terms evaluated, in order.
+    std::vector<std::string> termIds() const;
+    /// The terms that declare themselves the base regulariser (EnergyTerm::isBaseRegulariser,
+    /// E_df^b of Eq. 4): the weights base-shape control sets (Section 8).
+    std::vector<std::string> baseRegulariserIds() const;
 
     /// The deformed animal proxy of the last evaluation (for drawing and tests).
     const std::vector<Vec3>& deformedAnimal() const;
@@ -79,6 +84,7 @@ private:
     std::unique_ptr<GuardedDeformer> deformer_;
     std::vector<std::unique_ptr<GuardedEnergyTerm>> terms_;
     std::vector<sdk::ParameterValues> termParameters_;
+    std::vector<bool> prepared_;  ///< EnergyTerm::prepare() called with the current parameters
     std::unique_ptr<State> state_;
     double deformationNormalizer_ = 1;
 };

@@ -76,7 +76,7 @@ BaseControlUpdate BaseShapeControl::update(double baseWeight, const EnergyWeight
         throw UsageError("", "the base deformation weight must be a non-negative number");
     const auto t0 = std::chrono::steady_clock::now();
     EnergyWeights weights = weightsIn;
-    weights["base-deformation"] = baseWeight;
+    for (const std::string& id : evaluator_.baseRegulariserIds()) weights[id] = baseWeight;  // E_df^b, Eq. (4)
     BaseControlUpdate u;
     const int k = static_cast<int>(current_.size());
     auto energyOf = [&](const Eigen::VectorXd& logScales) {

@@ -496,12 +496,13 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     pool_.setDeformationNormalizer(1.0);
     evaluateNodes(0);
 
-    // D_m (Eq. 3): the median raw animal deformation energy of this first level.
+    // D_m (Eq. 3): the median raw animal deformation energy of this first level, read from
+    // the terms that declare they divide by it (EnergyTerm::normalisedBySearchDm).
     std::vector<double> raw;
     for (const CorrespondenceNode& n : r.nodes) {
         if (n.placement || n.depth == 0) continue;
         for (const TermValue& t : n.terms)
-            if (t.id == "animal-deformation" && !t.disabled && std::isfinite(t.value) && t.value > 0) raw.push_back(t.value);
+            if (t.normalisedBySearchDm && !t.disabled && std::isfinite(t.value) && t.value > 0) raw.push_back(t.value);
     }
     if (!raw.empty()) {
         std::nth_element(raw.begin(), raw.begin() + raw.size() / 2, raw.end());
@@ -509,7 +510,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     }
     for (CorrespondenceNode& n : r.nodes)
         for (TermValue& t : n.terms)
-            if (t.id == "animal-deformation") t.value /= r.deformationNormalizer;
+            if (t.normalisedBySearchDm) t.value /= r.deformationNormalizer;
     pool_.setDeformationNormalizer(r.deformationNormalizer);
     r.expanded = static_cast<int>(turns_.size());
     // Each group's own score: the total of its level-1 node (a pair's promise on its own).
@@ -596,7 +597,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     for (const CorrespondenceNode& n : r.nodes) {
         if (n.placement || n.depth == 0) continue;
         for (const TermValue& t : n.terms)
-            if (t.id == "animal-deformation" && !t.disabled && std::isfinite(t.value) && t.value > 0)
+            if (t.normalisedBySearchDm && !t.disabled && std::isfinite(t.value) && t.value > 0)
                 raw.push_back(t.value * provisional);
     }
     if (!raw.empty()) {
@@ -604,7 +605,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         r.deformationNormalizer = raw[raw.size() / 2];
         for (CorrespondenceNode& n : r.nodes)
             for (TermValue& t : n.terms)
-                if (t.id == "animal-deformation") t.value *= provisional / r.deformationNormalizer;
+                if (t.normalisedBySearchDm) t.value *= provisional / r.deformationNormalizer;
         pool_.setDeformationNormalizer(r.deformationNormalizer);
     }
     for (CorrespondenceNode& n : r.nodes) n.phi.deformationNormalizer = r.deformationNormalizer;

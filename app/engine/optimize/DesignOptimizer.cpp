@@ -24,7 +24,7 @@ void checkCancel(const std::atomic<bool>* cancel) {
 }  // namespace
 
 DesignOptimizer::DesignOptimizer(const DesignProblem& problem, PluginHost& host, const OptimizerOptions& options)
-    : problem_(problem), options_(options), pool_(problem, host, options.threads, options.terms) {}
+    : problem_(problem), options_(options), pool_(problem, host, options.threads, options.terms, options.termParameters) {}
 
 std::vector<Configuration> DesignOptimizer::placementCandidates() {
     const Configuration rest = pool_[0].restConfiguration();

@@ -35,9 +35,13 @@ struct OptimizerOptions {
     /// The refinement keeps σ within this factor of the searched σ (and within the range below).
     double refineScaleBand = 1.25;
     EnergyWeights weights;
-    /// The energy terms of the design (plugin ids); a third-party term such as the
-    /// example "stability" takes part when listed here (CLI --terms +stability).
-    std::vector<std::string> terms = designEnergyTerms();
+    /// The energy terms of the design (plugin ids); empty: the loaded plugins' default
+    /// terms (PluginHost::defaultEnergyTermIds). A third-party term such as the example
+    /// "stability" takes part when listed here (CLI --terms +stability, the studio's list).
+    std::vector<std::string> terms;
+    /// Values of the terms' declared parameters (CLI --param TERM.NAME=VALUE); the others
+    /// take their defaults.
+    TermParameters termParameters;
     int searchNodeBudget = 240;
     double searchSeconds = 60;
     int searchMaxDepth = 4;

@@ -7,9 +7,10 @@
 
 namespace zm {
 
-EvaluatorPool::EvaluatorPool(const DesignProblem& problem, PluginHost& host, int threads, std::vector<std::string> terms) {
+EvaluatorPool::EvaluatorPool(const DesignProblem& problem, PluginHost& host, int threads, std::vector<std::string> terms,
+                             const TermParameters& parameters) {
     for (int i = 0; i < std::max(1, threads); ++i)
-        evaluators_.push_back(std::make_unique<EnergyEvaluator>(problem, host, terms));
+        evaluators_.push_back(std::make_unique<EnergyEvaluator>(problem, host, terms, parameters));
 }
 
 void EvaluatorPool::setDeformationNormalizer(double dm) {

@@ -11,9 +11,10 @@ namespace zm {
 
 class EvaluatorPool {
 public:
-    /// `threads` evaluators (≥ 1) over the same problem and plugin host.
-    EvaluatorPool(const DesignProblem& problem, PluginHost& host, int threads,
-                  std::vector<std::string> terms = designEnergyTerms());
+    /// `threads` evaluators (≥ 1) over the same problem and plugin host; terms and
+    /// parameters as for EnergyEvaluator (empty terms: the plugins' defaults).
+    EvaluatorPool(const DesignProblem& problem, PluginHost& host, int threads, std::vector<std::string> terms = {},
+                  const TermParameters& parameters = {});
     int size() const { return static_cast<int>(evaluators_.size()); }
     EnergyEvaluator& operator[](int i) { return *evaluators_[i]; }
     void setDeformationNormalizer(double dm);

@@ -26,6 +26,7 @@ struct LoadedLibrary {
 struct PluginHost::Factory {
     int record = -1;
     std::string id;
+    EnergyTermInfo term;  ///< energy terms only
     std::function<std::unique_ptr<sdk::EnergyTerm>()> makeTerm;
     std::function<std::unique_ptr<sdk::AnimalDeformer>()> makeDeformer;
 };
@@ -62,6 +63,23 @@ public:
         deformers.push_back(std::move(f));
     }
 };
+
+/// The host's record of a probed term: the manifest's description of it and what the term
+/// declares (the 1.1 traits only when the library was built against 1.1 or later).
+EnergyTermInfo describeTerm(const sdk::EnergyTerm& term, const PluginManifest& manifest, int sdkMinor) {
+    EnergyTermInfo info;
+    info.id = term.id();
+    info.pluginId = manifest.id;
+    for (const PluginProvides& p : manifest.provides)
+        if (p.kind == "energy-term" && p.id == info.id) info.description = p.term;
+    info.label = info.description.label.empty() ? term.label() : info.description.label;
+    info.parameters = term.parameters();
+    if (sdkMinor >= 1) {
+        info.normalisedBySearchDm = term.normalisedBySearchDm();
+        info.baseRegulariser = term.isBaseRegulariser();
+    }
+    return info;
+}
 
 }  // namespace
 
@@ -150,8 +168,12 @@ void PluginHost::loadManifest(const std::string& manifestPath) {
     }
     using InterfaceFn = const char* (*)();
     using RegisterFn = int (*)(sdk::PluginRegistrar*, int, int);
+    using SdkMinorFn = int (*)();
     auto interfaceFn = reinterpret_cast<InterfaceFn>(dlsym(lib->handle, "zoomorph_plugin_interface"));
     auto registerFn = reinterpret_cast<RegisterFn>(dlsym(lib->handle, "zoomorph_plugin_register"));
+    // SDK 1.1: the minor version the library was built with. Absent: a 1.0 library, whose
+    // EnergyTerm vtable ends at evaluate(); the 1.1 functions are then never called.
+    auto sdkMinorFn = reinterpret_cast<SdkMinorFn>(dlsym(lib->handle, "zoomorph_plugin_sdk_minor"));
     if (!interfaceFn || !registerFn)
         return finish(PluginRecord::Status::Failed,
                       m.library + " does not export zoomorph_plugin_interface/zoomorph_plugin_register (use ZOOMORPH_PLUGIN)");
@@ -167,6 +189,7 @@ void PluginHost::loadManifest(const std::string& manifestPath) {
                           "the library refused SDK " + std::to_string(sdk::kSdkVersionMajor) + "." +
                               std::to_string(sdk::kSdkVersionMinor) + " (it was built for another SDK version)");
         // Instantiate once to learn the ids, and check them against the manifest.
+        record.sdkMinor = sdkMinorFn ? std::clamp(sdkMinorFn(), 0, sdk::kSdkVersionMinor) : 0;
         std::vector<std::unique_ptr<Factory>> terms, deformers;
         for (auto& f : registrar.terms) {
             auto probe = f();
@@ -174,6 +197,7 @@ void PluginHost::loadManifest(const std::string& manifestPath) {
             auto factory = std::make_unique<Factory>();
             factory->record = index;
             factory->id = probe->id();
+            factory->term = describeTerm(*probe, m, record.sdkMinor);
             factory->makeTerm = std::move(f);
             record.energyTerms.push_back(factory->id);
             terms.push_back(std::move(factory));
@@ -219,6 +243,29 @@ std::vector<std::string> PluginHost::energyTermIds() const {
     return ids;
 }
 
+std::vector<EnergyTermInfo> PluginHost::energyTerms() const {
+    std::vector<EnergyTermInfo> terms;
+    for (const auto& f : termFactories_)
+        if (!isDisabled(f->record)) terms.push_back(f->term);
+    std::stable_sort(terms.begin(), terms.end(), [](const EnergyTermInfo& a, const EnergyTermInfo& b) {
+        return a.description.order != b.description.order ? a.description.order < b.description.order : a.id < b.id;
+    });
+    return terms;
+}
+
+const EnergyTermInfo* PluginHost::energyTerm(const std::string& id) const {
+    for (const auto& f : termFactories_)
+        if (f->id == id && !isDisabled(f->record)) return &f->term;
+    return nullptr;
+}
+
+std::vector<std::string> PluginHost::defaultEnergyTermIds() const {
+    std::vector<std::string> ids;
+    for (const EnergyTermInfo& t : energyTerms())
+        if (t.description.defaultOn) ids.push_back(t.id);
+    return ids;
+}
+
 std::vector<std::string> PluginHost::deformerIds() const {
     std::vector<std::string> ids;
     for (const auto& f : deformerFactories_)
@@ -260,6 +307,9 @@ std::unique_ptr<GuardedEnergyTerm> PluginHost::createEnergyTerm(const std::strin
             g->label_ = g->term_->label();
             g->deformationOnly_ = g->term_->deformationOnly();
             g->schema_ = g->term_->parameters();
+            g->normalisedBySearchDm_ = f->term.normalisedBySearchDm;
+            g->baseRegulariser_ = f->term.baseRegulariser;
+            g->hasPrepare_ = records_[f->record].sdkMinor >= 1;
         } catch (...) {
             const std::string why = "energy term '" + id + "' failed to start: " + currentExceptionMessage();
             disable(f->record, why);
@@ -304,6 +354,20 @@ sdk::ParameterSchema GuardedEnergyTerm::parameters() const {
         host_->disable(record_, "energy term '" + id_ + "' threw in parameters(): " + currentExceptionMessage());
         return {};
     }
+}
+
+bool GuardedEnergyTerm::prepare(sdk::EvaluationContext& context, const sdk::ParameterValues& params) {
+    if (disabled()) return false;
+    if (!hasPrepare_) return true;  // a 1.0 term has no prepare() in its vtable
+    sdk::ParameterValues complete = sdk::defaultsOf(schema_);
+    for (const auto& [name, v] : params.all()) complete.set(name, v);
+    try {
+        term_->prepare(context, complete);
+    } catch (...) {
+        host_->disable(record_, "energy term '" + id_ + "' threw in prepare(): " + currentExceptionMessage());
+        return false;
+    }
+    return true;
 }
 
 std::optional<double> GuardedEnergyTerm::evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) {

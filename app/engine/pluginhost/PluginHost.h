@@ -28,6 +28,19 @@ struct PluginRecord {
     Status status = Status::Refused;
     std::string message;  ///< why it was refused / failed / disabled
     std::vector<std::string> energyTerms, deformers;
+    int sdkMinor = 0;     ///< the SDK 1.x the library was built with (0: it does not say, 1.0)
+};
+
+/// What the host knows of a loaded energy term without making one: the manifest's
+/// description (label, equation, description, default-on, order), the parameter schema and
+/// the SDK 1.1 traits the term declares (sdk/EnergyTerm.h; false for 1.0 plugins).
+struct EnergyTermInfo {
+    std::string id, pluginId;
+    std::string label;  ///< the manifest's label, else the term's own label()
+    TermDescription description;
+    sdk::ParameterSchema parameters;
+    bool normalisedBySearchDm = false;
+    bool baseRegulariser = false;
 };
 std::string toString(PluginRecord::Status status);
 
@@ -41,6 +54,12 @@ public:
     std::string label() const;
     sdk::ParameterSchema parameters() const;
     bool deformationOnly() const;
+    /// The SDK 1.1 traits (EnergyTermInfo); false for a plugin built against 1.0.
+    bool normalisedBySearchDm() const { return normalisedBySearchDm_; }
+    bool isBaseRegulariser() const { return baseRegulariser_; }
+    /// The SDK 1.1 per-problem hook (not called for 1.0 plugins); false when the term threw
+    /// (its plugin is then disabled). Parameters as for evaluate().
+    bool prepare(sdk::EvaluationContext& context, const sdk::ParameterValues& params);
     /// nullopt when the term (now) is disabled; the reason is in the plugin record.
     /// Parameters the caller did not set get their declared defaults.
     std::optional<double> evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params);
@@ -56,6 +75,7 @@ private:
     std::string id_;
     std::string label_;
     bool deformationOnly_ = false;
+    bool normalisedBySearchDm_ = false, baseRegulariser_ = false, hasPrepare_ = false;
     sdk::ParameterSchema schema_;
 };
 
@@ -104,6 +124,13 @@ public:
     const std::vector<PluginRecord>& plugins() const { return records_; }
     std::vector<std::string> energyTermIds() const;
     std::vector<std::string> deformerIds() const;
+    /// Every usable energy term, in term-list order (description.order, then id).
+    std::vector<EnergyTermInfo> energyTerms() const;
+    /// The usable term of that id, or null.
+    const EnergyTermInfo* energyTerm(const std::string& id) const;
+    /// A design's default terms: the usable terms whose manifest says "default-on", in
+    /// term-list order. What a run uses when it names no terms (OptimizerOptions::terms).
+    std::vector<std::string> defaultEnergyTermIds() const;
 
     /// Throws UsageError naming the id (and the known ones) when there is no such term,
     /// PluginError when the factory fails (the plugin is then disabled).

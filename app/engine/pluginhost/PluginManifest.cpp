@@ -44,6 +44,50 @@ std::string PluginManifest::incompatibility(const SdkVersion& host) const {
     return "";
 }
 
+namespace {
+
+/// The SDK 1.1 keys of a "provides" entry (TermDescription); only energy terms take them.
+TermDescription parseTermDescription(const nlohmann::json& p, const PluginProvides& pr, const std::string& path) {
+    static const std::set<std::string> termKeys{"label", "equation", "description", "default-on", "order"};
+    const std::string where = "provides: " + pr.kind + " " + quote(pr.id) + ": ";
+    for (auto it = p.begin(); it != p.end(); ++it) {
+        const std::string& key = it.key();
+        if (key == "kind" || key == "id" || key.rfind("x-", 0) == 0) continue;
+        if (!termKeys.count(key))
+            throw InputError(path, where + "unknown key " + quote(key) +
+                                       " (an energy term takes label, equation, description, default-on, order)");
+        if (pr.kind != "energy-term")
+            throw InputError(path, where + quote(key) + " describes energy terms only");
+    }
+    TermDescription d;
+    auto text = [&](const char* key, std::string& out) {
+        auto it = p.find(key);
+        if (it == p.end()) return;
+        if (!it->is_string()) throw InputError(path, where + "\"" + key + "\" must be a string");
+        out = it->get<std::string>();
+    };
+    text("label", d.label);
+    text("equation", d.equation);
+    text("description", d.description);
+    if (auto it = p.find("default-on"); it != p.end()) {
+        if (!it->is_boolean()) throw InputError(path, where + "\"default-on\" must be true or false");
+        d.defaultOn = it->get<bool>();
+    }
+    if (auto it = p.find("order"); it != p.end()) {
+        if (!it->is_number_integer())
+            throw InputError(path, where + "\"order\" must be an integer (got " + it->dump() + ")");
+        const double order = it->get<double>();  // exact within the limit; beyond it, only compared
+        if (order < -TermDescription::kOrderLimit || order > TermDescription::kOrderLimit)
+            throw InputError(path, where + "\"order\" must lie in [-" + std::to_string(TermDescription::kOrderLimit) +
+                                       ", " + std::to_string(TermDescription::kOrderLimit) + "] (got " +
+                                       it->dump() + ")");
+        d.order = static_cast<int>(order);
+    }
+    return d;
+}
+
+}  // namespace
+
 PluginManifest parsePluginManifest(const std::string& text, const std::string& path) {
     using nlohmann::json;
     json j;
@@ -91,9 +135,11 @@ PluginManifest parsePluginManifest(const std::string& text, const std::string& p
         throw InputError(path, "\"provides\" must list what the plugin provides");
     for (const json& p : *provides) {
         if (!p.is_object()) throw InputError(path, "provides: entries must be objects");
-        PluginProvides pr{str(p, "kind", true, "provides: "), str(p, "id", true, "provides: ")};
+        PluginProvides pr{str(p, "kind", true, "provides: "), str(p, "id", true, "provides: "), {}};
         if (pr.kind != "energy-term" && pr.kind != "animal-deformer")
             throw InputError(path, "provides: unknown kind " + quote(pr.kind) + " (expected energy-term or animal-deformer)");
+        if (pr.id.empty()) throw InputError(path, "provides: \"id\" must not be empty");
+        pr.term = parseTermDescription(p, pr, path);
         m.provides.push_back(pr);
     }
     return m;

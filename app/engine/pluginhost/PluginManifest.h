@@ -14,9 +14,23 @@ struct SdkVersion {
     auto operator<=>(const SdkVersion&) const = default;
 };
 
+/// How an energy term presents itself (SDK 1.1: the optional keys of a "provides" entry of
+/// kind "energy-term"; docs/sdk.md). The default term list of a design, the studio's term
+/// controls and `zoomorph plugins` are built from these.
+struct TermDescription {
+    std::string label;        ///< short, for sliders and tables ("Gash"); empty: the term's label()
+    std::string equation;     ///< the quantity it is, e.g. "E_g, Eq. 7"
+    std::string description;  ///< one sentence for tooltips and listings
+    bool defaultOn = false;   ///< part of a design's default terms (else only when asked for)
+    int order = kDefaultOrder; ///< position in term lists: ascending, ties by id
+    static constexpr int kDefaultOrder = 1000;
+    static constexpr int kOrderLimit = 1000000;  ///< |order| at most this
+};
+
 struct PluginProvides {
     std::string kind;  ///< "energy-term" or "animal-deformer"
     std::string id;
+    TermDescription term;  ///< kind "energy-term" only
 };
 
 struct PluginManifest {

@@ -7,6 +7,7 @@
 #include "merge/Printability.h"
 #include "merge/VolumetricMerge.h"
 #include "quality/DesignQuality.h"
+#include "run/TermSettings.h"
 
 #include <cstdint>
 #include <map>
@@ -76,6 +77,8 @@ struct RemovalReport {
 struct DesignReport {
     std::string baseId, baseName;
     std::uint64_t seed = 1;
+    /// The energy the run minimised: its terms in order, weights and parameter values.
+    std::vector<TermSetting> terms;
     std::string origin;      ///< "search" (a full run), "start", "refine", "pose", "control", ...
     std::string startFrom;   ///< Refine/Merge: what the start was (e.g. the file it was read from)
     int startNode = -1;      ///< the search node the first animal's refinement started from

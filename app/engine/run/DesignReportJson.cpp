@@ -32,6 +32,28 @@ std::map<int, Vec3> pinsFrom(const json& j) {
     return pins;
 }
 
+json termsJson(const std::vector<TermSetting>& terms) {
+    json j = json::array();
+    for (const TermSetting& t : terms) {
+        json parameters = json::object();
+        for (const auto& [name, value] : t.parameters) parameters[name] = value;
+        j.push_back({{"id", t.id}, {"weight", t.weight}, {"parameters", parameters}});
+    }
+    return j;
+}
+
+std::vector<TermSetting> termsFrom(const json& j) {
+    std::vector<TermSetting> terms;
+    for (const json& t : j) {
+        TermSetting s;
+        s.id = t.at("id").get<std::string>();
+        s.weight = t.at("weight").get<double>();
+        for (const auto& [name, value] : t.at("parameters").items()) s.parameters[name] = value.get<double>();
+        terms.push_back(std::move(s));
+    }
+    return terms;
+}
+
 json refinementJson(const AnimalDesignReport& a) {
     return {{"generations", a.generations}, {"evaluations", a.evaluations}, {"history", a.history}};
 }
@@ -142,6 +164,7 @@ DesignReport reportFrom(const json& j, const std::string& name) {
     DesignReport r;
     r.baseId = j.at("base").get<std::string>();
     r.seed = j.at("seed").get<std::uint64_t>();
+    if (j.contains("terms")) r.terms = termsFrom(j.at("terms"));  // reports before SDK 1.1 have none
     r.animals.push_back(animalFrom(j, name));
     AnimalDesignReport& first = r.animals[0];
     first.id = j.at("animal").get<std::string>();
@@ -179,6 +202,7 @@ json designReportJson(const DesignReport& r) {
     j["base"] = r.baseId;
     j["animal"] = a.id;
     j["seed"] = r.seed;
+    j["terms"] = termsJson(r.terms);
     j["configuration"] = configurationJson(a.refined);
     j["energy"] = {{"afterSearch", energyJson(a.searchedEnergy)}, {"afterRefinement", energyJson(a.refinedEnergy)}};
     j["correspondence"] = segmentPairsJson(a.correspondence);

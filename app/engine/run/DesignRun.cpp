@@ -259,6 +259,7 @@ void Runner::report() {
     r.baseId = request_.baseId;
     r.baseName = problem.base().name;
     r.seed = request_.optimizer.seed;
+    r.terms = termSettings(host_, request_.optimizer.terms, request_.optimizer.weights, request_.optimizer.termParameters);
     r.origin = request_.origin.empty() ? (request_.start == DesignStart::Search ? "search" : "start") : request_.origin;
     r.startFrom = request_.startFrom;
     r.requestedRemovals = request_.removeBaseSegments;

@@ -5,10 +5,17 @@
 // the host reads *before* loading the library:
 //   { "id": "org.zoomorph.energy.gash", "name": "Gash term", "version": "1.0.0",
 //     "library": "libzm_energy_gash.so", "sdk": { "min": "1.0", "max": "1.99" },
-//     "provides": [ { "kind": "energy-term", "id": "gash" } ] }
-// The library exports two C functions (use ZOOMORPH_PLUGIN below):
+//     "provides": [ { "kind": "energy-term", "id": "gash", "label": "Gash",
+//                     "equation": "E_g, Eq. 7", "description": "...", "default-on": true,
+//                     "order": 50 } ] }
+// SDK 1.1: an energy-term entry may describe the term for the studio, --terms and the default
+// term list (label, equation, description, default-on, order; docs/sdk.md). A term without
+// "default-on": true is used only when asked for (--terms +id, the studio's term list).
+// The library exports C functions (use ZOOMORPH_PLUGIN below):
 //   const char* zoomorph_plugin_interface();   -> ZOOMORPH_PLUGIN_INTERFACE_ID
 //   int zoomorph_plugin_register(zm::sdk::PluginRegistrar*, int sdkMajor, int sdkMinor);
+//   int zoomorph_plugin_sdk_minor();           -> the SDK minor version it was built with
+//                                                 (SDK 1.1; absent in 1.0 plugins)
 // C++ objects cross the boundary, so plugins must be built with the same C++ ABI as the
 // host (GCC/libstdc++ on Linux; the same MSVC toolset on Windows).
 #include "zoomorph/sdk/AnimalDeformer.h"
@@ -40,6 +47,9 @@ public:
 #define ZOOMORPH_PLUGIN(REGISTER_BODY)                                                  \
     ZOOMORPH_PLUGIN_EXPORT const char* zoomorph_plugin_interface() {                    \
         return ZOOMORPH_PLUGIN_INTERFACE_ID;                                            \
+    }                                                                                   \
+    ZOOMORPH_PLUGIN_EXPORT int zoomorph_plugin_sdk_minor() {                            \
+        return ZOOMORPH_SDK_VERSION_MINOR;                                              \
     }                                                                                   \
     ZOOMORPH_PLUGIN_EXPORT int zoomorph_plugin_register(zm::sdk::PluginRegistrar* registrar, \
                                                         int sdkMajor, int sdkMinor) {   \
