@@ -165,6 +165,11 @@ private slots:
         QCOMPARE(designTerms().size(), 8);
         QCOMPARE(designTerms().last().id, QStringLiteral("standing"));
         QCOMPARE(designTerms().last().label, QStringLiteral("Standing"));
+        // Built from the built-in plugins' manifests (issue 15): all eight on by default, in order.
+        QCOMPARE(defaultTermIds(), (QStringList{"animal-deformation", "base-deformation", "registration", "visual-salience",
+                                                "gash", "attachment", "coincidence", "standing"}));
+        QCOMPARE(designTerms().first().equation, QStringLiteral("E_df^a, Eq. 3"));
+        QVERIFY(designTerms().at(1).baseRegulariser);
     }
 
     void segmentLabelEditsUndo() {

@@ -38,7 +38,7 @@ private slots:
     void restConfiguration() {
         const Configuration rest = evaluator_->restConfiguration();
         const EnergyBreakdown e = evaluator_->evaluate(rest);
-        QCOMPARE(e.terms.size(), designEnergyTerms().size());  // the paper's five + attachment, coincidence, standing
+        QCOMPARE(e.terms.size(), std::size_t(8));  // the paper's five + attachment, coincidence, standing
         QVERIFY(e.term("attachment") >= 0 && e.term("attachment") <= 5);  // in [0, penalty]
         QVERIFY2(std::abs(e.term("animal-deformation")) < 1e-9, qPrintable(QString::number(e.term("animal-deformation"))));
         QCOMPARE(e.term("base-deformation"), 0.0);
@@ -50,6 +50,48 @@ private slots:
         // Deterministic: the same configuration gives the same energy.
         const EnergyBreakdown again = evaluator_->evaluate(rest);
         QCOMPARE(again.total, e.total);
+    }
+
+    // Issue 15: the default terms come from the plugins' manifests ("default-on", "order") and
+    // are exactly the list the engine hard-coded before, in the same order (designs unchanged).
+    void defaultTermsFromThePluginsAreThePreviousList() {
+        const std::vector<std::string> previous{"animal-deformation", "base-deformation", "registration", "visual-salience",
+                                                "gash",               "attachment",       "coincidence",  "standing"};
+        QCOMPARE(host_.defaultEnergyTermIds(), previous);
+        QCOMPARE(evaluator_->termIds(), previous);
+        const EnergyBreakdown e = evaluator_->evaluate(evaluator_->restConfiguration());
+        for (std::size_t i = 0; i < previous.size(); ++i) {
+            QCOMPARE(e.terms[i].id, previous[i]);
+            QCOMPARE(e.terms[i].weight, 1.0);  // no weight given: every default term weighs 1
+        }
+        // The traits the engine used to find by id.
+        for (const EnergyTermInfo& t : host_.energyTerms()) {
+            QCOMPARE(t.normalisedBySearchDm, t.id == "animal-deformation");
+            QCOMPARE(t.baseRegulariser, t.id == "base-deformation");
+        }
+        QCOMPARE(evaluator_->baseRegulariserIds(), std::vector<std::string>{"base-deformation"});
+        for (const TermValue& t : e.terms) QCOMPARE(t.normalisedBySearchDm, t.id == "animal-deformation");
+    }
+
+    // --param values reach the term; unknown terms, names and out-of-range values are refused.
+    void termParametersAreCheckedAndApplied() {
+        const Configuration rest = evaluator_->restConfiguration();
+        const double before = evaluator_->evaluate(rest).term("coincidence");
+        EnergyEvaluator wider(*problem_, host_, {"coincidence"}, {{"coincidence", {{"reach", 0.2}}}});
+        const double after = wider.evaluate(rest).term("coincidence");
+        QVERIFY2(after < before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));  // more reach, more coverage
+        auto refused = [&](const TermParameters& p, const char* expected) {
+            try {
+                EnergyEvaluator e(*problem_, host_, {"coincidence"}, p);
+                QFAIL("accepted");
+            } catch (const UsageError& e) {
+                QVERIFY2(QString(e.what()).contains(expected), e.what());
+            }
+        };
+        refused({{"coincidence", {{"colour", 1}}}}, "has no parameter 'colour' (it has: reach)");
+        refused({{"coincidence", {{"reach", 7}}}}, "out of range");
+        refused({{"gash", {{"x", 1}}}}, "not among this run's terms");
+        refused({{"no-such", {{"x", 1}}}}, "no energy term 'no-such'");
     }
 
     void movingTheAnimalAwayWorsensRegistration() {

@@ -27,10 +27,23 @@ if(TARGET zm_studio)
   if(TARGET zm_plugins)
     add_dependencies(test_studio_pose zm_plugins)
   endif()
+  # The outsiders' example term (plugins/example-stability), compiled against the in-tree SDK
+  # into a folder of its own: the studio must offer a third-party term like its own ones.
+  set(_ex ${CMAKE_SOURCE_DIR}/plugins/example-stability)
+  set(_exdir ${CMAKE_CURRENT_BINARY_DIR}/example-plugins)
+  add_library(zmtest_example_stability MODULE ${_ex}/StabilityTerm.cpp ${_ex}/Plugin.cpp)
+  target_link_libraries(zmtest_example_stability PRIVATE zm_sdk)
+  set_target_properties(zmtest_example_stability PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${_exdir}" PREFIX "lib"
+                        CXX_VISIBILITY_PRESET hidden)
+  file(READ ${_ex}/example-stability.zmplugin.json.in _exmanifest)
+  string(REPLACE "@ZM_PLUGIN_LIBRARY@" "libzmtest_example_stability.so" _exmanifest "${_exmanifest}")
+  file(WRITE "${_exdir}/example-stability.zmplugin.json" "${_exmanifest}")
+  add_dependencies(test_studio zmtest_example_stability)
+  target_compile_definitions(test_studio PRIVATE ZM_EXAMPLE_PLUGIN_DIR="${_exdir}")
   # Deliberately broken plugins from the plugin-host tests: the window must survive them.
   # (tests/pluginhost is configured after this folder: test for it by its source.)
   if(EXISTS ${CMAKE_SOURCE_DIR}/tests/pluginhost/CMakeLists.txt)
-    add_dependencies(test_studio zmtest_good zmtest_throwing zmtest_oldsdk zmtest_liar)
+    add_dependencies(test_studio zmtest_good zmtest_throwing zmtest_oldsdk zmtest_liar zmtest_v10)
     target_compile_definitions(test_studio PRIVATE
       ZM_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/pluginhost/test-plugins")
   endif()

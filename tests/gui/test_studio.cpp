@@ -55,6 +55,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <cmath>
 #include <memory>
 
 using namespace zm;
@@ -850,6 +851,71 @@ private slots:
             QVERIFY2(err.contains("3D view unavailable"), err.constData());
             QCOMPARE(QImage(png).size(), QSize(800, 600));
         }
+    }
+
+    // Issue 15: the Design dock's term controls come from the loaded plugins. A third-party
+    // term (the example "stability", off by default) gets its check box, weight slider and
+    // parameter controls from its manifest and schema, and a checked one takes part in the
+    // evaluation. (Last: its window makes the example the application's term catalogue.)
+    void thirdPartyTermCanBeChosen() {
+#ifdef ZM_EXAMPLE_PLUGIN_DIR
+        MainWindow::Options o = options();
+        o.pluginPaths = {QStringLiteral(ZM_EXAMPLE_PLUGIN_DIR)};
+        MainWindow w(o);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        DesignDock* design = w.designDock();
+        if (!design->termCheck(QStringLiteral("standing"))) QSKIP("the energy-term plugins are not built");
+        QVERIFY2(design->termCheck(QStringLiteral("stability")), "the example plugin was not loaded");
+        QVERIFY(!design->termCheck(QStringLiteral("stability"))->isChecked());  // not default-on
+        QVERIFY(design->termCheck(QStringLiteral("standing"))->isChecked());
+        QVERIFY(design->slider(QStringLiteral("stability")));
+        const std::vector<std::string> defaults{"animal-deformation", "base-deformation", "registration", "visual-salience",
+                                                "gash",               "attachment",       "coincidence",  "standing"};
+        QCOMPARE(design->selectedTerms(), defaults);  // the design's defaults, as before issue 15
+        // Generated from the schema: a spin box with the declared range, a combo box of choices.
+        auto* tolerance = qobject_cast<QDoubleSpinBox*>(design->termParameters()->editor(QStringLiteral("stability"), QStringLiteral("contact-tolerance")));
+        QVERIFY(tolerance);
+        QCOMPARE(tolerance->minimum(), 0.0);
+        QCOMPARE(tolerance->maximum(), 0.2);
+        QCOMPARE(tolerance->value(), 0.01);
+        auto* axis = qobject_cast<QComboBox*>(design->termParameters()->editor(QStringLiteral("stability"), QStringLiteral("up-axis")));
+        QVERIFY(axis);
+        QCOMPARE(axis->count(), 3);
+        QCOMPARE(axis->currentText(), QStringLiteral("y"));
+        QVERIFY(design->selectedTermParameters().empty());  // nothing changed: every term at its defaults
+        design->termCheck(QStringLiteral("stability"))->setChecked(true);
+        tolerance->setValue(0.02);
+        std::vector<std::string> chosen = defaults;
+        chosen.push_back("stability");
+        QCOMPARE(design->selectedTerms(), chosen);
+        QCOMPARE(design->selectedTermParameters().at("stability").at("contact-tolerance"), 0.02);
+
+        // Evaluate chair + horse with it.
+        LibraryDock* lib = w.libraryDock();
+        QTRY_VERIFY_WITH_TIMEOUT(lib->select(doc::ShapeSource::library(QStringLiteral("chair"))), 300000);
+        auto* button = lib->findChild<QPushButton*>(QStringLiteral("libraryUseButton"));
+        QVERIFY(button && button->isEnabled());
+        QTest::mouseClick(button, Qt::LeftButton);  // the base, as chooseChairAndHorse does
+        QTRY_VERIFY(w.document()->base());
+        QVERIFY(lib->select(doc::ShapeSource::library(QStringLiteral("horse"))));
+        const QRect r = lib->view()->visualRect(lib->view()->currentIndex());
+        QTest::mouseClick(lib->view()->viewport(), Qt::LeftButton, {}, r.center());
+        QTest::mouseDClick(lib->view()->viewport(), Qt::LeftButton, {}, r.center());  // the animal
+        QTRY_VERIFY(w.document()->base() && w.document()->animal());
+        QSignalSpy finished(design, &DesignDock::evaluationFinished);
+        QVERIFY(design->evaluate());
+        QVERIFY(finished.wait(600000));
+        const auto result = finished.at(0).at(0).value<doc::EnergyResult>();
+        QVERIFY2(result.status == doc::EnergyResult::Status::Ok, qPrintable(result.error));
+        QCOMPARE(result.breakdown.terms.size(), chosen.size());
+        QCOMPARE(result.breakdown.terms.back().id, std::string("stability"));
+        QVERIFY(std::isfinite(result.breakdown.term("stability")));
+        QCOMPARE(design->resultsTable()->rowCount(), int(chosen.size()) + 1);
+        QCOMPARE(design->resultsTable()->item(int(chosen.size()) - 1, 0)->text(), QStringLiteral("Stability"));
+#else
+        QSKIP("the example plugin is not part of this build");
+#endif
     }
 };
 

@@ -140,6 +140,50 @@ private slots:
         QVERIFY(!QFile::exists(at("never.json")) && !QFile::exists(at("never.ply")));
     }
 
+    // --param TERM.NAME=VALUE (issue 15): checked against the schema the term declares, applied
+    // to the energy, and recorded with every term's weight and parameters in the design report.
+    void paramOptionIsCheckedAndRecorded() {
+        auto energy = [&](const QStringList& extra) {
+            QProcess p;
+            p.start(QStringLiteral(ZM_ZOOMORPH), QStringList{"energy", "--base", "stool", "--animal", "dog", "--json"} + extra);
+            p.waitForFinished(600000);
+            const QJsonObject j = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+            for (const QJsonValue& t : j["terms"].toArray())
+                if (t.toObject()["id"].toString() == "coincidence") return t.toObject()["value"].toDouble();
+            return -1.0;
+        };
+        const double before = energy({}), after = energy({"--param", "coincidence.reach=0.2"});
+        QVERIFY2(before >= 0 && after >= 0 && after < before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
+        const std::pair<QStringList, const char*> refused[] = {
+            {{"--param", "nosuch.x=1"}, "no energy term 'nosuch'"},
+            {{"--param", "coincidence.colour=1"}, "has no parameter 'colour' (it has: reach)"},
+            {{"--param", "coincidence.reach=7"}, "out of range"},
+            {{"--param", "coincidence.reach=far"}, "'far' is not a number"},
+            {{"--param", "coincidence=1"}, "is not TERM.NAME=VALUE"},
+            {{"--terms", "-coincidence", "--param", "coincidence.reach=0.1"}, "not among this run's terms"},
+        };
+        for (const auto& [extra, expected] : refused) {
+            const Run r = zoomorph(QStringList{"energy", "--base", "stool", "--animal", "dog"} + extra);
+            QCOMPARE(r.code, 2);
+            QVERIFY2(r.err.contains("option --param: ") && r.err.contains(expected), qPrintable(r.err));
+        }
+        Run r = zoomorph({"design", "--base", "stool", "--animal", "dog", "-o", at("never-param.ply"), "--param", "gash.x=1"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(!QFile::exists(at("never-param.ply")));
+        r = zoomorph({"design", "--base", "stool", "--animal", "dog", "-o", at("param.ply"), "--report", at("param.json"),
+                      "--search-nodes", "6", "--generations", "2", "--param", "coincidence.reach=0.05",
+                      "--param", "animal-deformation.edge-weights=uniform"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonArray terms = readJson(at("param.json"))["terms"].toArray();
+        QCOMPARE(terms.size(), 8);
+        QCOMPARE(terms[0].toObject()["id"].toString(), QStringLiteral("animal-deformation"));
+        QCOMPARE(terms[0].toObject()["parameters"].toObject()["edge-weights"].toDouble(), 2.0);  // "uniform" is choice 2
+        QCOMPARE(terms[6].toObject()["id"].toString(), QStringLiteral("coincidence"));
+        QCOMPARE(terms[6].toObject()["parameters"].toObject()["reach"].toDouble(), 0.05);
+        QCOMPARE(terms[6].toObject()["weight"].toDouble(), 1.0);
+        QCOMPARE(terms[5].toObject()["parameters"].toObject()["penalty"].toDouble(), 5.0);  // attachment's default
+    }
+
     void badInputExitsWithAMessageAndWritesNothing() {
         Run r = zoomorph({"design", "--base", at("missing.off"), "--animal", "dog", "-o", at("x.ply")});
         QVERIFY(r.code == 1 || r.code == 3);

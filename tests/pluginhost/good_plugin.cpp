@@ -1,5 +1,6 @@
-// A well-behaved plugin: "constant" returns its parameter; "nan-after-two" returns NaN
-// from its third call on (to test that the host disables a plugin that returns NaN).
+// A well-behaved plugin: "constant" returns its parameter (and, SDK 1.1, declares itself the
+// base regulariser and counts its prepare() calls); "nan-after-two" returns NaN from its
+// third call on (to test that the host disables a plugin that returns NaN).
 #include <zoomorph/sdk/Plugin.h>
 
 #include <limits>
@@ -20,8 +21,14 @@ public:
         return {p};
     }
     double evaluate(zm::sdk::EvaluationContext&, const zm::sdk::ParameterValues& v) override {
-        return v.get("value", 2.5);
+        return v.get("value", 2.5) + 1000 * prepared_;
     }
+    bool isBaseRegulariser() const override { return true; }
+    /// Prepared: evaluate() adds 1000 per prepare() call, so a test sees how often it came.
+    void prepare(zm::sdk::EvaluationContext&, const zm::sdk::ParameterValues&) override { ++prepared_; }
+
+private:
+    int prepared_ = 0;
 };
 class NanAfterTwo final : public zm::sdk::EnergyTerm {
     int calls_ = 0;

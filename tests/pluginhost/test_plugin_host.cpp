@@ -150,6 +150,83 @@ private slots:
             QVERIFY2(QString(e.what()).contains("no energy term 'no-such-term' (available: constant"), e.what());
         }
     }
+
+    // SDK 1.1: a manifest describes its terms; the host lists them in order, the default-on
+    // ones make the default term list.
+    void manifestDescribesTheTerms() {
+        const EnergyTermInfo* constant = host_.energyTerm("constant");
+        QVERIFY(constant);
+        QCOMPARE(constant->label, std::string("Constant term"));
+        QCOMPARE(constant->description.equation, std::string("E_c"));
+        QCOMPARE(constant->description.description, std::string("Returns its parameter."));
+        QVERIFY(constant->description.defaultOn);
+        QCOMPARE(constant->description.order, 5);
+        QCOMPARE(constant->parameters.at(0).name, std::string("value"));
+        QCOMPARE(constant->pluginId, std::string("test.good"));
+        const EnergyTermInfo* undescribed = host_.energyTerm("nan-after-two");
+        QVERIFY(undescribed);
+        QCOMPARE(undescribed->label, std::string("NaN after two calls"));  // the term's own label()
+        QVERIFY(!undescribed->description.defaultOn);
+        QCOMPARE(undescribed->description.order, TermDescription::kDefaultOrder);
+        QCOMPARE(host_.defaultEnergyTermIds(), std::vector<std::string>{"constant"});
+        const std::vector<EnergyTermInfo> all = host_.energyTerms();
+        QVERIFY(!all.empty());
+        QCOMPARE(all.front().id, std::string("constant"));  // order 5 before the undescribed 1000s
+    }
+
+    void manifestTermDescriptionsAreValidated() {
+        const std::string head = R"({"id": "t", "version": "1", "library": "libt.so", "sdk": {"min": "1.0", "max": "1.9"}, "provides": [)";
+        auto parse = [&](const std::string& entry) { return parsePluginManifest(head + entry + "]}", "t.zmplugin.json"); };
+        const PluginManifest good = parse(
+            R"({"kind": "energy-term", "id": "a", "label": "A", "equation": "E_a", "description": "d", "default-on": true, "order": -3, "x-note": 1})");
+        QCOMPARE(good.provides.at(0).term.label, std::string("A"));
+        QCOMPARE(good.provides.at(0).term.order, -3);
+        QVERIFY(good.provides.at(0).term.defaultOn);
+        const std::pair<const char*, const char*> bad[] = {
+            {R"({"kind": "energy-term", "id": "a", "order": "ten"})", "\"order\" must be an integer"},
+            {R"({"kind": "energy-term", "id": "a", "order": 1.5})", "\"order\" must be an integer"},
+            {R"({"kind": "energy-term", "id": "a", "order": 10000000})", "\"order\" must lie in"},
+            {R"({"kind": "energy-term", "id": "a", "default-on": "yes"})", "\"default-on\" must be true or false"},
+            {R"({"kind": "energy-term", "id": "a", "label": 3})", "\"label\" must be a string"},
+            {R"({"kind": "energy-term", "id": "a", "colour": "red"})", "unknown key \"colour\""},
+            {R"({"kind": "animal-deformer", "id": "d", "label": "D"})", "describes energy terms only"},
+            {R"({"kind": "energy-term", "id": ""})", "\"id\" must not be empty"},
+        };
+        for (const auto& [entry, expected] : bad) {
+            try {
+                parse(entry);
+                QFAIL(qPrintable(QStringLiteral("accepted %1").arg(entry)));
+            } catch (const InputError& e) {
+                QVERIFY2(QString(e.what()).contains(expected), e.what());
+                QVERIFY2(QString(e.what()).startsWith("t.zmplugin.json: "), e.what());  // names the file
+            }
+        }
+    }
+
+    // SDK 1.1 traits and prepare() reach the host for a 1.1 plugin only; a 1.0 library (no
+    // zoomorph_plugin_sdk_minor) keeps the 1.0 meaning and its vtable is not read beyond 1.0.
+    void sdk11TraitsAndPrepareOnlyFor11Plugins() {
+        QCOMPARE(find(host_, "test.good")->sdkMinor, ZOOMORPH_SDK_VERSION_MINOR);
+        QVERIFY(host_.energyTerm("constant")->baseRegulariser);
+        QVERIFY(!host_.energyTerm("constant")->normalisedBySearchDm);
+        auto constant = host_.createEnergyTerm("constant");
+        QVERIFY(constant->isBaseRegulariser());
+        NullContext ctx;
+        QVERIFY(constant->prepare(ctx, {}));
+        QCOMPARE(constant->evaluate(ctx, {}).value(), 1002.5);  // prepared once
+
+        const PluginRecord* old = find(host_, "test.v10");
+        QVERIFY(old);
+        QVERIFY2(old->status == PluginRecord::Status::Loaded, old->message.c_str());
+        QCOMPARE(old->sdkMinor, 0);
+        const EnergyTermInfo* info = host_.energyTerm("old-style");
+        QVERIFY(info && !info->normalisedBySearchDm && !info->baseRegulariser);
+        auto term = host_.createEnergyTerm("old-style");
+        QVERIFY(!term->normalisedBySearchDm() && !term->isBaseRegulariser());
+        QVERIFY(term->prepare(ctx, {}));  // not called: it would throw and disable the plugin
+        QCOMPARE(term->evaluate(ctx, {}).value(), 1.0);
+        QVERIFY(old->status == PluginRecord::Status::Loaded);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestPluginHost)
