@@ -527,7 +527,7 @@ void DesignDock::applyRemovalOptions(doc::DesignJobRequest& request) const {
 
 bool DesignDock::startSessionJob(doc::DesignJobRequest request, const QString& what) {
     const doc::DesignResult* r = doc_->result();
-    if (!r || !session() || designJob_->isRunning()) return false;
+    if (!r || !session() || designJob_->isRunning() || selectedTerms().empty()) return false;
     request.session = r->session;
     request.baseId = r->baseId;
     request.animalId = r->animalId;
@@ -643,6 +643,10 @@ bool DesignDock::evaluate() {
         doc::Log::warning(tr("Evaluate energy: choose a base and an animal first."));
         return false;
     }
+    if (selectedTerms().empty()) {  // an empty list would mean "the defaults" to the engine
+        status_->setText(tr("Check at least one energy term."));
+        return false;
+    }
     doc::EnergyRequest request;
     request.base = *doc_->base();
     request.animal = *doc_->animal();
@@ -673,6 +677,10 @@ bool DesignDock::runDesign() {
     if (!doc_->base() || !doc_->animal()) {
         designStatus_->setText(tr("Choose a base and an animal first."));
         doc::Log::warning(tr("Run design: choose a base and an animal first."));
+        return false;
+    }
+    if (selectedTerms().empty()) {
+        designStatus_->setText(tr("Check at least one energy term."));
         return false;
     }
     doc::DesignJobRequest request;
