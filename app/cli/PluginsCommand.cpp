@@ -41,13 +41,11 @@ nlohmann::ordered_json termsJson(const PluginHost& host) {
 }
 
 void printTerms(const PluginHost& host) {
-    std::cout << "energy terms (* = on by default):
-";
+    std::cout << "energy terms (* = on by default):\n";
     for (const EnergyTermInfo& t : host.energyTerms()) {
-        std::cout << (t.description.defaultOn ? "  * " : "    ") << t.id << "	" << t.label;
+        std::cout << (t.description.defaultOn ? "  * " : "    ") << t.id << "\t" << t.label;
         if (!t.description.equation.empty()) std::cout << " (" << t.description.equation << ")";
-        std::cout << "
-";
+        std::cout << "\n";
         for (const sdk::ParameterSpec& s : t.parameters) {
             std::cout << "        --param " << t.id << "." << s.name << "=" << typeName(s.type) << " (default " << s.defaultValue;
             if (s.type == sdk::ParameterSpec::Type::Choice) {
@@ -56,8 +54,7 @@ void printTerms(const PluginHost& host) {
             } else if (s.type != sdk::ParameterSpec::Type::Boolean) {
                 std::cout << ", range [" << s.minimum << ", " << s.maximum << "]";
             }
-            std::cout << ")
-";
+            std::cout << ")\n";
         }
     }
 }

@@ -26,6 +26,8 @@ public:
     sdk::ParameterSchema parameters() const override;
     bool deformationOnly() const override { return true; }
     double evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) override;
+    /// SDK 1.1: E = D / D_m, so the search sets D_m from this term's raw values (Eq. 3).
+    bool normalisedBySearchDm() const override { return true; }
 
     /// The cached precomputation for this rest mesh (built if needed).
     std::shared_ptr<const sdk::math::ArapEnergy> arapFor(sdk::MeshView rest, sdk::math::ArapEnergy::Weights weights);

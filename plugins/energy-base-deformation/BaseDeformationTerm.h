@@ -10,6 +10,8 @@ public:
     std::string label() const override { return "Base deformation (E_df^b)"; }
     bool deformationOnly() const override { return true; }
     double evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) override;
+    /// SDK 1.1: the base regulariser whose weight base-shape control sets (Section 8).
+    bool isBaseRegulariser() const override { return true; }
 };
 
 }  // namespace zm::plugins
