@@ -62,9 +62,9 @@ private:
 struct EnergyRequest {
     zm::Shape base, animal;
     EnergyWeights weights;
+    int proxyFaces = 4000;  ///< proxy size for both shapes (ProblemOptions)
     std::vector<std::string> terms;  ///< the terms to evaluate; empty: the plugins' defaults
     TermParameters termParameters;   ///< values of the terms' declared parameters
-    int proxyFaces = 4000;  ///< proxy size for both shapes (ProblemOptions)
 };
 
 struct EnergyResult {
