@@ -7,6 +7,7 @@
 // layout is restored; autosave recovery; and `zoomorph-studio --screenshot` writes a PNG
 // of the requested size (also without OpenGL, and on the offscreen platform).
 #include "gui/DesignDock.h"
+#include "gui/TermParameterPanel.h"
 #include "gui/LabelsDock.h"
 #include "gui/LibraryDock.h"
 #include "gui/LogDock.h"
