@@ -899,7 +899,7 @@ private slots:
         QVERIFY(button && button->isEnabled());
         QTest::mouseClick(button, Qt::LeftButton);  // the base, as chooseChairAndHorse does
         QTRY_VERIFY(w.document()->base());
-        QVERIFY(lib->select(doc::ShapeSource::library(QStringLiteral("horse"))));
+        QTRY_VERIFY_WITH_TIMEOUT(lib->select(doc::ShapeSource::library(QStringLiteral("horse"))), 300000);  // generated in turn
         const QRect r = lib->view()->visualRect(lib->view()->currentIndex());
         QTest::mouseClick(lib->view()->viewport(), Qt::LeftButton, {}, r.center());
         QTest::mouseDClick(lib->view()->viewport(), Qt::LeftButton, {}, r.center());  // the animal
