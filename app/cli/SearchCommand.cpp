@@ -59,6 +59,7 @@ int runSearch(const Args& args) {
         j["animal"] = setup.animal.meshPath;
         j["configuration"] = p.value("output");
         j["energy"] = energyJson(optimizer.pool()[0].evaluate(best.phi, options.weights));
+        j["terms"] = termSettingsJson(termSettings(*setup.host, options.terms, options.weights, options.termParameters));
         j["correspondence"] = correspondenceJson(best.pairs, *setup.problem);
         j["search"] = searchReportJson(summariseSearch(r, *setup.problem, options.weights, top));
         writeJsonFile(p.value("report"), j);
@@ -118,6 +119,7 @@ int runRefine(const Args& args) {
         j["start"] = p.value("configuration");
         j["configuration"] = p.value("output");
         j["seed"] = options.seed;
+        j["terms"] = termSettingsJson(termSettings(*setup.host, options.terms, options.weights, options.termParameters));
         j["energy"] = {{"start", energyJson(r.searchedEnergy)}, {"refined", energyJson(r.refinedEnergy)}};
         j["correspondence"] = correspondenceJson(r.refined.correspondence, *setup.problem);
         j["refinement"] = {{"generations", r.generations}, {"evaluations", r.evaluations}, {"seconds", r.refineSeconds},

@@ -132,6 +132,9 @@ private slots:
         const QJsonObject terms = best[0].toObject()["terms"].toObject();
         QVERIFY2(!terms.contains("attachment") && !terms.contains("gash"), qPrintable(QJsonDocument(terms).toJson()));
         QVERIFY(terms.contains("registration") && terms.contains("animal-deformation"));
+        const QJsonArray used = readJson(at("search-terms.json"))["terms"].toArray();  // the run's terms, recorded
+        QCOMPARE(used.size(), 6);
+        QCOMPARE(used[0].toObject()["id"].toString(), QStringLiteral("animal-deformation"));
         r = zoomorph({"search", "--base", "stool", "--animal", "dog", "-o", at("never.json"), "--terms", "+no-such-term"});
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains("no-such-term"), qPrintable(r.err));

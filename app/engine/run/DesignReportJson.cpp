@@ -32,16 +32,6 @@ std::map<int, Vec3> pinsFrom(const json& j) {
     return pins;
 }
 
-json termsJson(const std::vector<TermSetting>& terms) {
-    json j = json::array();
-    for (const TermSetting& t : terms) {
-        json parameters = json::object();
-        for (const auto& [name, value] : t.parameters) parameters[name] = value;
-        j.push_back({{"id", t.id}, {"weight", t.weight}, {"parameters", parameters}});
-    }
-    return j;
-}
-
 std::vector<TermSetting> termsFrom(const json& j) {
     std::vector<TermSetting> terms;
     for (const json& t : j) {
@@ -196,13 +186,23 @@ DesignReport reportFrom(const json& j, const std::string& name) {
 }
 }  // namespace
 
+json termSettingsJson(const std::vector<TermSetting>& terms) {
+    json j = json::array();
+    for (const TermSetting& t : terms) {
+        json parameters = json::object();
+        for (const auto& [name, value] : t.parameters) parameters[name] = value;
+        j.push_back({{"id", t.id}, {"weight", t.weight}, {"parameters", parameters}});
+    }
+    return j;
+}
+
 json designReportJson(const DesignReport& r) {
     const AnimalDesignReport& a = r.animals.at(0);
     json j;
     j["base"] = r.baseId;
     j["animal"] = a.id;
     j["seed"] = r.seed;
-    j["terms"] = termsJson(r.terms);
+    j["terms"] = termSettingsJson(r.terms);
     j["configuration"] = configurationJson(a.refined);
     j["energy"] = {{"afterSearch", energyJson(a.searchedEnergy)}, {"afterRefinement", energyJson(a.refinedEnergy)}};
     j["correspondence"] = segmentPairsJson(a.correspondence);

@@ -25,6 +25,8 @@ SearchReport searchReportFromJson(const nlohmann::ordered_json& j);
 nlohmann::ordered_json qualityJson(const DesignQuality& q);
 DesignQuality qualityFromJson(const nlohmann::ordered_json& j);
 nlohmann::ordered_json printabilityJson(const PrintabilityReport& p);
+/// The "terms" section: each term of the run with its weight and parameter values.
+nlohmann::ordered_json termSettingsJson(const std::vector<TermSetting>& terms);
 PrintabilityReport printabilityFromJson(const nlohmann::ordered_json& j);
 
 }  // namespace zm
