@@ -22,11 +22,11 @@ int runSearch(const Args& args) {
     if (!p.has("base") || !p.has("animal") || !p.has("output") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph search --base SHAPE --animal SHAPE -o PHI.json [--report R.json] [--weights T=W,...] "
                              "[--search-nodes N] [--search-seconds S] [--search-depth D] [--search-branching B] [--placements-compete] [--no-placements] [--top K] [--node N]");
-    OptimizerOptions options = optimizerOptionsFrom(p);
-    options.placementRoots = !p.has("no-placements");
     const int top = static_cast<int>(p.number("top", 10, 0, 1e6));
     installInterruptHandler("search");
     DesignSetup setup = prepareDesign(p);
+    OptimizerOptions options = setup.request.optimizer;
+    options.placementRoots = !p.has("no-placements");
     options.pinnedHandles = posePins(p, *setup.problem);
     options.seedCorrespondences = requestedCorrespondences(p, *setup.problem);
     DesignOptimizer optimizer(*setup.problem, *setup.host, options);
@@ -59,6 +59,7 @@ int runSearch(const Args& args) {
         j["animal"] = setup.animal.meshPath;
         j["configuration"] = p.value("output");
         j["energy"] = energyJson(optimizer.pool()[0].evaluate(best.phi, options.weights));
+        j["terms"] = termSettingsJson(termSettings(*setup.host, options.terms, options.weights, options.termParameters));
         j["correspondence"] = correspondenceJson(best.pairs, *setup.problem);
         j["search"] = searchReportJson(summariseSearch(r, *setup.problem, options.weights, top));
         writeJsonFile(p.value("report"), j);
@@ -74,9 +75,9 @@ int runRefine(const Args& args) {
     if (!p.has("base") || !p.has("animal") || !p.has("configuration") || !p.has("output") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph refine --base SHAPE --animal SHAPE --configuration PHI.json -o REFINED.json "
                              "[--report R.json] [--seed N] [--generations N] [--weights T=W,...]");
-    const OptimizerOptions options = optimizerOptionsFrom(p);
     installInterruptHandler("refine");
     DesignSetup setup = prepareDesign(p);
+    const OptimizerOptions& options = setup.request.optimizer;
     const Configuration start = readConfigurationFor(p.value("configuration"), *setup.problem);
     DesignOptimizer optimizer(*setup.problem, *setup.host, options);
     if (start.deformationNormalizer > 0) optimizer.pool().setDeformationNormalizer(start.deformationNormalizer);
@@ -86,7 +87,7 @@ int runRefine(const Args& args) {
         BaseShapeControl control(*setup.problem, optimizer.pool()[0], start);
         const EnergyBreakdown before = optimizer.pool()[0].evaluateDeformationOnly(start, [&] {
             EnergyWeights x = options.weights;
-            x["base-deformation"] = w;
+            for (const std::string& id : optimizer.pool()[0].baseRegulariserIds()) x[id] = w;  // E_df^b (Eq. 4)
             return x;
         }());
         const BaseControlUpdate u = control.update(w, options.weights, 50);
@@ -118,6 +119,7 @@ int runRefine(const Args& args) {
         j["start"] = p.value("configuration");
         j["configuration"] = p.value("output");
         j["seed"] = options.seed;
+        j["terms"] = termSettingsJson(termSettings(*setup.host, options.terms, options.weights, options.termParameters));
         j["energy"] = {{"start", energyJson(r.searchedEnergy)}, {"refined", energyJson(r.refinedEnergy)}};
         j["correspondence"] = correspondenceJson(r.refined.correspondence, *setup.problem);
         j["refinement"] = {{"generations", r.generations}, {"evaluations", r.evaluations}, {"seconds", r.refineSeconds},

@@ -63,6 +63,8 @@ struct EnergyRequest {
     zm::Shape base, animal;
     EnergyWeights weights;
     int proxyFaces = 4000;  ///< proxy size for both shapes (ProblemOptions)
+    std::vector<std::string> terms;  ///< the terms to evaluate; empty: the plugins' defaults
+    TermParameters termParameters;   ///< values of the terms' declared parameters
 };
 
 struct EnergyResult {
