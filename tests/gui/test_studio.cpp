@@ -492,10 +492,13 @@ private slots:
             return w;
         };
         // The test's own argmin over the cached per-term energies.
-        auto argmin = [&search](const EnergyWeights& w) {
+        // Brute force of the search's rule (Section 7.1): the lowest total over the nodes
+        // with a correspondence; over every node only when none of them is feasible.
+        auto argminOver = [&search](const EnergyWeights& w, bool needsCorrespondence) {
             int best = -1;
             double e = std::numeric_limits<double>::infinity();
             for (int i = 0; i < static_cast<int>(search.nodes.size()); ++i) {
+                if (needsCorrespondence && search.nodes[i].pairs.empty()) continue;
                 double t = 0;
                 for (const TermValue& v : search.nodes[i].terms) {
                     if (v.disabled) continue;
@@ -506,6 +509,10 @@ private slots:
                 if (std::isfinite(t) && t < e) e = t, best = i;
             }
             return best;
+        };
+        auto argmin = [&](const EnergyWeights& w) {
+            const int withCorrespondence = argminOver(w, true);
+            return withCorrespondence >= 0 ? withCorrespondence : argminOver(w, false);
         };
         // The design's weights select the node the result was refined from.
         QVERIFY(design->slider(QStringLiteral("attachment")));   // the extension terms have sliders
