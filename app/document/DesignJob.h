@@ -52,6 +52,9 @@ struct DesignJobRequest {
     int proxyFaces = zm::DesignDefaults::kProxyFaces;  ///< proxies of both shapes (ProblemOptions)
     int generations = 150;        ///< refinement generations at most
     std::uint64_t seed = 1;
+    /// Let the rest poses and rigid placements win the search on energy alone
+    /// (CorrespondenceSearchOptions::placementsCompete); off: they are only the fallback.
+    bool placementsCompete = false;
     int threads = 2;
     double voxelSize = 0;         ///< merge voxel size; 0 = bounding-box diagonal / 256
     /// Continue from an earlier run's problem and cached search (no new search; base and

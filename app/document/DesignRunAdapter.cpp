@@ -93,6 +93,7 @@ zm::DesignRequest engineRequest(const DesignJobRequest& request) {
     for (const DesignJobAnimal& a : request.moreAnimals) r.animals.push_back({a.shape, a.id.toStdString(), {}});
     r.proxyFaces = request.proxyFaces;
     r.optimizer.seed = request.seed;
+    r.optimizer.placementsCompete = request.placementsCompete;
     r.optimizer.threads = request.threads;
     r.optimizer.maxGenerations = request.generations;
     r.optimizer.weights = request.weights;

@@ -184,6 +184,13 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     seed_->setToolTip(tr("Random seed of the refinement: the same seed gives the same design"));
     runForm->addRow(tr("Seed:"), seed_);
     rv->addLayout(runForm);
+    placementsCompete_ = new QCheckBox(tr("Let placements without a correspondence compete"), run);
+    placementsCompete_->setObjectName(QStringLiteral("placementsCompete"));
+    placementsCompete_->setChecked(false);  // as `zoomorph design` without --placements-compete
+    placementsCompete_->setToolTip(tr("Off: the search picks the best correspondence and uses the rest poses and rigid "
+                                      "placements only when no correspondence is feasible (Sec. 7.1). On: they compete on "
+                                      "energy alone, which often leaves the animal beside or inside the base"));
+    rv->addWidget(placementsCompete_);
     auto* runButtons = new QHBoxLayout;
     runDesign_ = new QPushButton(QIcon(QStringLiteral(":/icons/design.svg")), tr("Run design"), run);
     runDesign_->setObjectName(QStringLiteral("runDesignButton"));
@@ -695,6 +702,7 @@ bool DesignDock::runDesign() {
     request.proxyFaces = proxyFaces_->value();
     request.generations = generations_->value();
     request.seed = static_cast<std::uint64_t>(seed_->value());
+    request.placementsCompete = placementsCompete_->isChecked();
     const int more = static_cast<int>(doc_->designSetup().moreAnimals.size());
     QString what = tr("Designing %1 + %2…").arg(QString::fromStdString(doc_->base()->name), QString::fromStdString(doc_->animal()->name));
     if (more > 0) what += QLatin1Char(' ') + tr("(and %n further animal(s))", nullptr, more);

@@ -78,6 +78,7 @@ public:
     QPushButton* cancelDesignButton() const { return cancelDesign_; }
     QSpinBox* generationsBox() const { return generations_; }
     QSpinBox* seedBox() const { return seed_; }
+    QCheckBox* placementsCompeteBox() const { return placementsCompete_; }
     QLabel* designStatus() const { return designStatus_; }
     QLabel* reselectLabel() const { return reselect_; }
     QPushButton* refineFromButton() const { return refineFrom_; }
@@ -183,6 +184,7 @@ private:
     QLabel* designStatus_;
     QSpinBox* generations_;
     QSpinBox* seed_;
+    QCheckBox* placementsCompete_;
     std::optional<doc::EnergyResult> last_;
     std::shared_ptr<doc::PluginService> plugins_;
     QLabel* reselect_;

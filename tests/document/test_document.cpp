@@ -585,6 +585,11 @@ private slots:
         QVERIFY(box.diagonal().norm() > 0.5 * chair.diagonal().norm());
         QVERIFY(progress.count() >= 4);
         QVERIFY(!job.isRunning());
+        // The search ran with the studio's default rule (Section 7.1: φ̂ has a correspondence),
+        // which the session's re-selection keeps.
+        QVERIFY(d.session && d.session->search);
+        QVERIFY(!d.session->search->placementsCompete);
+        QVERIFY(!d.session->search->nodes.at(d.session->startNode).pairs.empty());
 
         // Cancel: reported at once, the late result dropped, the worker stops early.
         finished.clear();
@@ -596,6 +601,18 @@ private slots:
         QVERIFY(!job.isRunning());
         QTest::qWait(200);
         QCOMPARE(finished.count(), 1);
+
+        // The Design dock's "Let placements without a correspondence compete" reaches the
+        // search, and the session's re-selection keeps that rule.
+        finished.clear();
+        r.placementsCompete = true;
+        r.generations = 1;
+        QVERIFY(job.start(r));
+        QVERIFY(finished.wait(300000));
+        const DesignJobResult competing = finished.at(0).at(0).value<DesignJobResult>();
+        QVERIFY2(competing.status == DesignJobResult::Status::Ok, qPrintable(competing.error));
+        QVERIFY(competing.result->session->search->placementsCompete);
+        QCOMPARE(competing.result->session->selectedNode({}), selectBestNode(*competing.result->session->search, {}));
     }
 
     void energyJobReportsFailuresAndCancels() {

@@ -518,6 +518,8 @@ private slots:
         QVERIFY(design->slider(QStringLiteral("attachment")));   // the extension terms have sliders
         QVERIFY(design->slider(QStringLiteral("coincidence")));
         QVERIFY(design->slider(QStringLiteral("standing")));
+        QVERIFY(design->placementsCompeteBox() && !design->placementsCompeteBox()->isChecked());  // the CLI's default
+        QVERIFY(!search.placementsCompete);
         QCOMPARE(design->selectedNode(), session.startNode);
         QCOMPARE(design->selectedNode(), argmin(weights()));
         QVERIFY(design->reselectLabel()->text().contains(QStringLiteral("correspondence:")));
