@@ -528,7 +528,7 @@ private slots:
         EnergyJob job(plugins);
         QSignalSpy finished(&job, &EnergyJob::finished);
         QSignalSpy progress(&job, &EnergyJob::progress);
-        EnergyRequest r{*doc.base(), *doc.animal(), {{"gash", 2.0}}, 1000};
+        EnergyRequest r{*doc.base(), *doc.animal(), {{"gash", 2.0}}, 1000, {}, {}};
         QVERIFY(job.start(r));
         QVERIFY(!job.start(r));  // one at a time
         QVERIFY(finished.wait(300000));
@@ -622,7 +622,7 @@ private slots:
         // An unsegmented base cannot be used: the engine's error comes back as Failed.
         Shape base = library("mug");
         base.faceSegments.clear();
-        QVERIFY(job.start(EnergyRequest{base, library("horse"), {}, 500}));
+        QVERIFY(job.start(EnergyRequest{base, library("horse"), {}, 500, {}, {}}));
         QVERIFY(finished.wait(120000));
         const EnergyResult failed = finished.at(0).at(0).value<EnergyResult>();
         QCOMPARE(failed.status, EnergyResult::Status::Failed);
@@ -631,7 +631,7 @@ private slots:
 
         // Cancel: reported at once, the late result is dropped.
         finished.clear();
-        QVERIFY(job.start(EnergyRequest{library("chair"), library("horse"), {}, 1000}));
+        QVERIFY(job.start(EnergyRequest{library("chair"), library("horse"), {}, 1000, {}, {}}));
         job.cancel();
         QCOMPARE(finished.count(), 1);
         QCOMPARE(finished.at(0).at(0).value<EnergyResult>().status, EnergyResult::Status::Cancelled);
