@@ -65,7 +65,7 @@ void markWritingOutputs() {
 
 void declareDesignOptions(ArgParser& p) {
     p.option("base").option("animal", true).option("weights").option("seed").option("threads").option("generations")
-        .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("refine-step")
+        .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("refine-step").option("refine-step-per-bone")
         .option("search-nodes").option("search-seconds").option("search-depth").option("search-branching").flag("placements-compete").option("pose").option("terms")
         .option("param", true)
         .option("correspondence");
@@ -77,6 +77,7 @@ OptimizerOptions optimizerOptionsFrom(const ArgParser& p, const PluginHost& host
     o.maxGenerations = static_cast<int>(p.number("generations", 150, 0, 100000));
     o.threads = static_cast<int>(p.number("threads", 2, 1, 64));
     o.initialStep = p.number("refine-step", o.initialStep, 1e-6, 1.0);
+    o.stepPerBoneLength = p.number("refine-step-per-bone", o.stepPerBoneLength, 0, 10);
     o.searchNodeBudget = static_cast<int>(p.number("search-nodes", o.searchNodeBudget, 1, 1e6));
     o.searchSeconds = p.number("search-seconds", o.searchSeconds, 0, 1e6);
     o.searchMaxDepth = static_cast<int>(p.number("search-depth", o.searchMaxDepth, 1, 64));

@@ -20,7 +20,7 @@
 namespace zm::cli {
 
 /// Declares --base --animal --weights --seed --threads --generations --proxy-faces
-/// --plugin-path --base-seg --animal-seg --refine-step --search-nodes --search-seconds
+/// --plugin-path --base-seg --animal-seg --refine-step --refine-step-per-bone --search-nodes --search-seconds
 /// --search-depth --pose --terms --param on p.
 void declareDesignOptions(ArgParser& p);
 /// The options; --terms and --param are read against the loaded plugins of `host`.

@@ -1,5 +1,7 @@
 // Search and refinement on a default-library pair: the refinement never returns a higher
-// energy than its start, and a fixed seed reproduces the same configuration.
+// energy than its start, and a fixed seed reproduces the same configuration. On the
+// octopus (91 short bones) the per-handle step bound keeps the refinement's candidates
+// feasible, which one step for all handles did not.
 #include "library/DefaultLibrary.h"
 #include "optimize/DesignOptimizer.h"
 
@@ -37,6 +39,60 @@ private slots:
                  qPrintable(QString("%1 > %2").arg(r.refinedEnergy.total).arg(r.searchedEnergy.total)));
         QVERIFY(r.generations >= 1);
         QVERIFY(r.evaluations > r.placementsTried);
+    }
+
+    void handleStepsFollowTheShortestBone() {
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        const DesignProblem problem(makeDefaultShape("stool"), makeDefaultShape("octopus"), po);
+        OptimizerOptions o;
+        DesignOptimizer optimizer(problem, host_, o);
+        const Configuration rest = optimizer.pool()[0].restConfiguration();
+        const double global = 0.01;
+        const std::vector<double> steps = optimizer.handleSteps(rest, global);
+        QCOMPARE(steps.size(), rest.animalHandles.size());
+        // Expected, from the rig: min(global, 0.05 × the shortest bone at the handle).
+        std::vector<double> expected(steps.size(), global);
+        const sdk::AnimalRig rig = problem.proxyRig();
+        QVERIFY(rig.bones.size > 80);
+        for (std::size_t b = 0; b < rig.bones.size; ++b) {
+            const auto [i, j] = rig.bones[b];
+            const double bound = o.stepPerBoneLength * (rest.animalHandles[i] - rest.animalHandles[j]).norm();
+            expected[i] = std::min(expected[i], bound);
+            expected[j] = std::min(expected[j], bound);
+        }
+        int bounded = 0;
+        for (std::size_t h = 0; h < steps.size(); ++h) {
+            QVERIFY(std::abs(steps[h] - expected[h]) <= 1e-12 * global);
+            bounded += steps[h] < global;
+        }
+        QVERIFY2(bounded > 45, qPrintable(QString("%1 of %2 handles bounded").arg(bounded).arg(steps.size())));
+        o.stepPerBoneLength = 0;
+        const std::vector<double> unbounded = DesignOptimizer(problem, host_, o).handleSteps(rest, global);
+        for (double s : unbounded) QCOMPARE(s, global);
+    }
+
+    void boundedStepsKeepTheOctopusFeasible() {
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        po.deformerParameters["warm-start"] = 0;
+        const DesignProblem problem(makeDefaultShape("stool"), makeDefaultShape("octopus"), po);
+        auto infeasibleFraction = [&](double perBone) {
+            OptimizerOptions o;
+            o.stepPerBoneLength = perBone;
+            o.maxGenerations = 4;
+            o.stallWindow = 100;
+            DesignOptimizer optimizer(problem, host_, o);
+            const Configuration start = optimizer.pool()[0].restConfiguration();
+            OptimizerResult r;
+            optimizer.refine(start, r, {}, nullptr);
+            return double(r.infeasibleEvaluations) / std::max(r.evaluations, 1);
+        };
+        const double bounded = infeasibleFraction(0.05), unbounded = infeasibleFraction(0);
+        qInfo("octopus refinement candidates with C(phi_a) = inf: %.2f with the bone bound, %.2f without", bounded,
+              unbounded);
+        QVERIFY(bounded < 0.1);
+        QVERIFY(unbounded > 2 * bounded + 0.1);
     }
 
     void fixedSeedReproduces() {

@@ -88,6 +88,22 @@ CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::func
                       cancel);
 }
 
+std::vector<double> DesignOptimizer::handleSteps(const Configuration& start, double handleStep) const {
+    std::vector<double> steps(start.animalHandles.size(), handleStep);
+    if (!(options_.stepPerBoneLength > 0)) return steps;
+    const sdk::AnimalRig rig = problem_.proxyRig();
+    for (std::size_t b = 0; b < rig.bones.size; ++b) {
+        const auto [i, j] = rig.bones[b];
+        if (i < 0 || j < 0 || i >= static_cast<int>(steps.size()) || j >= static_cast<int>(steps.size())) continue;
+        const double bound = options_.stepPerBoneLength * (start.animalHandles[i] - start.animalHandles[j]).norm();
+        if (bound > 0) {
+            steps[i] = std::min(steps[i], bound);
+            steps[j] = std::min(steps[j], bound);
+        }
+    }
+    return steps;
+}
+
 Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResult& result,
                                       const std::function<void(const OptimizerProgress&)>& progress,
                                       const std::atomic<bool>* cancel) {
@@ -110,6 +126,7 @@ Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResul
     const double minScale = std::max(options_.minAnimalScale, start.animalScale / options_.refineScaleBand);
     const double maxScale = std::min(options_.maxAnimalScale, start.animalScale * options_.refineScaleBand);
     const double handleStep = diagonal * options_.initialStep;
+    const std::vector<double> steps = handleSteps(start, handleStep);
     auto toConfiguration = [&](const Eigen::VectorXd& x) {
         Configuration c = start;
         const double ratio = std::clamp(std::exp(options_.animalScaleStep * x[nHandles + nScales]),
@@ -118,7 +135,7 @@ Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResul
         for (int h = 0; h < static_cast<int>(c.animalHandles.size()); ++h)
             if (!pinned[h]) c.animalHandles[h] = centre + ratio * (start.animalHandles[h] - centre);
         for (std::size_t k = 0; k < free.size(); ++k)
-            c.animalHandles[free[k]] += handleStep * Vec3(x[3 * k], x[3 * k + 1], x[3 * k + 2]);
+            c.animalHandles[free[k]] += steps[free[k]] * Vec3(x[3 * k], x[3 * k + 1], x[3 * k + 2]);
         for (int s = 0; s < nScales; ++s)
             c.baseScales[s] = start.baseScales[s] * std::exp(options_.baseScaleStep * x[nHandles + s]);
         return c;
@@ -137,6 +154,7 @@ Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResul
         for (const auto& x : xs) configs.push_back(toConfiguration(x));
         const std::vector<double> f = pool_.evaluate(configs, options_.weights);
         result.evaluations += static_cast<int>(f.size());
+        for (double e : f) result.infeasibleEvaluations += !std::isfinite(e);
         cma.tell(f);
         if (cma.bestFitness() < bestEnergy) {
             bestEnergy = cma.bestFitness();

@@ -30,6 +30,11 @@ struct OptimizerOptions {
     int stallWindow = 25;
     double stallFraction = 0.10;
     double initialStep = 0.005;  ///< CMA-ES step of a handle offset, as a fraction of the base diagonal
+    /// A skeleton handle's step is at most this fraction of its shortest bone in the start
+    /// pose: with one step for all handles, an octopus's short tentacle bones (2–5 % of the
+    /// diagonal) broke C(φ_a)'s stretch limit in most candidates and the refinement never
+    /// moved (issue 14, session 8). 0 disables the bound.
+    double stepPerBoneLength = 0.05;
     double baseScaleStep = 0.05;   ///< CMA-ES step of a log base scale (5 %)
     double animalScaleStep = 0.03; ///< CMA-ES step of the log animal scale (3 %)
     /// The refinement keeps σ within this factor of the searched σ (and within the range below).
@@ -81,6 +86,7 @@ struct OptimizerResult {
     Configuration refined;   ///< after CMA-ES
     EnergyBreakdown searchedEnergy, refinedEnergy;
     int placementsTried = 0, generations = 0, evaluations = 0;
+    int infeasibleEvaluations = 0;  ///< refinement candidates with C(φ_a) = ∞ (Eq. 3)
     double searchSeconds = 0, refineSeconds = 0;
     std::vector<double> history;  ///< best energy per generation
 };
@@ -96,6 +102,9 @@ public:
     /// Section 7.1; sets the pool's D_m.
     CorrespondenceSearchResult searchCorrespondence(const std::function<void(const OptimizerProgress&)>& progress,
                                                     const std::atomic<bool>* cancel);
+    /// Per-handle CMA-ES step: handleStep, bounded by stepPerBoneLength × the shortest
+    /// bone at the handle (LBS rigs; an FFD lattice has no bones and keeps handleStep).
+    std::vector<double> handleSteps(const Configuration& start, double handleStep) const;
     Configuration refine(const Configuration& start, OptimizerResult& result,
                          const std::function<void(const OptimizerProgress&)>& progress, const std::atomic<bool>* cancel);
     EvaluatorPool& pool() { return pool_; }

@@ -45,12 +45,14 @@ std::vector<TermSetting> termsFrom(const json& j) {
 }
 
 json refinementJson(const AnimalDesignReport& a) {
-    return {{"generations", a.generations}, {"evaluations", a.evaluations}, {"history", a.history}};
+    return {{"generations", a.generations}, {"evaluations", a.evaluations},
+            {"infeasibleEvaluations", a.infeasibleEvaluations}, {"history", a.history}};
 }
 
 void refinementFrom(const json& j, AnimalDesignReport& a) {
     a.generations = j.at("generations").get<int>();
     a.evaluations = j.at("evaluations").get<int>();
+    a.infeasibleEvaluations = j.value("infeasibleEvaluations", 0);  // absent in reports before session 8
     a.history.clear();
     for (const json& e : j.at("history"))  // an infinite best energy is written as null
         a.history.push_back(e.is_null() ? std::numeric_limits<double>::infinity() : e.get<double>());

@@ -57,6 +57,7 @@ AnimalDesignReport animalReport(const DesignAnimal& a, const DesignProblem& prob
     out.pins = a.pins;
     out.generations = r.generations;
     out.evaluations = r.evaluations;
+    out.infeasibleEvaluations = r.infeasibleEvaluations;
     out.history = r.history;
     out.searchSeconds = r.searchSeconds;
     out.refineSeconds = r.refineSeconds;
