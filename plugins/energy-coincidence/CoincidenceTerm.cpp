@@ -13,21 +13,62 @@ namespace zm::plugins {
 namespace {
 
 /// Free animal vertices binned in a uniform grid of cell size `cell`, for the nearest-vertex
-/// queries within a few τ (beyond 3τ the kernel is below 1e-4 and counts as 0).
+/// queries within a few τ (beyond 3τ the kernel is below 1e-4 and counts as 0). Cells are
+/// floor(p / cell); the points are stored cell by cell (counting sort) in a dense array over
+/// the points' cell range when that has at most kMaxDenseCells cells — a lookup is then an
+/// index, not a hash (this term was 19 % of a chair + horse design's time with hashing; issue
+/// 18) — and in a hash map otherwise (a tiny `reach`). Both visit the same cells, so the
+/// answers are identical.
 class PointGrid {
 public:
-    PointGrid(double cell) : cell_(cell) {}
-    void add(const Eigen::Vector3d& p) { cells_[key(p)].push_back(p); }
+    static constexpr long long kMaxDenseCells = 1 << 22;
+
+    PointGrid(double cell, const std::vector<Eigen::Vector3d>& points) : cell_(cell) {
+        if (points.empty()) return;
+        lo_ = hi_ = index(points[0]);
+        for (const Eigen::Vector3d& p : points) {
+            const Eigen::Vector3i c = index(p);
+            lo_ = lo_.cwiseMin(c), hi_ = hi_.cwiseMax(c);
+        }
+        const Eigen::Vector3i n = hi_ - lo_ + Eigen::Vector3i::Ones();
+        const long long cells = static_cast<long long>(n.x()) * n.y() * n.z();
+        dense_ = cells <= kMaxDenseCells;
+        if (!dense_) {
+            for (const Eigen::Vector3d& p : points) hashed_[pack(index(p))].push_back(p);
+            return;
+        }
+        dims_ = n;
+        start_.assign(static_cast<std::size_t>(cells) + 1, 0);
+        for (const Eigen::Vector3d& p : points) ++start_[denseIndex(index(p)) + 1];
+        for (std::size_t i = 1; i < start_.size(); ++i) start_[i] += start_[i - 1];
+        items_.resize(points.size());
+        std::vector<int> fill(start_.begin(), start_.end() - 1);
+        for (const Eigen::Vector3d& p : points) items_[fill[denseIndex(index(p))]++] = p;
+    }
+
     /// Squared distance to the nearest point within `rings` cells, +inf when none.
     double nearestSquared(const Eigen::Vector3d& p, int rings) const {
         double best = INFINITY;
         const Eigen::Vector3i c = index(p);
-        for (int dx = -rings; dx <= rings; ++dx)
-            for (int dy = -rings; dy <= rings; ++dy)
-                for (int dz = -rings; dz <= rings; ++dz) {
-                    auto it = cells_.find(pack(c + Eigen::Vector3i(dx, dy, dz)));
-                    if (it == cells_.end()) continue;
-                    for (const Eigen::Vector3d& q : it->second) best = std::min(best, (q - p).squaredNorm());
+        if (!dense_) {
+            for (int dx = -rings; dx <= rings; ++dx)
+                for (int dy = -rings; dy <= rings; ++dy)
+                    for (int dz = -rings; dz <= rings; ++dz) {
+                        auto it = hashed_.find(pack(c + Eigen::Vector3i(dx, dy, dz)));
+                        if (it == hashed_.end()) continue;
+                        for (const Eigen::Vector3d& q : it->second) best = std::min(best, (q - p).squaredNorm());
+                    }
+            return best;
+        }
+        // Cells outside the points' range are empty: clip the window to it.
+        const Eigen::Vector3i from = (c - Eigen::Vector3i::Constant(rings)).cwiseMax(lo_);
+        const Eigen::Vector3i to = (c + Eigen::Vector3i::Constant(rings)).cwiseMin(hi_);
+        for (int x = from.x(); x <= to.x(); ++x)
+            for (int y = from.y(); y <= to.y(); ++y)
+                for (int z = from.z(); z <= to.z(); ++z) {
+                    const std::size_t cell = denseIndex(Eigen::Vector3i(x, y, z));
+                    for (int k = start_[cell]; k < start_[cell + 1]; ++k)
+                        best = std::min(best, (items_[k] - p).squaredNorm());
                 }
         return best;
     }
@@ -37,13 +78,20 @@ private:
         return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
                                static_cast<int>(std::floor(p.z() / cell_)));
     }
+    std::size_t denseIndex(const Eigen::Vector3i& c) const {
+        const Eigen::Vector3i r = c - lo_;
+        return (static_cast<std::size_t>(r.x()) * dims_.y() + r.y()) * dims_.z() + r.z();
+    }
     static std::uint64_t pack(const Eigen::Vector3i& c) {
         auto u = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v + (1 << 20)) & 0x1fffff); };
         return u(c.x()) | (u(c.y()) << 21) | (u(c.z()) << 42);
     }
-    std::uint64_t key(const Eigen::Vector3d& p) const { return pack(index(p)); }
     double cell_;
-    std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3d>> cells_;
+    bool dense_ = true;
+    Eigen::Vector3i lo_ = Eigen::Vector3i::Zero(), hi_ = Eigen::Vector3i::Constant(-1), dims_ = Eigen::Vector3i::Zero();
+    std::vector<int> start_{0};
+    std::vector<Eigen::Vector3d> items_;
+    std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3d>> hashed_;
 };
 
 }  // namespace
@@ -65,9 +113,11 @@ double CoincidenceTerm::evaluate(sdk::EvaluationContext& context, const sdk::Par
     if (base.vertices.size == 0 || base.faces.size == 0) return 0;
     const double tau = params.get("reach", 0.03) * context.sceneDiagonal();
     if (!(tau > 0) || !std::isfinite(tau)) return 1;
-    PointGrid grid(tau);
+    std::vector<Eigen::Vector3d> free;
+    free.reserve(animal.vertices.size);
     for (std::size_t v = 0; v < animal.vertices.size; ++v)
-        if (v < zones.size && zones[v] > 0) grid.add(animal.vertices[v]);
+        if (v < zones.size && zones[v] > 0) free.push_back(animal.vertices[v]);
+    const PointGrid grid(tau, free);
     std::vector<double> area(base.vertices.size, 0.0);
     for (std::size_t f = 0; f < base.faces.size; ++f) {
         const auto& t = base.faces[f];

@@ -12,6 +12,10 @@
 
 #include <QtTest>
 
+#include <Eigen/Geometry>
+
+#include <random>
+
 #include <cmath>
 
 using namespace zm;
@@ -151,6 +155,53 @@ private slots:
         // No animal near the base at all.
         c.zones = {-1, -1, 1};
         QCOMPARE(t.evaluate(c, p), 2.0);
+    }
+
+    void coincidenceGridAgreesWithBruteForce() {
+        // The term finds each base vertex's nearest free animal vertex in a grid of cell τ
+        // (dense over the points' cells, hashed when those would be more than 4 M). Against
+        // the brute-force minimum over all points, only points beyond 3τ may be missed, each
+        // worth < e⁻⁹ of a vertex's area: |ΔE| < 2 e⁻⁹. Two reaches: dense (τ = 0.05) and
+        // hashed (τ = 0.002: 500³ cells over the unit square's cloud).
+        for (const double tau : {0.05, 0.002}) {
+            MockContext c;
+            plugins::CoincidenceTerm t;
+            const int n = 20;
+            for (int i = 0; i <= n; ++i)
+                for (int j = 0; j <= n; ++j) c.baseVertices.push_back({double(i) / n, double(j) / n, 0});
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < n; ++j) {
+                    const int a = i * (n + 1) + j, b = a + n + 1;
+                    c.baseFaces.push_back({a, b, a + 1});
+                    c.baseFaces.push_back({a + 1, b, b + 1});
+                }
+            std::mt19937 rng(7);
+            std::uniform_real_distribution<double> u(-1, 1);
+            for (const Eigen::Vector3d& v : c.baseVertices)  // near every other vertex, up to 0.9τ away
+                if (u(rng) > 0) c.deformedVertices.push_back(v + 0.5 * tau * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+            c.deformedVertices.push_back({3, 3, 3});
+            c.zones.assign(c.deformedVertices.size(), 1);
+            sdk::ParameterValues p;
+            p.set("reach", tau / c.sceneDiagonal());
+            std::vector<double> area(c.baseVertices.size(), 0.0);
+            for (const auto& f : c.baseFaces) {
+                const double a = 0.5 * (c.baseVertices[f[1]] - c.baseVertices[f[0]])
+                                           .cross(c.baseVertices[f[2]] - c.baseVertices[f[0]])
+                                           .norm();
+                for (int k = 0; k < 3; ++k) area[f[k]] += a / 3;
+            }
+            double covered = 0, total = 0;
+            for (std::size_t i = 0; i < c.baseVertices.size(); ++i) {
+                double d2 = INFINITY;
+                for (const Eigen::Vector3d& q : c.deformedVertices) d2 = std::min(d2, (q - c.baseVertices[i]).squaredNorm());
+                covered += area[i] * std::exp(-d2 / (tau * tau));
+                total += area[i];
+            }
+            const double expected = 2 * (1 - covered / total), got = t.evaluate(c, p);
+            QVERIFY2(expected > 0.2 && expected < 1.8, qPrintable(QString::number(expected)));  // a test that can fail
+            QVERIFY2(std::abs(got - expected) < 2 * std::exp(-9.0),
+                     qPrintable(QString("tau %1: %2 against %3").arg(tau).arg(got).arg(expected)));
+        }
     }
 
     void standingMeasuresTheMarginOfTheCentreOfMass() {
