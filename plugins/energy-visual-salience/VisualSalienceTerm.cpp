@@ -1,13 +1,38 @@
 #include "VisualSalienceTerm.h"
 
+#include <algorithm>
+
 namespace zm::plugins {
 
-double VisualSalienceTerm::evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues&) {
-    const sdk::SalientVisibility& vis = context.salientVisibility();
+namespace {
+
+/// Eq. (6) without its sign: the mean over the views of the visible fraction of the salient area.
+double visibleFraction(const sdk::SalientVisibility& vis) {
     if (vis.salientArea <= 0 || vis.visibleAreaPerView.empty()) return 0;
     double visible = 0;
     for (double a : vis.visibleAreaPerView) visible += a;
-    return -visible / (vis.salientArea * static_cast<double>(vis.visibleAreaPerView.size()));  // Eq. (6)
+    return visible / (vis.salientArea * static_cast<double>(vis.visibleAreaPerView.size()));
+}
+
+}  // namespace
+
+sdk::ParameterSchema VisualSalienceTerm::parameters() const {
+    using Type = sdk::ParameterSpec::Type;
+    return {
+        {"relative-to-alone", "Relative to the animal alone",
+         "Divide Eq. 6 by its value for the animal by itself (rest pose, nothing hiding it), so that -1 means "
+         "\"as visible as the animal alone\". Off: the paper's Eq. 6, whose best value is about -0.3 because an "
+         "animal's own body hides the far side of its salient parts.",
+         Type::Boolean, 1.0, 0.0, 1.0, {}},
+    };
+}
+
+double VisualSalienceTerm::evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) {
+    const double shown = visibleFraction(context.salientVisibility());  // Eq. (6): E_vs = -shown
+    if (params.get("relative-to-alone", 1.0) == 0) return -shown;
+    const double alone = visibleFraction(context.salientVisibilityAlone());
+    if (!(alone > 0)) return -shown;  // no salient part the views can see, or a host before SDK 1.2
+    return -std::min(1.0, shown / alone);
 }
 
 }  // namespace zm::plugins

@@ -17,7 +17,7 @@ public:
     std::vector<std::uint8_t> salient, inside;
     std::vector<std::int8_t> zones;
     std::vector<double> distance;
-    zm::sdk::SalientVisibility visibility;
+    zm::sdk::SalientVisibility visibility, alone;  ///< alone: empty = not provided (the SDK default)
     bool valid = true;
     double geodesicDiameter = 1, normalizer = 1, diagonal = 1;
     Eigen::Vector3d upVector = Eigen::Vector3d::UnitY();
@@ -61,6 +61,7 @@ public:
     double sceneDiagonal() override { return diagonal; }
     Eigen::Vector3d up() override { return upVector; }
     const zm::sdk::SalientVisibility& salientVisibility() override { return visibility; }
+    const zm::sdk::SalientVisibility& salientVisibilityAlone() override { return alone; }
 };
 
 }  // namespace zmtest

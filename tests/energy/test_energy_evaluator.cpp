@@ -73,6 +73,28 @@ private slots:
         for (const TermValue& t : e.terms) QCOMPARE(t.normalisedBySearchDm, t.id == "animal-deformation");
     }
 
+    // E_vs relative to the animal alone (SDK 1.2): the host measures the horse by itself once
+    // per problem, so for every configuration the relative value is Eq. (6) times the same
+    // factor 1 / alone, with alone the horse's own visible fraction (its far side hidden by
+    // itself: well below 1).
+    void salienceIsRelativeToTheAnimalAlone() {
+        const Configuration rest = evaluator_->restConfiguration();
+        Configuration lifted = rest;
+        const double diagonal = problem_->base().mesh.bounds().diagonal().norm();
+        for (Vec3& h : lifted.animalHandles) h += Vec3(0.3, 0.4, 0.2) * diagonal;  // out from behind the chair
+        EnergyEvaluator paper(*problem_, host_, {"visual-salience"}, {{"visual-salience", {{"relative-to-alone", 0}}}});
+        EnergyEvaluator relative(*problem_, host_, {"visual-salience"});
+        std::vector<double> factors;
+        for (const Configuration* c : std::initializer_list<const Configuration*>{&rest, &lifted}) {
+            const double e6 = paper.evaluate(*c).term("visual-salience"), er = relative.evaluate(*c).term("visual-salience");
+            QVERIFY2(e6 < 0 && er <= e6 && er >= -1, qPrintable(QStringLiteral("Eq. 6 %1, relative %2").arg(e6).arg(er)));
+            factors.push_back(er / e6);
+        }
+        qInfo("1 / alone = %.3f at rest, %.3f lifted", factors[0], factors[1]);
+        QVERIFY(factors[0] > 1.5 && factors[0] < 10);
+        QVERIFY(std::abs(factors[0] - factors[1]) < 1e-9 * factors[0]);
+    }
+
     // --param values reach the term; unknown terms, names and out-of-range values are refused.
     void termParametersAreCheckedAndApplied() {
         const Configuration rest = evaluator_->restConfiguration();

@@ -76,6 +76,30 @@ private slots:
         QCOMPARE(t.evaluate(c, {}), -1.0);
     }
 
+    void visualSalienceRelativeToTheAnimalAlone() {
+        MockContext c;
+        plugins::VisualSalienceTerm t;
+        const sdk::ParameterValues defaults = sdk::defaultsOf(t.parameters());
+        sdk::ParameterValues paper;
+        paper.set("relative-to-alone", 0);
+        c.visibility.salientArea = 2.0;
+        c.visibility.visibleAreaPerView = {1, 1, 0, 0, 0, 0, 0, 0};  // Eq. (6): -2 / 16 = -0.125
+        // Without the host's alone measure (a host before SDK 1.2): Eq. (6) as it is.
+        QCOMPARE(t.evaluate(c, defaults), -0.125);
+        // Alone, the animal shows 0.25 of its salient area on average (its rest proxy's area 4):
+        // E_vs = -0.125 / 0.25 = -0.5.
+        c.alone.salientArea = 4.0;
+        c.alone.visibleAreaPerView.assign(8, 1.0);
+        QCOMPARE(t.evaluate(c, defaults), -0.5);
+        QCOMPARE(t.evaluate(c, paper), -0.125);
+        // Shown better than alone (a raised head): clamped to -1.
+        c.visibility.visibleAreaPerView.assign(8, 1.0);  // 0.5
+        QCOMPARE(t.evaluate(c, defaults), -1.0);
+        // Nothing salient visible alone: the ratio is undefined; Eq. (6) is used.
+        c.alone.visibleAreaPerView.assign(8, 0.0);
+        QCOMPARE(t.evaluate(c, defaults), -0.5);
+    }
+
     void gashEq7() {
         // A ladder: a0 — a1 (free, outside the base, 2 apart) each joined to b0, b1
         // (restricted, outside). a0 and a1 are gash vertices; the edge a0–a1 is the gash.

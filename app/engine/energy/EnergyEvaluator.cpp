@@ -158,6 +158,17 @@ public:
         }
         return visibility_;
     }
+    const sdk::SalientVisibility& salientVisibilityAlone() override {
+        if (!haveAlone_) {  // once per problem: the rest proxy, nothing hidden, no base
+            TriangleMesh rest;
+            rest.vertices = animalRest_;
+            rest.faces = animalFaces_;
+            views_.measure(TriangleMesh{}, rest, std::vector<std::uint8_t>(animalFaces_.size(), 1),
+                           problem_.animalFaceSalient(), alone_);
+            haveAlone_ = true;
+        }
+        return alone_;
+    }
 
     const std::vector<Vec3>& deformedAnimal() { return animalDeformed_; }
     const std::vector<Vec3>& deformedBase() { return baseDeformed_; }
@@ -213,7 +224,8 @@ private:
     ZoneQueryResult result_;
     std::vector<std::uint8_t> drawn_;
     TriangleMesh baseMesh_, animalMesh_;
-    sdk::SalientVisibility visibility_;
+    sdk::SalientVisibility visibility_, alone_;
+    bool haveAlone_ = false;  // not reset by begin(): it does not depend on the configuration
     bool valid_ = true;
     bool haveAnimal_ = false, haveBase_ = false, haveZones_ = false, haveNormals_ = false, haveVisibility_ = false,
          haveValid_ = false, haveScales_ = false;

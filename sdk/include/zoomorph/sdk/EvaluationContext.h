@@ -70,6 +70,17 @@ public:
     /// The base's up direction (its annotations' up axis and sign): unit, axis-aligned. The
     /// ground is the plane below both shapes orthogonal to it.
     virtual Eigen::Vector3d up() = 0;
+
+    // --- SDK 1.2 (appended, with a default: 1.0 and 1.1 plugins and mock contexts unchanged) ---
+    /// Eq. (6)'s inputs for the animal by itself: its rest proxy with every face drawn and
+    /// no base, under the same eight views. What the animal shows of its salient parts when
+    /// nothing hides them (its own body hides the far side: Eq. 6 is about 0.3 for a horse's
+    /// head). The same for every configuration of a problem. Empty (salientArea 0) when the
+    /// host does not provide it.
+    virtual const SalientVisibility& salientVisibilityAlone() {
+        static const SalientVisibility none;
+        return none;
+    }
 };
 
 }  // namespace zm::sdk
