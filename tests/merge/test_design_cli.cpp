@@ -53,15 +53,16 @@ class TestDesignCli : public QObject {
 
 private slots:
     void designsADefaultLibraryPairAndExportsReload() {
-        // (table + cow: since issue 14's search changes stool + dog comes out in three pieces,
-        // a design-quality failure the suite reports, docs/results.md; this test is about
-        // the pipeline and its exports.)
-        const Run r = zoomorph({"design", "--base", "table", "--animal", "cow", "-o", at("table-cow.ply"), "--report",
-                                at("report.json"), "--export-parts", at("parts"), "--render", at("table-cow.png"),
+        // (chair + cow: since issue 14's search changes stool + dog comes out in three pieces,
+        // and since E_vs is relative to the animal alone (session 8) table + cow in two, with
+        // its tail cut off by the table top's restricted zone: design-quality failures the
+        // suite reports, docs/results.md; this test is about the pipeline and its exports.)
+        const Run r = zoomorph({"design", "--base", "chair", "--animal", "cow", "-o", at("chair-cow.ply"), "--report",
+                                at("report.json"), "--export-parts", at("parts"), "--render", at("chair-cow.png"),
                                 "--generations", "15"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
-        checkPrintable(at("table-cow.ply"));
-        QVERIFY(QFileInfo(at("table-cow.png")).size() > 1000);
+        checkPrintable(at("chair-cow.ply"));
+        QVERIFY(QFileInfo(at("chair-cow.png")).size() > 1000);
         const QJsonObject report = readJson(at("report.json"));
         QVERIFY(report["printability"].toObject()["printable"].toBool());
         QVERIFY(report["search"].toObject()["nodes"].toInt() > 0);
