@@ -9,9 +9,9 @@
 #include "Commands.h"
 
 #include "annotate/AutoAnnotate.h"
+#include "annotate/DefaultLabelReferences.h"
 #include "core/Error.h"
 #include "io/MeshIO.h"
-#include "library/DefaultLibrary.h"
 #include "shape/AnnotationsJson.h"
 #include "shape/ShapeIO.h"
 #include "shape/SidecarFiles.h"
@@ -93,15 +93,9 @@ int runAnnotate(const Args& args) {
     if (o.segment) loaded.shape.faceSegments.clear();
     if (p.has("category")) loaded.shape.annotations.category = p.value("category");
     // Label transfer references: the default library's bases of the shape's category, or
-    // all of them when the category is unknown or has none (LabelTransfer.h).
-    std::vector<Shape> references;
-    for (const std::string& name : defaultLibraryNames())
-        if (defaultLibraryRole(name) == ShapeRole::Base) references.push_back(makeDefaultShape(name));
-    const std::string category = loaded.shape.annotations.category;
-    const bool categoryKnown = std::any_of(references.begin(), references.end(),
-                                           [&](const Shape& s) { return !category.empty() && s.annotations.category == category; });
-    for (const Shape& ref : references)
-        if (!categoryKnown || ref.annotations.category == category) o.labelReferences.push_back(&ref);
+    // all of them when the category is unknown or has none (DefaultLabelReferences.h).
+    const std::vector<Shape> references = defaultLabelReferences(loaded.shape.annotations.category);
+    o.labelReferences = shapePointers(references);
     const AnnotateReport r = annotateShape(loaded.shape, o);
 
     std::string meshOut = mesh.string();

@@ -25,7 +25,7 @@ commands:
         the correspondence tree search (Section 7.1): the best configuration and its correspondence
   refine --base SHAPE --animal SHAPE --configuration PHI.json -o REFINED.json [--report R.json] [--seed N]
         CMA-ES refinement (Section 7.2) from a configuration, e.g. one whose pose you edited or pinned
-  annotate MESH [-o DIR] [--role base|animal] [--up AXIS] [--json]
+  annotate MESH [-o DIR] [--role base|animal] [--category C] [--up AXIS] [--json] ...
         automatic segmentation, skeleton, skinning weights and upright suggestion for an imported mesh
   info SHAPE [--seg FILE] [--annotations FILE] [--json]
         mesh and annotation summary with validation (open, non-manifold, components ...)

@@ -39,7 +39,7 @@ target_link_libraries(zm_engine INTERFACE zm_geometry zm_io zm_shape zm_raster z
 # (SQLite), automatic annotation (CGAL SDF segmentation, MCF skeleton, bone heat).
 find_package(SQLite3 REQUIRED)  # target SQLite::SQLite3 (libsqlite3-dev)
 zm_engine_module(graph    DEPENDS zm_shape zm_deform PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
-zm_engine_module(annotate DEPENDS zm_shape zm_graph zm_deform zm_proxy PRIVATE_DEPENDS CGAL::CGAL)
+zm_engine_module(annotate DEPENDS zm_shape zm_graph zm_deform zm_proxy zm_library PRIVATE_DEPENDS CGAL::CGAL)
 target_compile_definitions(zm_annotate PRIVATE CGAL_EIGEN3_ENABLED)  # MCF skeleton uses Eigen
 zm_engine_module(catalog  DEPENDS zm_graph zm_annotate zm_shape zm_raster PRIVATE_DEPENDS SQLite::SQLite3 nlohmann_json::nlohmann_json)
 target_link_libraries(zm_engine INTERFACE zm_graph zm_annotate zm_catalog)

@@ -74,6 +74,10 @@ std::vector<int> mergeSmallSegments(const TriangleMesh& mesh, const std::vector<
 
 AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     AnnotateReport r;
+    const auto step = [&options](const char* name, double fraction) {
+        if (options.cancel && options.cancel->load()) throw CancelledError();
+        if (options.progress) options.progress(name, fraction);
+    };
     const TriangleMesh& full = shape.mesh;
     if (full.empty() || !(full.surfaceArea() > 0)) throw InputError(shape.name, "annotate: the mesh has no faces or no area");
     // Very large meshes: annotate a proxy, carry the result back below.
@@ -95,12 +99,14 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     // 0. Skeleton for animals (the upright's legs cue and the rig below use it).
     std::optional<Skeleton> skeleton;
     if (a.role == ShapeRole::Animal && options.rig) {
+        step("skeleton", 0.0);
         const auto t = std::chrono::steady_clock::now();
         skeleton = animalSkeleton(mesh, options.skeleton, &r.rigMessage);
         r.skeletonSeconds = since(t);
     }
 
     // 1. Upright.
+    step("upright", 0.25);
     if (options.up) {
         r.up = *options.up;
     } else {
@@ -115,8 +121,13 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     }
     a.up = r.up;
 
+    // A kept segmentation without names (a .seg and no annotations, such as the
+    // benchmark's human segmentations) is named and gets suggestions like a new one.
+    const bool unnamed = std::none_of(a.segments.begin(), a.segments.end(),
+                                      [](const auto& s) { return !s.second.name.empty(); });
     // 2. Segmentation (Shapira et al. SDF via CGAL), slivers merged.
     if (options.segment || !shape.segmented()) {
+        step("segmentation", 0.3);
         const auto t0 = std::chrono::steady_clock::now();
         std::optional<cgal::SdfSegmenter> segmenter;
         try {
@@ -161,7 +172,9 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     }
     const std::vector<int> ids = shape.segmentIds();
     r.segments = static_cast<int>(ids.size());
-    if (options.name && options.segment) {
+    step("names", 0.85);
+    const bool fresh = options.segment || unnamed;
+    if (options.name && fresh) {
         const SegmentNames names = nameSegments(mesh, viaProxy ? transferFaceValues(full, shape.faceSegments, mesh) : shape.faceSegments,
                                                 a.role, r.up, skeleton ? &*skeleton : nullptr, a.category);
         for (const auto& [id, n] : names.names) a.segments[id].name = n;
@@ -174,7 +187,7 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     }
     for (int id : ids)
         if (!a.segments.count(id)) a.segments[id].name = "part-" + std::to_string(id);
-    if (options.suggest && a.role == ShapeRole::Base && options.segment && !options.labelReferences.empty()) {
+    if (options.suggest && a.role == ShapeRole::Base && fresh && !options.labelReferences.empty()) {
         r.labels = transferLabels(shape, options.labelReferences);
         if (!r.labels.unmatched.empty()) {
             std::string list;
@@ -186,6 +199,7 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     // 3. Rig animals: MCF skeleton + bone heat.
     if (a.role == ShapeRole::Animal && options.rig) {
         if (skeleton) {
+            step("weights", 0.9);
             try {
                 const auto t1 = std::chrono::steady_clock::now();
                 const cgal::SegmentOcclusion occlusion(mesh);
@@ -210,6 +224,7 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
             r.messages.push_back("using a free-form deformation lattice as the animal's deformer instead");
         }
     }
+    if (options.progress) options.progress("done", 1.0);
     return r;
 }
 

@@ -35,6 +35,8 @@
 #include "annotate/UprightEstimate.h"
 #include "shape/Shape.h"
 
+#include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,7 +46,7 @@ namespace zm {
 struct AnnotateOptions {
     std::optional<ShapeRole> role;  ///< unset: the shape's annotations.role
     std::optional<UpAxis> up;       ///< unset: estimated
-    bool segment = true;            ///< false: keep the shape's segmentation
+    bool segment = true;            ///< false: keep the shape's segmentation (then named and suggested if it has no names yet)
     bool rig = true;                ///< skeleton + weights for animals
     cgal::SdfOptions sdf;
     double minSegmentArea = 0.005;  ///< fraction of the surface area
@@ -55,7 +57,15 @@ struct AnnotateOptions {
     int proxyFaces = 100000;
     bool name = true;                      ///< name the segments (else "part-K")
     bool suggest = true;                   ///< salience (animals) and VDR labels (bases)
-    std::vector<const Shape*> labelReferences;  ///< labelled bases for label transfer
+    std::vector<const Shape*> labelReferences;  ///< labelled bases for label transfer (DefaultLabelReferences.h)
+    /// Called before each step — "skeleton", "upright", "segmentation", "names", "weights" —
+    /// with a rough fraction of the work done (segmentation is most of it), on the calling
+    /// thread: the studio shows it while an import is annotated.
+    std::function<void(const std::string& step, double fraction)> progress;
+    /// Polled between the steps (CGAL's SDF and flow cannot be interrupted inside): once
+    /// true, annotateShape throws CancelledError and `shape` is left part-annotated, so
+    /// annotate a copy when a cancel must leave the original as it was.
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 struct AnnotateReport {
