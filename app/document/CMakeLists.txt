@@ -17,5 +17,5 @@ add_library(zm_document STATIC ${ZM_DOCUMENT_SOURCES})
 set_target_properties(zm_document PROPERTIES AUTOMOC ON)
 target_include_directories(zm_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(zm_document
-  PUBLIC zm_projectfile zm_shape zm_library zm_energy zm_optimize zm_merge zm_quality zm_run zm_raster Qt6::Core Qt6::Gui Qt6::Concurrent)
+  PUBLIC zm_projectfile zm_shape zm_library zm_annotate zm_catalog zm_energy zm_optimize zm_merge zm_quality zm_run zm_raster Qt6::Core Qt6::Gui Qt6::Concurrent)
 zm_project_target(zm_document)

@@ -55,6 +55,11 @@ public:
         d->contents_.setup = s;
         emit d->designSetupChanged();
     }
+    static void setSuggestion(ProjectDocument* d, const QString& id, std::shared_ptr<const AnnotationSuggestion> s) {
+        if (s) d->suggestions_[id] = std::move(s);
+        else d->suggestions_.remove(id);
+        emit d->suggestionChanged(id);
+    }
     static void segmentationEdited(ProjectDocument* d, const QString& id) {
         emit d->segmentationEdited(id);
         emit d->shapeEdited(id);
@@ -313,5 +318,45 @@ void PaintSalienceCommand::apply(bool forward) {
 void PaintSalienceCommand::redo() { apply(true); }
 
 void PaintSalienceCommand::undo() { apply(false); }
+
+// ---- AcceptSuggestionCommand
+
+AcceptSuggestionCommand::AcceptSuggestionCommand(ProjectDocument* doc, const QString& shapeId,
+                                                 std::shared_ptr<const AnnotationSuggestion> suggestion, bool accept,
+                                                 QUndoCommand* parent)
+    : QUndoCommand(parent), doc_(doc), shapeId_(shapeId), suggestion_(std::move(suggestion)), accept_(accept) {
+    if (const ProjectShape* p = doc->findShape(shapeId)) {
+        oldSegments_ = p->shape->faceSegments;
+        oldAnnotations_ = p->shape->annotations;
+        oldEdited_ = p->segmentationEdited;
+    }
+    const QString name = shapeName(doc, shapeId);
+    setText(accept ? tr("Accept the suggested annotation of %1").arg(name) : tr("Discard the suggested annotation of %1").arg(name));
+}
+
+void AcceptSuggestionCommand::redo() {
+    ProjectShape* p = DocumentEditor::shape(doc_, shapeId_);
+    if (!p || !suggestion_) return;
+    if (accept_) {
+        p->shape->faceSegments = suggestion_->faceSegments;
+        p->shape->annotations = suggestion_->annotations;
+        // The project file must keep the suggested segmentation: the mesh file has none.
+        p->segmentationEdited = true;
+    }
+    DocumentEditor::setSuggestion(doc_, shapeId_, nullptr);
+    if (accept_) DocumentEditor::segmentationEdited(doc_, shapeId_);
+}
+
+void AcceptSuggestionCommand::undo() {
+    ProjectShape* p = DocumentEditor::shape(doc_, shapeId_);
+    if (!p) return;
+    if (accept_) {
+        p->shape->faceSegments = oldSegments_;
+        p->shape->annotations = oldAnnotations_;
+        p->segmentationEdited = oldEdited_;
+    }
+    DocumentEditor::setSuggestion(doc_, shapeId_, suggestion_);
+    if (accept_) DocumentEditor::segmentationEdited(doc_, shapeId_);
+}
 
 }  // namespace zm::doc

@@ -7,6 +7,7 @@
 #include <QUndoCommand>
 
 #include <map>
+#include <memory>
 #include <optional>
 
 namespace zm::doc {
@@ -152,6 +153,26 @@ private:
     ProjectDocument* doc_;
     QString shapeId_;
     std::map<int, std::optional<FaceOverride>> before_, after_;  ///< face -> override (none: absent)
+};
+
+/// Accepts (replaces the shape's segmentation and annotations with the suggestion) or
+/// discards a suggested annotation; undo restores the shape and brings the suggestion back.
+class AcceptSuggestionCommand : public QUndoCommand {
+public:
+    AcceptSuggestionCommand(ProjectDocument* doc, const QString& shapeId,
+                            std::shared_ptr<const AnnotationSuggestion> suggestion, bool accept,
+                            QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    ProjectDocument* doc_;
+    QString shapeId_;
+    std::shared_ptr<const AnnotationSuggestion> suggestion_;
+    bool accept_;
+    std::vector<int> oldSegments_;
+    ShapeAnnotations oldAnnotations_;
+    bool oldEdited_ = false;
 };
 
 }  // namespace zm::doc

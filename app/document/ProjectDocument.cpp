@@ -219,6 +219,46 @@ bool ProjectDocument::setDesignSetup(const DesignSetup& setup, const QString& te
     return true;
 }
 
+// ---- suggested annotations
+
+const AnnotationSuggestion* ProjectDocument::suggestion(const QString& id) const {
+    auto it = suggestions_.find(id);
+    return it != suggestions_.end() && findShape(id) ? it->get() : nullptr;
+}
+
+bool ProjectDocument::setSuggestion(const QString& id, AnnotationSuggestion s) {
+    const zm::Shape* shape = this->shape(id);
+    if (!shape || s.faceSegments.size() != static_cast<std::size_t>(shape->mesh.faceCount())) return false;
+    suggestions_[id] = std::make_shared<const AnnotationSuggestion>(std::move(s));
+    emit suggestionChanged(id);
+    return true;
+}
+
+bool ProjectDocument::acceptSuggestion(const QString& id) {
+    const AnnotationSuggestion* s = suggestion(id);
+    if (!s) return false;
+    const QString name = QString::fromStdString(shape(id)->name);
+    auto* macro = new QUndoCommand(tr("Accept the suggested annotation of %1").arg(name));
+    new AcceptSuggestionCommand(this, id, suggestions_.value(id), true, macro);
+    // A shape suggested as the other role moves to that slot (and leaves its old one).
+    const bool animal = s->annotations.role == ShapeRole::Animal;
+    if (animal && animalId() != id) {
+        if (baseId() == id) new SelectShapeCommand(this, ShapeRoleSlot::Base, QString(), macro);
+        new SelectShapeCommand(this, ShapeRoleSlot::Animal, id, macro);
+    } else if (!animal && baseId() != id) {
+        if (animalId() == id) new SelectShapeCommand(this, ShapeRoleSlot::Animal, QString(), macro);
+        new SelectShapeCommand(this, ShapeRoleSlot::Base, id, macro);
+    }
+    undo_->push(macro);
+    return true;
+}
+
+bool ProjectDocument::discardSuggestion(const QString& id) {
+    if (!suggestion(id)) return false;
+    undo_->push(new AcceptSuggestionCommand(this, id, suggestions_.value(id), false));
+    return true;
+}
+
 // ---- whole document
 
 void ProjectDocument::clear() { setContents(ProjectContents{}, QString()); }
@@ -226,6 +266,7 @@ void ProjectDocument::clear() { setContents(ProjectContents{}, QString()); }
 void ProjectDocument::setContents(ProjectContents contents, const QString& filePath) {
     undo_->clear();
     contents_ = std::move(contents);
+    suggestions_.clear();
     idCounter_ = 0;
     for (const ProjectShape& s : contents_.shapes) {
         bool ok = false;

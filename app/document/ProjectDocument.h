@@ -12,6 +12,7 @@
 //
 // Thread: GUI thread only. Shapes are handed out as const pointers valid until the next
 // mutation that removes them; copy what a background job needs.
+#include "document/AnnotationSuggestion.h"
 #include "document/DesignResult.h"
 #include "document/DesignSetup.h"
 #include "document/ShapeSource.h"
@@ -109,6 +110,20 @@ public:
     /// Replaces the design set-up as one undoable step named `text` (false: no change).
     bool setDesignSetup(const DesignSetup& setup, const QString& text);
 
+    // ---- suggested annotations (AnnotationSuggestion.h)
+    /// The pending suggestion for a shape, or nullptr.
+    const AnnotationSuggestion* suggestion(const QString& id) const;
+    /// Keeps `s` as the suggestion for shape `id` (replacing an earlier one). A proposal,
+    /// not an edit: no command, the shape is unchanged. False when `id` names no shape or
+    /// the suggestion does not fit its mesh (face count).
+    bool setSuggestion(const QString& id, AnnotationSuggestion s);
+    /// Replaces the shape's segmentation and annotations with its suggestion, as one
+    /// undoable step (undo brings the suggestion back). When the suggested role differs,
+    /// the shape also becomes the base or the animal accordingly, in the same step.
+    bool acceptSuggestion(const QString& id);
+    /// Drops the suggestion, as an undoable step.
+    bool discardSuggestion(const QString& id);
+
     // ---- whole-document operations (not undoable, clear the history)
     void clear();
     void setContents(ProjectContents contents, const QString& filePath);
@@ -129,6 +144,7 @@ signals:
     void resultChanged();                          ///< the design result was set, replaced or removed
     void designSetupChanged();                     ///< further animals or pins changed
     void contentsReset();                          ///< everything replaced (new / open)
+    void suggestionChanged(const QString& id);     ///< a suggestion arrived, was accepted, discarded or restored
 
 private:
     friend class DocumentEditor;  // the commands' access to the raw state (Commands.cpp)
@@ -138,6 +154,7 @@ private:
 
     QUndoStack* undo_ = nullptr;
     ProjectContents contents_;
+    QMap<QString, std::shared_ptr<const AnnotationSuggestion>> suggestions_;  ///< not in project files
     QString filePath_;
     int idCounter_ = 0;
     bool recovered_ = false;

@@ -2,13 +2,18 @@
 // Importing a mesh file as a shape (run it on a worker thread: assimp and big meshes can
 // take a while). Never throws: failures come back as a message naming the file.
 //
-// "Automatic annotation" is minimal for now: a mesh without a segmentation sidecar gets
-// one segment (0, "whole") so that labels can be set and faces painted; the engine's
-// automatic segmentation is not wired yet.
+// A mesh without an annotations sidecar (NAME.shape.json) is imported as it is — without a
+// segmentation it gets one segment (0, "whole") so that labels can be set and faces
+// painted — and `needsAnnotation` says so: the studio then runs the automatic annotation
+// (AnnotationJob.h) and shows its result as a suggestion. Its role, category and up axis
+// come from a manifest.csv beside the mesh when that lists it (the benchmark folders,
+// catalog/Manifest.h), else the role is base.
 #include "shape/Shape.h"
 
 #include <QString>
 #include <QStringList>
+
+#include <optional>
 
 namespace zm::doc {
 
@@ -17,6 +22,9 @@ struct ImportResult {
     QString path;
     QString error;         ///< one line, "FILE: problem"
     QStringList warnings;  ///< consistency warnings, repairs, annotation defaults
+    bool needsAnnotation = false;  ///< no NAME.shape.json: suggest an annotation
+    bool hadSegmentation = false;  ///< a segmentation sidecar (NAME.seg, NAME_0.seg) was read
+    std::optional<zm::UpAxis> knownUp;  ///< the manifest's up axis (else it is estimated)
     zm::Shape shape;
 };
 
