@@ -1,6 +1,7 @@
 #include "gui/LabelsDock.h"
 
 #include "gui/SegmentTableModel.h"
+#include "gui/SuggestionPanel.h"
 
 #include "document/ProjectDocument.h"
 
@@ -112,6 +113,8 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
     hint->setWordWrap(true);
     hint->setEnabled(false);
     v->addWidget(hint);
+    suggestion_ = new SuggestionPanel(doc_, w);
+    v->addWidget(suggestion_, 1);
     setWidget(w);
 
     auto updateRadius = [this] { radiusLabel_->setText(tr("%1 %").arg(radius_->value())); };
@@ -120,6 +123,7 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
 
     connect(target_, &QComboBox::currentIndexChanged, this, [this] {
         model_->setShapeId(targetShapeId());
+        suggestion_->setShapeId(targetShapeId());
         updateShapeInfo();
         emit highlightChanged(targetSlot(), -1);
     });
@@ -184,6 +188,7 @@ void LabelsDock::updateTargets() {
         else if (!doc_->animalId().isEmpty()) setTargetSlot(render::AnimalSlot);
     }
     model_->setShapeId(targetShapeId());
+    suggestion_->setShapeId(targetShapeId());
     updateShapeInfo();
 }
 

@@ -5,7 +5,8 @@
 // segment (one undo step per stroke). The brush can instead paint salience (Section 6.3):
 // faces marked salient or not salient through per-face overrides, which the next design's
 // salience energy E_s (Eq. 6) uses; the view then colours by salience. Clicking a face in
-// the view selects its segment.
+// the view selects its segment. Below, the suggested annotation of the shape (issue 16,
+// SuggestionPanel.h): what the automatic annotation proposes, to accept or discard.
 #include "render/SceneTypes.h"
 
 #include <QDockWidget>
@@ -24,6 +25,7 @@ class ProjectDocument;
 namespace zm::gui {
 
 class SegmentTableModel;
+class SuggestionPanel;
 
 class LabelsDock : public QDockWidget {
     Q_OBJECT
@@ -38,6 +40,8 @@ public:
     QTableView* table() const { return table_; }
     SegmentTableModel* model() const { return model_; }
     QComboBox* upAxisBox() const { return up_; }
+    /// The suggested annotation of the edited shape (SuggestionPanel.h).
+    SuggestionPanel* suggestionPanel() const { return suggestion_; }
 
     /// What the brush paints: faces into a segment, or salience.
     enum class BrushTarget { Segment, Salient, NotSalient };
@@ -83,6 +87,7 @@ private:
     QSpinBox* segment_;
     QSlider* radius_;
     QLabel* radiusLabel_;
+    SuggestionPanel* suggestion_;
 };
 
 }  // namespace zm::gui

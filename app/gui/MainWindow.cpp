@@ -9,8 +9,10 @@
 #include "gui/MonitorDock.h"
 #include "gui/PreferencesDialog.h"
 #include "gui/SceneController.h"
+#include "gui/SuggestionPanel.h"
 #include "gui/WindowCapture.h"
 
+#include "document/AnnotationJob.h"
 #include "document/Autosave.h"
 #include "document/EnergyJob.h"
 #include "document/Log.h"
@@ -195,6 +197,16 @@ void MainWindow::createDocks() {
     monitor_ = new MonitorDock(this);
     batch_ = new BatchDock(this);
     connect(batch_, &BatchDock::pairActivated, this, &MainWindow::openBatchPair);
+    connect(labels_->suggestionPanel(), &SuggestionPanel::failed, this, [this](const QString& message) {
+        showError(tr("Automatic annotation"),
+                  tr("%1\nThe shape stays as it was: segment and label it by hand, or choose other settings and "
+                     "press Suggest.").arg(message));
+    });
+    connect(labels_->suggestionPanel(), &SuggestionPanel::suggested, this, [this](const QString& id) {
+        if (const Shape* s = doc_->shape(id))
+            doc::Log::info(tr("Suggested an annotation of %1: accept or discard it in the Labels dock.")
+                               .arg(QString::fromStdString(s->name)));
+    });
 
     addDockWidget(Qt::LeftDockWidgetArea, library_);
     addDockWidget(Qt::LeftDockWidgetArea, batch_);
@@ -599,13 +611,31 @@ void MainWindow::finishImport(const doc::ImportResult& r) {
     const doc::ShapeSource source = doc::ShapeSource::file(r.path);
     catalog_->addShape(source, r.shape);
     library_->select(source);
-    doc_->openShape(source, r.shape);
+    const QString id = doc_->openShape(source, r.shape);
     recent_->add(r.path);
     doc::Log::info(tr("Imported %1 (%2 faces) as the %3.")
                        .arg(r.path)
                        .arg(r.shape.mesh.faceCount())
                        .arg(r.shape.annotations.role == ShapeRole::Animal ? tr("animal") : tr("base")));
+    if (r.needsAnnotation) suggestAnnotation(id, r);
     emit importFinished(true);
+}
+
+void MainWindow::suggestAnnotation(const QString& id, const doc::ImportResult& r) {
+    // The label editor opens on the new shape with its automatic annotation running; the
+    // result arrives as a suggestion in the Labels dock (SuggestionPanel.h).
+    labels_->setTargetSlot(r.shape.annotations.role == ShapeRole::Animal ? render::AnimalSlot : render::BaseSlot);
+    raiseDock(QStringLiteral("labels"));
+    doc::AnnotationRequest request;
+    request.shapeId = id;
+    request.file = r.path;
+    request.shape = r.shape;
+    request.role = r.shape.annotations.role;
+    request.category = r.shape.annotations.category;
+    request.up = r.knownUp;
+    request.keepSegmentation = r.hadSegmentation;
+    if (labels_->suggestionPanel()->start(std::move(request)))
+        doc::Log::info(tr("Annotating %1 automatically (upright, segments, names, labels, salience)…").arg(r.path));
 }
 
 bool MainWindow::useShape(const QString& nameOrPath, bool asAnimal) {

@@ -139,6 +139,8 @@ private:
     void showError(const QString& title, const QString& text);
     bool maybeSave();
     void finishImport(const doc::ImportResult& result);
+    /// Runs the automatic annotation of a just-imported shape and shows it in the Labels dock.
+    void suggestAnnotation(const QString& id, const doc::ImportResult& result);
     void showAbout();
     void showPlugins();
     void saveScreenshotDialog();

@@ -22,6 +22,8 @@ if(TARGET zm_studio)
   if(TARGET zm_translations)
     add_dependencies(test_studio_annotate zm_translations)
   endif()
+  # Import mesh → automatic annotation → suggestion in the Labels dock, accept, undo (issue 16).
+  zm_add_qtest(test_studio_import SOURCES test_studio_import.cpp LIBS zm_studio LABELS gui GUI TIMEOUT 900)
   # Pose handles dragged in the view, pause/resume, several animals, session lifetime.
   zm_add_qtest(test_studio_pose SOURCES test_studio_pose.cpp LIBS zm_studio LABELS gui GUI TIMEOUT 1800)
   if(TARGET zm_plugins)
