@@ -13,7 +13,9 @@
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QScrollArea>
 #include <QSpinBox>
+#include <QStackedWidget>
 #include <QTableView>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -42,12 +44,31 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
     up_->setObjectName(QStringLiteral("upAxisCombo"));
     for (const char* a : kAxes) up_->addItem(QString::fromLatin1(a), QString::fromLatin1(a));
     up_->setToolTip(tr("Which axis of the mesh points up (views, grounding and salience cameras use it)"));
-    form->addRow(tr("Up axis:"), up_);
+    // The suggestion toggle shares the up axis row: a page switch that costs no height
+    // (the window must fit 800 × 600).
+    suggestionToggle_ = new QToolButton(w);
+    suggestionToggle_->setObjectName(QStringLiteral("suggestionToggle"));
+    suggestionToggle_->setCheckable(true);
+    suggestionToggle_->setText(tr("Suggestion"));
+    suggestionToggle_->setToolTip(tr("Show the suggested annotation of the shape (automatic upright, segments, names, "
+                                     "labels, salience) to accept or discard; again: back to the segments"));
+    auto* upRow = new QHBoxLayout;
+    upRow->addWidget(up_, 1);
+    upRow->addWidget(suggestionToggle_);
+    form->addRow(tr("Up axis:"), upRow);
     v->addLayout(form);
     info_ = new QLabel(w);
     info_->setObjectName(QStringLiteral("labelsInfo"));
     info_->setWordWrap(true);
     v->addWidget(info_);
+    // Two pages, so that the dock stays as short as before (the window fits 800 × 600):
+    // the shape's own segments and tools, and the suggested annotation.
+    QVBoxLayout* outer = v;
+    pages_ = new QStackedWidget(w);
+    pages_->setObjectName(QStringLiteral("labelsPages"));
+    auto* segmentsPage = new QWidget(pages_);
+    v = new QVBoxLayout(segmentsPage);
+    v->setContentsMargins(2, 2, 2, 2);
 
     model_ = new SegmentTableModel(doc_, this);
     table_ = new QTableView(w);
@@ -113,9 +134,29 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
     hint->setWordWrap(true);
     hint->setEnabled(false);
     v->addWidget(hint);
-    suggestion_ = new SuggestionPanel(doc_, w);
-    v->addWidget(suggestion_, 1);
+    suggestion_ = new SuggestionPanel(doc_);
+    // Scrolled: its minimum height must not make the dock (and the window) taller.
+    suggestionPage_ = new QScrollArea(pages_);
+    suggestionPage_->setObjectName(QStringLiteral("suggestionPage"));
+    suggestionPage_->setWidgetResizable(true);
+    suggestionPage_->setFrameShape(QFrame::NoFrame);
+    suggestionPage_->setWidget(suggestion_);
+    pages_->addWidget(segmentsPage);
+    pages_->addWidget(suggestionPage_);
+    outer->addWidget(pages_, 1);
+    connect(suggestionToggle_, &QToolButton::toggled, this, [this](bool on) {
+        pages_->setCurrentWidget(on ? static_cast<QWidget*>(suggestionPage_) : pages_->widget(0));
+    });
     setWidget(w);
+    // The tab says when a suggestion waits (or is being made) for the edited shape.
+    auto updateTab = [this] {
+        const QString id = targetShapeId();
+        const bool pending = doc_->suggestion(id) != nullptr || (suggestion_->isRunning() && suggestion_->shapeId() == id);
+        suggestionToggle_->setText(pending ? tr("Suggestion •") : tr("Suggestion"));
+    };
+    connect(doc_, &doc::ProjectDocument::suggestionChanged, this, updateTab);
+    connect(suggestion_, &SuggestionPanel::runFinished, this, updateTab);
+    connect(target_, &QComboBox::currentIndexChanged, this, updateTab);
 
     auto updateRadius = [this] { radiusLabel_->setText(tr("%1 %").arg(radius_->value())); };
     updateRadius();
@@ -157,6 +198,10 @@ LabelsDock::LabelsDock(doc::ProjectDocument* document, QWidget* parent)
     });
     updateTargets();
 }
+
+void LabelsDock::showSuggestion() { suggestionToggle_->setChecked(true); }
+void LabelsDock::showSegments() { suggestionToggle_->setChecked(false); }
+bool LabelsDock::suggestionShown() const { return pages_->currentWidget() == suggestionPage_; }
 
 int LabelsDock::targetSlot() const { return target_->currentData().toInt(); }
 

@@ -14,7 +14,9 @@
 class QComboBox;
 class QLabel;
 class QSlider;
+class QScrollArea;
 class QSpinBox;
+class QStackedWidget;
 class QTableView;
 class QToolButton;
 
@@ -42,6 +44,10 @@ public:
     QComboBox* upAxisBox() const { return up_; }
     /// The suggested annotation of the edited shape (SuggestionPanel.h).
     SuggestionPanel* suggestionPanel() const { return suggestion_; }
+    /// The dock's two pages: the shape's segments and tools, or the suggestion.
+    void showSuggestion();
+    void showSegments();
+    bool suggestionShown() const;
 
     /// What the brush paints: faces into a segment, or salience.
     enum class BrushTarget { Segment, Salient, NotSalient };
@@ -87,6 +93,9 @@ private:
     QSpinBox* segment_;
     QSlider* radius_;
     QLabel* radiusLabel_;
+    QStackedWidget* pages_;
+    QToolButton* suggestionToggle_;
+    QScrollArea* suggestionPage_;
     SuggestionPanel* suggestion_;
 };
 

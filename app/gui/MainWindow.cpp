@@ -38,6 +38,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -202,6 +203,7 @@ void MainWindow::createDocks() {
                   tr("%1\nThe shape stays as it was: segment and label it by hand, or choose other settings and "
                      "press Suggest.").arg(message));
     });
+    connect(labels_->suggestionPanel()->acceptButton(), &QPushButton::clicked, labels_, &LabelsDock::showSegments);
     connect(labels_->suggestionPanel(), &SuggestionPanel::suggested, this, [this](const QString& id) {
         if (const Shape* s = doc_->shape(id))
             doc::Log::info(tr("Suggested an annotation of %1: accept or discard it in the Labels dock.")
@@ -626,6 +628,7 @@ void MainWindow::suggestAnnotation(const QString& id, const doc::ImportResult& r
     // result arrives as a suggestion in the Labels dock (SuggestionPanel.h).
     labels_->setTargetSlot(r.shape.annotations.role == ShapeRole::Animal ? render::AnimalSlot : render::BaseSlot);
     raiseDock(QStringLiteral("labels"));
+    labels_->showSuggestion();
     doc::AnnotationRequest request;
     request.shapeId = id;
     request.file = r.path;
@@ -761,7 +764,8 @@ bool MainWindow::offerRecovery() {
 QImage MainWindow::capture() { return captureWindow(this); }
 
 bool MainWindow::isBusy() const {
-    return catalog_->isLoading() || importsRunning_ > 0 || design_->isBusy() || (gash_ && gash_->isRunning());
+    return catalog_->isLoading() || importsRunning_ > 0 || design_->isBusy() || (gash_ && gash_->isRunning()) ||
+           labels_->suggestionPanel()->isRunning();  // an imported mesh being annotated
 }
 
 void MainWindow::whenIdle(std::function<void(bool)> fn, int timeoutMs) {

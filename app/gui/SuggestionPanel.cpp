@@ -29,8 +29,6 @@ SuggestionPanel::SuggestionPanel(doc::ProjectDocument* document, QWidget* parent
     setObjectName(QStringLiteral("suggestionPanel"));
     auto* v = new QVBoxLayout(this);
     v->setContentsMargins(0, 0, 0, 0);
-    auto* title = new QLabel(tr("<b>Suggested annotation</b>"), this);
-    v->addWidget(title);
 
     auto* row = new QHBoxLayout;
     role_ = new QComboBox(this);
@@ -191,7 +189,7 @@ void SuggestionPanel::refresh() {
         return;
     }
     if (!g) {
-        summary_->setText(tr("No suggestion pending. \"Suggest\" runs the automatic annotation of %1.")
+        summary_->setText(tr("No suggestion for %1: \"Suggest\" runs the automatic annotation.")
                               .arg(QString::fromStdString(s->name)));
         return;
     }

@@ -128,6 +128,7 @@ private slots:
         QVERIFY(w_->labelsDock()->isVisible() && !w_->labelsDock()->visibleRegion().isEmpty());
         QCOMPARE(w_->labelsDock()->targetShapeId(), id);
         QCOMPARE(panel()->shapeId(), id);
+        QVERIFY(w_->labelsDock()->suggestionShown());
         QTRY_VERIFY_WITH_TIMEOUT(!panel()->isRunning(), 120000);
         QVERIFY2(errorBoxes(w_.get()).isEmpty(), qPrintable(w_->lastError()));
         const doc::AnnotationSuggestion* g = doc()->suggestion(id);
@@ -164,6 +165,7 @@ private slots:
         QCOMPARE(w_->labelsDock()->model()->rowCount(), static_cast<int>(s->annotations.segments.size()));
         QVERIFY(!doc()->suggestion(id));
         QVERIFY(!panel()->acceptButton()->isEnabled());
+        QVERIFY(!w_->labelsDock()->suggestionShown());  // back to the segment table, to edit
         const std::vector<int> accepted = s->faceSegments;
 
         // Undo: the shape as imported and the suggestion back; redo accepts again.
