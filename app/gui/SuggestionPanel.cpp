@@ -143,6 +143,10 @@ bool SuggestionPanel::suggest(const QString& id, bool keepSegmentation, bool use
 bool SuggestionPanel::start(doc::AnnotationRequest r) {
     if (!doc_->findShape(r.shapeId) || job_->isRunning()) return false;
     if (r.shapeId != shapeId_) setShapeId(r.shapeId);
+    // The controls show what this run does (Import mesh decides them itself).
+    role_->setCurrentIndex(std::max(0, role_->findData(int(r.role))));
+    category_->setCurrentText(QString::fromStdString(r.category));
+    keep_->setChecked(r.keepSegmentation && r.shape.segmented());
     progress_->setValue(0);
     progress_->setFormat(tr("Starting the automatic annotation…"));
     job_->start(std::move(r));

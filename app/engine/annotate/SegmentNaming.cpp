@@ -177,8 +177,14 @@ void nameAnimalBySkeleton(const TriangleMesh& mesh, const std::vector<int>& seg,
         std::string name;
         if (below.size() == 1) name = endName.count(*below.begin()) ? endName[*below.begin()] : "appendage";
         else if (words.size() == 1 && *words.begin() == "head") name = "head";
-        else if (words.size() == 1 && *words.begin() == "leg") name = endName[*below.begin()];
-        else name = "torso";
+        else if (words.size() == 1 && *words.begin() == "leg") {
+            // One leg that ends in several tips (toes, a split hoof) keeps its name; a bone
+            // above two different legs is the hips or shoulders — body, not a leg (the
+            // benchmark horse's human body segment was called "leg-back-left").
+            std::set<std::string> legNames;
+            for (int e : below) legNames.insert(endName.count(e) ? endName[e] : "leg");
+            name = legNames.size() == 1 ? *legNames.begin() : "torso";
+        } else name = "torso";
         if (roleWord(name) == "head" && head >= 0) headEndDistance[id] = (stats.at(id).centroid - sk.joints[head]).norm();
         out.names[id] = name;
     }
