@@ -5,3 +5,5 @@ zm_add_qtest(test_annotate_naming SOURCES test_annotate_naming.cpp LIBS zm_annot
 zm_add_qtest(test_import_to_design SOURCES test_import_to_design.cpp LIBS zm_annotate zm_run zm_library LABELS annotate TIMEOUT 1200)
 add_dependencies(test_import_to_design zm_plugins)
 target_compile_definitions(test_import_to_design PRIVATE ZM_PLUGIN_DIR="${ZM_PLUGIN_OUTPUT_DIR}")
+# Mesh saliency (Lee et al. 2005): a sphere's curvature, a bump, the benchmark horse's head vs torso.
+zm_add_qtest(test_annotate_saliency SOURCES test_annotate_saliency.cpp LIBS zm_annotate zm_library LABELS annotate TIMEOUT 600)
