@@ -113,6 +113,8 @@ int runAnnotate(const Args& args) {
     const auto& s = loaded.shape;
     nlohmann::ordered_json segmentNames = nlohmann::ordered_json::object();
     for (const auto& [id, info] : s.annotations.segments) segmentNames[std::to_string(id)] = info.name;
+    nlohmann::ordered_json saliencyJson = nlohmann::ordered_json::object();
+    for (const auto& [id, m] : r.segmentSaliency) saliencyJson[std::to_string(id)] = m;
     if (p.has("json")) {
         nlohmann::ordered_json j = {
             {"mesh", meshOut},
@@ -132,6 +134,8 @@ int runAnnotate(const Args& args) {
             {"naming", r.namingMethod},
             {"segmentNames", segmentNames},
             {"suggested", {{"salient", r.salientSuggested},
+                           {"salientByMeshSaliency", r.salientByMeshSaliency},
+                           {"segmentSaliency", saliencyJson},
                            {"labelsFrom", r.labels.references},
                            {"labelledRoles", r.labels.matched},
                            {"unlabelledRoles", r.labels.unmatched},

@@ -58,6 +58,8 @@ AnnotationResult runAnnotation(const AnnotationRequest& request, const std::atom
         s.labelReferences = r.labels.references;
         for (const std::string& n : r.salientSuggested) s.salient << QString::fromStdString(n);
         s.rigged = r.rigged;
+        s.salientByMeshSaliency = r.salientByMeshSaliency;
+        s.saliency = r.segmentSaliency;
         if (!r.rigMessage.empty()) s.messages << QString::fromStdString(r.rigMessage);
         for (const std::string& m : r.messages) s.messages << QString::fromStdString(m);
         result.status = AnnotationResult::Status::Ok;

@@ -12,6 +12,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <map>
 #include <vector>
 
 namespace zm::doc {
@@ -24,6 +25,8 @@ struct AnnotationSuggestion {
     QString namingMethod;             ///< "skeleton", "position" or empty
     int labelReferences = 0;          ///< labelled bases the VDR labels came from
     QStringList salient;              ///< names of the segments suggested salient
+    bool salientByMeshSaliency = false;  ///< chosen by mesh saliency (no head found)
+    std::map<int, double> saliency;   ///< animals: mean mesh saliency per segment (Lee et al. 2005), 0..1
     bool rigged = false;              ///< a skeleton with bone-heat weights was made
     QStringList messages;             ///< the annotation's remarks (uncertain up, rig skipped ...)
     double seconds = 0;

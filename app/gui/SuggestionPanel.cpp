@@ -21,7 +21,7 @@
 namespace zm::gui {
 
 namespace {
-enum Column { IdCol, NameCol, LabelCol, SalientCol, AreaCol, ColumnCount };
+enum Column { IdCol, NameCol, LabelCol, SalientCol, SaliencyCol, AreaCol, ColumnCount };
 }
 
 SuggestionPanel::SuggestionPanel(doc::ProjectDocument* document, QWidget* parent)
@@ -71,7 +71,11 @@ SuggestionPanel::SuggestionPanel(doc::ProjectDocument* document, QWidget* parent
     v->addWidget(summary_);
     table_ = new QTableWidget(0, ColumnCount, this);
     table_->setObjectName(QStringLiteral("suggestTable"));
-    table_->setHorizontalHeaderLabels({tr("Id"), tr("Suggested name"), tr("VDR label"), tr("Salient"), tr("Area")});
+    table_->setHorizontalHeaderLabels(
+        {tr("Id"), tr("Suggested name"), tr("VDR label"), tr("Salient"), tr("Saliency"), tr("Area")});
+    table_->horizontalHeaderItem(SaliencyCol)
+        ->setToolTip(tr("Mean mesh saliency of the segment (Lee et al. 2005), 0 to 1: how much its curvature stands "
+                        "out from its surroundings"));
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionMode(QAbstractItemView::NoSelection);
     table_->verticalHeader()->hide();
@@ -209,7 +213,9 @@ void SuggestionPanel::refresh() {
                  .arg(g->namingMethod == QLatin1String("skeleton") ? tr("skeleton") : tr("position"));
     if (g->labelReferences > 0)
         lines << tr("VDR labels from %1 labelled base(s), %2 face overrides").arg(g->labelReferences).arg(a.faceOverrides.size());
-    if (!g->salient.isEmpty()) lines << tr("Salient: %1").arg(g->salient.join(QStringLiteral(", ")));
+    if (!g->salient.isEmpty())
+        lines << (g->salientByMeshSaliency ? tr("Salient: %1 (highest mesh saliency; no head found)")
+                                           : tr("Salient: %1")).arg(g->salient.join(QStringLiteral(", ")));
     if (a.lbs) lines << tr("Skeleton of %1 joints with bone-heat weights").arg(a.lbs->skeleton.jointCount());
     else if (a.ffd) lines << tr("Deformer: free-form lattice (no skeleton)");
     for (const QString& m : g->messages) lines << m;
@@ -231,6 +237,7 @@ void SuggestionPanel::refresh() {
                               SegmentTableModel::distanceText(info.vdr.distance);
         const QStringList cells{QString::number(id), QString::fromStdString(info.name), label,
                                 info.salient ? tr("salient") : QString(),
+                                g->saliency.count(id) ? QString::number(g->saliency.at(id), 'f', 2) : QString(),
                                 total > 0 ? tr("%1 %").arg(100.0 * area[id] / total, 0, 'f', 1) : QString()};
         for (int c = 0; c < ColumnCount; ++c) table_->setItem(row, c, new QTableWidgetItem(cells[c]));
         table_->item(row, LabelCol)->setForeground(restricted ? QColor(170, 30, 30) : QColor(30, 120, 40));

@@ -244,6 +244,15 @@ private slots:
         QVERIFY(!g->salient.isEmpty());
         QVERIFY(panel()->summaryLabel()->text().contains(QStringLiteral("Salient:")));
         QVERIFY(panel()->summaryLabel()->text().contains(QStringLiteral("Skeleton of")));
+        // Mesh saliency per segment in its column; the head stands out more than the torso.
+        double head = -1, torso = -1;
+        for (int r = 0; r < panel()->table()->rowCount(); ++r) {
+            const QString n = panel()->table()->item(r, 1)->text(), v = panel()->table()->item(r, 4)->text();
+            QVERIFY2(!v.isEmpty(), qPrintable(n));
+            if (n == QLatin1String("head")) head = v.toDouble();
+            if (n == QLatin1String("torso")) torso = v.toDouble();
+        }
+        QVERIFY2(head > torso && torso >= 0, qPrintable(QStringLiteral("head %1, torso %2").arg(head).arg(torso)));
         QVERIFY(doc()->acceptSuggestion(id));
         const Shape* s = doc()->shape(id);
         QVERIFY(s->annotations.lbs);

@@ -1,6 +1,7 @@
 #include "annotate/AutoAnnotate.h"
 
 #include "annotate/AnimalSkeleton.h"
+#include "annotate/MeshSaliency.h"
 #include "annotate/SkeletonEnds.h"
 
 #include "core/Error.h"
@@ -175,14 +176,27 @@ AnnotateReport annotateShape(Shape& shape, const AnnotateOptions& options) {
     step("names", 0.85);
     const bool fresh = options.segment || unnamed;
     if (options.name && fresh) {
-        const SegmentNames names = nameSegments(mesh, viaProxy ? transferFaceValues(full, shape.faceSegments, mesh) : shape.faceSegments,
-                                                a.role, r.up, skeleton ? &*skeleton : nullptr, a.category);
+        const std::vector<int> meshSegments = viaProxy ? transferFaceValues(full, shape.faceSegments, mesh) : shape.faceSegments;
+        const SegmentNames names = nameSegments(mesh, meshSegments, a.role, r.up, skeleton ? &*skeleton : nullptr, a.category);
         for (const auto& [id, n] : names.names) a.segments[id].name = n;
         r.namingMethod = names.method;
-        // Suggestions: the head is salient (Section 6.3); bases get transferred labels.
-        if (options.suggest && a.role == ShapeRole::Animal && names.headSegment >= 0) {
-            a.segments[names.headSegment].salient = true;
-            r.salientSuggested.push_back(names.names.at(names.headSegment));
+        // Mesh saliency (Lee et al. 2005) per segment, shown beside the suggestion.
+        if (options.suggest && options.saliency && a.role == ShapeRole::Animal)
+            for (const auto& [id, m] : segmentMeans(mesh, meshSegments, meshSaliency(mesh))) r.segmentSaliency[id] = m;
+        // Suggestions: the head is salient (Section 6.3); without a head, the segment of the
+        // highest mean mesh saliency. Bases get transferred labels (below).
+        if (options.suggest && a.role == ShapeRole::Animal) {
+            int salient = names.headSegment;
+            if (salient < 0 && !r.segmentSaliency.empty()) {
+                salient = r.segmentSaliency.begin()->first;
+                for (const auto& [id, m] : r.segmentSaliency)
+                    if (m > r.segmentSaliency.at(salient)) salient = id;
+                r.salientByMeshSaliency = true;
+            }
+            if (salient >= 0) {
+                a.segments[salient].salient = true;
+                r.salientSuggested.push_back(names.names.count(salient) ? names.names.at(salient) : "part-" + std::to_string(salient));
+            }
         }
     }
     for (int id : ids)

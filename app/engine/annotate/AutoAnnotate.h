@@ -18,7 +18,8 @@
 //     and the upright position (SegmentNaming.h: "leg-front-left", "seat", ...).
 //     Suggestions, written into the annotations and listed in the report for the user to
 //     accept or edit: animals get their head segment marked salient (the paper's
-//     salience, Section 6.3, is usually the face; the head is found on the skeleton);
+//     salience, Section 6.3, is usually the face; the head is found on the skeleton), or,
+//     without a head, the segment of the highest mean mesh saliency (MeshSaliency.h);
 //     bases get VDR labels transferred by segment role from `labelReferences`
 //     (LabelTransfer.h; the CLI passes the default library's bases).
 // For animals the skeleton is computed before the upright, whose legs cue uses its ends.
@@ -37,6 +38,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +59,9 @@ struct AnnotateOptions {
     int proxyFaces = 100000;
     bool name = true;                      ///< name the segments (else "part-K")
     bool suggest = true;                   ///< salience (animals) and VDR labels (bases)
+    /// Animals: mesh saliency per segment (MeshSaliency.h; a fraction of a second), reported,
+    /// and the most salient segment suggested salient when no head was found.
+    bool saliency = true;
     std::vector<const Shape*> labelReferences;  ///< labelled bases for label transfer (DefaultLabelReferences.h)
     /// Called before each step — "skeleton", "upright", "segmentation", "names", "weights" —
     /// with a rough fraction of the work done (segmentation is most of it), on the calling
@@ -84,6 +89,8 @@ struct AnnotateReport {
     double proxySeconds = 0;         ///< decimation + transfer back
     std::string namingMethod;        ///< "skeleton", "position" or empty (not named)
     std::vector<std::string> salientSuggested;  ///< names of segments suggested salient
+    bool salientByMeshSaliency = false;  ///< chosen by mesh saliency (no head found), not as the head
+    std::map<int, double> segmentSaliency;  ///< animals: area-weighted mean mesh saliency per segment, 0..1
     LabelTransferReport labels;      ///< bases: the transferred VDR labels
     std::vector<std::string> messages;
 };
