@@ -2,6 +2,17 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
+    <name>AcceptSuggestionCommand</name>
+    <message>
+        <source>Accept the suggested annotation of %1</source>
+        <translation>Vorgeschlagene Annotation von %1 übernehmen</translation>
+    </message>
+    <message>
+        <source>Discard the suggested annotation of %1</source>
+        <translation>Vorgeschlagene Annotation von %1 verwerfen</translation>
+    </message>
+</context>
+<context>
     <name>AddShapeCommand</name>
     <message>
         <source>Open %1</source>
@@ -522,6 +533,42 @@
         <source>Animal %1: E %2 → %3 (%4)</source>
         <translation>Tier %1: E %2 → %3 (%4)</translation>
     </message>
+    <message>
+        <source>Use %1 in the design (on by default)</source>
+        <translation>%1 im Entwurf verwenden (standardmäßig an)</translation>
+    </message>
+    <message>
+        <source>Use %1 in the design (off by default)</source>
+        <translation>%1 im Entwurf verwenden (standardmäßig aus)</translation>
+    </message>
+    <message>
+        <source>Term parameters</source>
+        <translation>Term-Parameter</translation>
+    </message>
+    <message>
+        <source>The parameters each energy term declares; a changed value applies to the next evaluation or design</source>
+        <translation>Die Parameter, die jeder Energieterm deklariert; ein geänderter Wert gilt ab der nächsten Auswertung oder dem nächsten Entwurf</translation>
+    </message>
+    <message>
+        <source>Let placements without a correspondence compete</source>
+        <translation>Platzierungen ohne Korrespondenz mitkonkurrieren lassen</translation>
+    </message>
+    <message>
+        <source>Off: the search picks the best correspondence and uses the rest poses and rigid placements only when no correspondence is feasible (Sec. 7.1). On: they compete on energy alone, which often leaves the animal beside or inside the base</source>
+        <translation>Aus: Die Suche wählt die beste Korrespondenz und nutzt Ruheposen und starre Platzierungen nur, wenn keine Korrespondenz zulässig ist (Abschn. 7.1). An: Sie konkurrieren allein über die Energie, was das Tier oft neben oder in der Basis lässt</translation>
+    </message>
+    <message>
+        <source>Check at least one energy term.</source>
+        <translation>Mindestens einen Energieterm auswählen.</translation>
+    </message>
+    <message>
+        <source>Quality: %1</source>
+        <translation>Qualität: %1</translation>
+    </message>
+    <message>
+        <source>Quality: %1.</source>
+        <translation>Qualität: %1.</translation>
+    </message>
 </context>
 <context>
     <name>DesignSession</name>
@@ -676,6 +723,18 @@
     <message>
         <source>Brush: the faces within the brush size. Fill: one click paints the connected region of the clicked face&apos;s segment</source>
         <translation>Pinsel: die Flächen innerhalb der Pinselgröße. Füllen: ein Klick malt den zusammenhängenden Bereich des Segments der angeklickten Fläche</translation>
+    </message>
+    <message>
+        <source>Suggestion</source>
+        <translation>Vorschlag</translation>
+    </message>
+    <message>
+        <source>Show the suggested annotation of the shape (automatic upright, segments, names, labels, salience) to accept or discard; again: back to the segments</source>
+        <translation>Die vorgeschlagene Annotation der Form zeigen (automatische Aufrichtung, Segmente, Namen, Labels, Salienz), um sie zu übernehmen oder zu verwerfen; nochmals: zurück zu den Segmenten</translation>
+    </message>
+    <message>
+        <source>Suggestion •</source>
+        <translation>Vorschlag •</translation>
     </message>
 </context>
 <context>
@@ -1368,6 +1427,52 @@
         <source>Over the design result: the curves where the base surface cuts the animal, in red</source>
         <translation>Über dem Entwurfsergebnis: die Kurven, an denen die Basisoberfläche das Tier schneidet, in Rot</translation>
     </message>
+    <message>
+        <source>Open a batch folder (zoomorph batch -o FOLDER)</source>
+        <translation>Einen Stapel-Ordner öffnen (zoomorph batch -o ORDNER)</translation>
+    </message>
+    <message>
+        <source>Open batch</source>
+        <translation>Stapel öffnen</translation>
+    </message>
+    <message>
+        <source>Opened the batch %1 (%2 pairs).</source>
+        <translation>Stapel %1 geöffnet (%2 Paare).</translation>
+    </message>
+    <message>
+        <source>Open batch pair</source>
+        <translation>Stapelpaar öffnen</translation>
+    </message>
+    <message>
+        <source>Opened %1 + %2 with its batch result %3.</source>
+        <translation>%1 + %2 mit dem Stapelergebnis %3 geöffnet.</translation>
+    </message>
+    <message>
+        <source>Automatic annotation</source>
+        <translation>Automatische Annotation</translation>
+    </message>
+    <message>
+        <source>%1
+The shape stays as it was: segment and label it by hand, or choose other settings and press Suggest.</source>
+        <translation>%1
+Die Form bleibt, wie sie war: Segmentieren und beschriften Sie sie von Hand, oder wählen Sie andere Einstellungen und drücken Sie „Vorschlagen“.</translation>
+    </message>
+    <message>
+        <source>Suggested an annotation of %1: accept or discard it in the Labels dock.</source>
+        <translation>Annotation von %1 vorgeschlagen: im Labels-Dock übernehmen oder verwerfen.</translation>
+    </message>
+    <message>
+        <source>Open &amp;Batch…</source>
+        <translation>&amp;Stapel öffnen…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+B</source>
+        <translation>Ctrl+Shift+B</translation>
+    </message>
+    <message>
+        <source>Annotating %1 automatically (upright, segments, names, labels, salience)…</source>
+        <translation>%1 wird automatisch annotiert (Aufrichtung, Segmente, Namen, Labels, Salienz)…</translation>
+    </message>
 </context>
 <context>
     <name>MonitorDock</name>
@@ -1524,6 +1629,10 @@
     <message>
         <source>Mark %1 of %2 not salient</source>
         <translation>%1 von %2 als nicht salient markieren</translation>
+    </message>
+    <message>
+        <source>Accept the suggested annotation of %1</source>
+        <translation>Vorgeschlagene Annotation von %1 übernehmen</translation>
     </message>
 </context>
 <context>
@@ -1716,6 +1825,168 @@
     </message>
 </context>
 <context>
+    <name>SuggestionPanel</name>
+    <message>
+        <source>as base</source>
+        <translation>als Basis</translation>
+    </message>
+    <message>
+        <source>as animal</source>
+        <translation>als Tier</translation>
+    </message>
+    <message>
+        <source>Annotate the shape as a base (VDR labels from labelled bases) or as an animal (skeleton, skinning weights, salient head)</source>
+        <translation>Die Form als Basis annotieren (VDR-Labels aus beschrifteten Basen) oder als Tier (Skelett, Skinning-Gewichte, salienter Kopf)</translation>
+    </message>
+    <message>
+        <source>Category (chair, table, ...): the VDR labels come from the labelled bases of this category; empty: from every labelled base</source>
+        <translation>Kategorie (chair, table, …): Die VDR-Labels stammen von den beschrifteten Basen dieser Kategorie; leer: von allen beschrifteten Basen</translation>
+    </message>
+    <message>
+        <source>Suggest</source>
+        <translation>Vorschlagen</translation>
+    </message>
+    <message>
+        <source>Run the automatic annotation (upright, segmentation, names, labels, salience, skeleton)</source>
+        <translation>Die automatische Annotation ausführen (Aufrichtung, Segmentierung, Namen, Labels, Salienz, Skelett)</translation>
+    </message>
+    <message>
+        <source>Keep the segmentation</source>
+        <translation>Segmentierung behalten</translation>
+    </message>
+    <message>
+        <source>Name and label the current segments instead of segmenting the shape anew</source>
+        <translation>Die vorhandenen Segmente benennen und beschriften, statt die Form neu zu segmentieren</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <source>Suggested name</source>
+        <translation>Vorgeschlagener Name</translation>
+    </message>
+    <message>
+        <source>VDR label</source>
+        <translation>VDR-Label</translation>
+    </message>
+    <message>
+        <source>Salient</source>
+        <translation>Salient</translation>
+    </message>
+    <message>
+        <source>Saliency</source>
+        <translation>Salienz</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>Fläche</translation>
+    </message>
+    <message>
+        <source>Mean mesh saliency of the segment (Lee et al. 2005), 0 to 1: how much its curvature stands out from its surroundings</source>
+        <translation>Mittlere Mesh-Salienz des Segments (Lee et al. 2005), 0 bis 1: wie stark seine Krümmung aus der Umgebung heraussticht</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>Replace the shape&apos;s segments and labels with the suggestion (one undo step); edit them in the segment table afterwards</source>
+        <translation>Segmente und Labels der Form durch den Vorschlag ersetzen (ein Rückgängig-Schritt); danach in der Segmenttabelle bearbeiten</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Starting the automatic annotation…</source>
+        <translation>Automatische Annotation wird gestartet…</translation>
+    </message>
+    <message>
+        <source>Annotating %1…</source>
+        <translation>%1 wird annotiert…</translation>
+    </message>
+    <message>
+        <source>No suggestion for %1: &quot;Suggest&quot; runs the automatic annotation.</source>
+        <translation>Kein Vorschlag für %1: „Vorschlagen“ führt die automatische Annotation aus.</translation>
+    </message>
+    <message>
+        <source>Up %1 (estimated, confidence %2)</source>
+        <translation>Oben %1 (geschätzt, Konfidenz %2)</translation>
+    </message>
+    <message>
+        <source>Up %1 (given)</source>
+        <translation>Oben %1 (vorgegeben)</translation>
+    </message>
+    <message>
+        <source>%1 segments as the %2, named from the %3</source>
+        <translation>%1 Segmente als %2, benannt nach %3</translation>
+    </message>
+    <message>
+        <source>animal</source>
+        <translation>Tier</translation>
+    </message>
+    <message>
+        <source>base</source>
+        <translation>Basis</translation>
+    </message>
+    <message>
+        <source>skeleton</source>
+        <translation>dem Skelett</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>der Lage</translation>
+    </message>
+    <message>
+        <source>VDR labels from %1 labelled base(s), %2 face overrides</source>
+        <translation>VDR-Labels von %1 beschrifteten Basen, %2 Flächen-Überschreibungen</translation>
+    </message>
+    <message>
+        <source>Salient: %1 (highest mesh saliency; no head found)</source>
+        <translation>Salient: %1 (höchste Mesh-Salienz; kein Kopf gefunden)</translation>
+    </message>
+    <message>
+        <source>Salient: %1</source>
+        <translation>Salient: %1</translation>
+    </message>
+    <message>
+        <source>Skeleton of %1 joints with bone-heat weights</source>
+        <translation>Skelett mit %1 Gelenken und Bone-Heat-Gewichten</translation>
+    </message>
+    <message>
+        <source>Deformer: free-form lattice (no skeleton)</source>
+        <translation>Deformierer: Freiform-Gitter (kein Skelett)</translation>
+    </message>
+    <message>
+        <source>restricted</source>
+        <translation>gesperrt</translation>
+    </message>
+    <message>
+        <source>free</source>
+        <translation>frei</translation>
+    </message>
+    <message>
+        <source>salient</source>
+        <translation>salient</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+</context>
+<context>
+    <name>TermParameterPanel</name>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+</context>
+<context>
     <name>VdrLabel</name>
     <message>
         <source>expected &quot;free&quot; or &quot;restricted&quot;</source>
@@ -1792,43 +2063,43 @@
     </message>
     <message>
         <source>Animal deformation</source>
-        <translation>Tierverformung</translation>
+        <translation type="vanished">Tierverformung</translation>
     </message>
     <message>
         <source>How far the animal is bent away from its rest shape (E_df^a, Eq. 3)</source>
-        <translation>Wie stark das Tier von seiner Ruheform abweicht (E_df^a, Gl. 3)</translation>
+        <translation type="vanished">Wie stark das Tier von seiner Ruheform abweicht (E_df^a, Gl. 3)</translation>
     </message>
     <message>
         <source>Base deformation</source>
-        <translation>Basisverformung</translation>
+        <translation type="vanished">Basisverformung</translation>
     </message>
     <message>
         <source>How much the base is scaled away from its design (E_df^b, Eq. 4)</source>
-        <translation>Wie stark die Basis gegenüber ihrem Entwurf skaliert ist (E_df^b, Gl. 4)</translation>
+        <translation type="vanished">Wie stark die Basis gegenüber ihrem Entwurf skaliert ist (E_df^b, Gl. 4)</translation>
     </message>
     <message>
         <source>Registration</source>
-        <translation>Registrierung</translation>
+        <translation type="vanished">Registrierung</translation>
     </message>
     <message>
         <source>How well the animal&apos;s surface follows the base&apos;s functional zones (E_reg, Eq. 5)</source>
-        <translation>Wie gut die Oberfläche des Tiers den Funktionszonen der Basis folgt (E_reg, Gl. 5)</translation>
+        <translation type="vanished">Wie gut die Oberfläche des Tiers den Funktionszonen der Basis folgt (E_reg, Gl. 5)</translation>
     </message>
     <message>
         <source>Visual salience</source>
-        <translation>Visuelle Salienz</translation>
+        <translation type="vanished">Visuelle Salienz</translation>
     </message>
     <message>
         <source>How much of the animal&apos;s salient parts stays visible (E_vs, Eq. 6)</source>
-        <translation>Wie viel von den salienten Teilen des Tiers sichtbar bleibt (E_vs, Gl. 6)</translation>
+        <translation type="vanished">Wie viel von den salienten Teilen des Tiers sichtbar bleibt (E_vs, Gl. 6)</translation>
     </message>
     <message>
         <source>Gash</source>
-        <translation>Schnittwunde</translation>
+        <translation type="vanished">Schnittwunde</translation>
     </message>
     <message>
         <source>Penalty for cuts through the animal where base parts leave it (E_gash, Eq. 7)</source>
-        <translation>Strafterm für Schnitte durch das Tier, wo Teile der Basis es verlassen (E_gash, Gl. 7)</translation>
+        <translation type="vanished">Strafterm für Schnitte durch das Tier, wo Teile der Basis es verlassen (E_gash, Gl. 7)</translation>
     </message>
     <message>
         <source>Binding the deformer and the energy terms…</source>
@@ -1992,11 +2263,11 @@
     </message>
     <message>
         <source>Attachment</source>
-        <translation>Zusammenhalt</translation>
+        <translation type="vanished">Zusammenhalt</translation>
     </message>
     <message>
         <source>Keeps the animal attached to the base so the merged object is one piece</source>
-        <translation>Hält das Tier mit der Basis verbunden, damit das verschmolzene Objekt aus einem Stück besteht</translation>
+        <translation type="vanished">Hält das Tier mit der Basis verbunden, damit das verschmolzene Objekt aus einem Stück besteht</translation>
     </message>
     <message>
         <source>Refining%4: generation %1 of at most %2, E = %3</source>
@@ -2017,6 +2288,57 @@
     <message>
         <source>expected finite numbers</source>
         <translation>endliche Zahlen erwartet</translation>
+    </message>
+    <message>
+        <source>Finding the skeleton (mean curvature flow)…</source>
+        <translation>Skelett wird bestimmt (Mean Curvature Flow)…</translation>
+    </message>
+    <message>
+        <source>Estimating the upright…</source>
+        <translation>Aufrichtung wird geschätzt…</translation>
+    </message>
+    <message>
+        <source>Segmenting (shape diameter function)…</source>
+        <translation>Segmentierung (Shape Diameter Function)…</translation>
+    </message>
+    <message>
+        <source>Naming the segments, suggesting labels and salience…</source>
+        <translation>Segmente werden benannt, Labels und Salienz vorgeschlagen…</translation>
+    </message>
+    <message>
+        <source>Computing the skinning weights (bone heat)…</source>
+        <translation>Skinning-Gewichte werden berechnet (Bone Heat)…</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: the automatic annotation failed (%2)</source>
+        <translation>%1: Die automatische Annotation ist fehlgeschlagen (%2)</translation>
+    </message>
+    <message>
+        <source>%1: the automatic annotation failed (unknown error)</source>
+        <translation>%1: Die automatische Annotation ist fehlgeschlagen (unbekannter Fehler)</translation>
+    </message>
+    <message>
+        <source>a loose fragment of %1 faces: removed after the merge</source>
+        <translation>ein loses Fragment aus %1 Flächen: nach dem Verschmelzen entfernt</translation>
+    </message>
+    <message>
+        <source>role %1 and category &quot;%2&quot; from %3</source>
+        <translation>Rolle %1 und Kategorie „%2“ aus %3</translation>
+    </message>
+    <message>
+        <source>%1 was not used: %2</source>
+        <translation>%1 wurde nicht verwendet: %2</translation>
+    </message>
+</context>
+<context>
+    <name>zm::doc::DesignSession</name>
+    <message>
+        <source>rigid placement (no segment pairs)</source>
+        <translation>starre Platzierung (keine Segmentpaare)</translation>
     </message>
 </context>
 <context>
@@ -2229,6 +2551,49 @@
     <message>
         <source>code</source>
         <translation>Code</translation>
+    </message>
+</context>
+<context>
+    <name>zm::gui::BatchDock</name>
+    <message>
+        <source>Batch</source>
+        <translation>Stapel</translation>
+    </message>
+    <message>
+        <source>No batch open (File ▸ Open Batch…)</source>
+        <translation>Kein Stapel geöffnet (Datei ▸ Stapel öffnen…)</translation>
+    </message>
+    <message>
+        <source>Sort by %1</source>
+        <translation>Nach %1 sortieren</translation>
+    </message>
+    <message>
+        <source>%1: no batch manifest (batch.json) there</source>
+        <translation>%1: dort gibt es kein Stapel-Manifest (batch.json)</translation>
+    </message>
+    <message>
+        <source>%1: %2 pairs, %3 done, %4 failed, %5 pending</source>
+        <translation>%1: %2 Paare, %3 fertig, %4 fehlgeschlagen, %5 ausstehend</translation>
+    </message>
+    <message>
+        <source>%1
+E %2 · kept %3</source>
+        <translation>%1
+E %2 · erhalten %3</translation>
+    </message>
+    <message>
+        <source>%1
+kernel score %2, coincidence %3, intrusion %4
+Double-click to open it as a project</source>
+        <translation>%1
+Kernel-Wert %2, Koinzidenz %3, Eindringen %4
+Doppelklick öffnet es als Projekt</translation>
+    </message>
+    <message>
+        <source>%1
+%2</source>
+        <translation>%1
+%2</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,17 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>AcceptSuggestionCommand</name>
+    <message>
+        <source>Accept the suggested annotation of %1</source>
+        <translation>接受 %1 的建议标注</translation>
+    </message>
+    <message>
+        <source>Discard the suggested annotation of %1</source>
+        <translation>放弃 %1 的建议标注</translation>
+    </message>
+</context>
+<context>
     <name>AddShapeCommand</name>
     <message>
         <source>Open %1</source>
@@ -519,6 +530,42 @@
         <source>Animal %1: E %2 → %3 (%4)</source>
         <translation>动物 %1：E %2 → %3（%4）</translation>
     </message>
+    <message>
+        <source>Use %1 in the design (on by default)</source>
+        <translation>在设计中使用 %1（默认开启）</translation>
+    </message>
+    <message>
+        <source>Use %1 in the design (off by default)</source>
+        <translation>在设计中使用 %1（默认关闭）</translation>
+    </message>
+    <message>
+        <source>Term parameters</source>
+        <translation>能量项参数</translation>
+    </message>
+    <message>
+        <source>The parameters each energy term declares; a changed value applies to the next evaluation or design</source>
+        <translation>各能量项声明的参数；修改后的值在下一次评估或设计时生效</translation>
+    </message>
+    <message>
+        <source>Let placements without a correspondence compete</source>
+        <translation>让无对应关系的放置参与竞争</translation>
+    </message>
+    <message>
+        <source>Off: the search picks the best correspondence and uses the rest poses and rigid placements only when no correspondence is feasible (Sec. 7.1). On: they compete on energy alone, which often leaves the animal beside or inside the base</source>
+        <translation>关闭：搜索选择最佳对应关系，仅当没有可行的对应关系时才使用静止姿态和刚性放置（第 7.1 节）。开启：它们仅按能量竞争，这常使动物位于基座旁边或内部</translation>
+    </message>
+    <message>
+        <source>Check at least one energy term.</source>
+        <translation>请至少勾选一个能量项。</translation>
+    </message>
+    <message>
+        <source>Quality: %1</source>
+        <translation>质量：%1</translation>
+    </message>
+    <message>
+        <source>Quality: %1.</source>
+        <translation>质量：%1。</translation>
+    </message>
 </context>
 <context>
     <name>DesignSession</name>
@@ -672,6 +719,18 @@
     <message>
         <source>Brush: the faces within the brush size. Fill: one click paints the connected region of the clicked face&apos;s segment</source>
         <translation>画笔：画笔大小范围内的面。填充：单击即绘制所点击面所在分段的连通区域</translation>
+    </message>
+    <message>
+        <source>Suggestion</source>
+        <translation>建议</translation>
+    </message>
+    <message>
+        <source>Show the suggested annotation of the shape (automatic upright, segments, names, labels, salience) to accept or discard; again: back to the segments</source>
+        <translation>显示形状的建议标注（自动直立方向、分段、名称、标签、显著性）以接受或放弃；再次点击：返回分段</translation>
+    </message>
+    <message>
+        <source>Suggestion •</source>
+        <translation>建议 •</translation>
     </message>
 </context>
 <context>
@@ -1360,6 +1419,52 @@
         <source>Over the design result: the curves where the base surface cuts the animal, in red</source>
         <translation>在设计结果上以红色显示基础形状表面切过动物的曲线</translation>
     </message>
+    <message>
+        <source>Open a batch folder (zoomorph batch -o FOLDER)</source>
+        <translation>打开批处理文件夹（zoomorph batch -o 文件夹）</translation>
+    </message>
+    <message>
+        <source>Open batch</source>
+        <translation>打开批处理</translation>
+    </message>
+    <message>
+        <source>Opened the batch %1 (%2 pairs).</source>
+        <translation>已打开批处理 %1（%2 对）。</translation>
+    </message>
+    <message>
+        <source>Open batch pair</source>
+        <translation>打开批处理配对</translation>
+    </message>
+    <message>
+        <source>Opened %1 + %2 with its batch result %3.</source>
+        <translation>已打开 %1 + %2 及其批处理结果 %3。</translation>
+    </message>
+    <message>
+        <source>Automatic annotation</source>
+        <translation>自动标注</translation>
+    </message>
+    <message>
+        <source>%1
+The shape stays as it was: segment and label it by hand, or choose other settings and press Suggest.</source>
+        <translation>%1
+形状保持不变：请手动分段和标注，或选择其他设置后点击“建议”。</translation>
+    </message>
+    <message>
+        <source>Suggested an annotation of %1: accept or discard it in the Labels dock.</source>
+        <translation>已为 %1 建议标注：请在标签面板中接受或放弃。</translation>
+    </message>
+    <message>
+        <source>Open &amp;Batch…</source>
+        <translation>打开批处理(&amp;B)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+B</source>
+        <translation>Ctrl+Shift+B</translation>
+    </message>
+    <message>
+        <source>Annotating %1 automatically (upright, segments, names, labels, salience)…</source>
+        <translation>正在自动标注 %1（直立方向、分段、名称、标签、显著性）…</translation>
+    </message>
 </context>
 <context>
     <name>MonitorDock</name>
@@ -1515,6 +1620,10 @@
     <message>
         <source>Mark %1 of %2 not salient</source>
         <translation>将 %2 的 %1 标记为不显著</translation>
+    </message>
+    <message>
+        <source>Accept the suggested annotation of %1</source>
+        <translation>接受 %1 的建议标注</translation>
     </message>
 </context>
 <context>
@@ -1707,6 +1816,168 @@
     </message>
 </context>
 <context>
+    <name>SuggestionPanel</name>
+    <message>
+        <source>as base</source>
+        <translation>作为基座</translation>
+    </message>
+    <message>
+        <source>as animal</source>
+        <translation>作为动物</translation>
+    </message>
+    <message>
+        <source>Annotate the shape as a base (VDR labels from labelled bases) or as an animal (skeleton, skinning weights, salient head)</source>
+        <translation>将形状标注为基座（来自已标注基座的 VDR 标签）或动物（骨架、蒙皮权重、显著的头部）</translation>
+    </message>
+    <message>
+        <source>Category (chair, table, ...): the VDR labels come from the labelled bases of this category; empty: from every labelled base</source>
+        <translation>类别（chair、table 等）：VDR 标签来自该类别的已标注基座；留空：来自所有已标注基座</translation>
+    </message>
+    <message>
+        <source>Suggest</source>
+        <translation>建议</translation>
+    </message>
+    <message>
+        <source>Run the automatic annotation (upright, segmentation, names, labels, salience, skeleton)</source>
+        <translation>运行自动标注（直立方向、分段、名称、标签、显著性、骨架）</translation>
+    </message>
+    <message>
+        <source>Keep the segmentation</source>
+        <translation>保留分段</translation>
+    </message>
+    <message>
+        <source>Name and label the current segments instead of segmenting the shape anew</source>
+        <translation>为现有分段命名和标注，而不重新分段</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>编号</translation>
+    </message>
+    <message>
+        <source>Suggested name</source>
+        <translation>建议名称</translation>
+    </message>
+    <message>
+        <source>VDR label</source>
+        <translation>VDR 标签</translation>
+    </message>
+    <message>
+        <source>Salient</source>
+        <translation>显著</translation>
+    </message>
+    <message>
+        <source>Saliency</source>
+        <translation>显著度</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>面积</translation>
+    </message>
+    <message>
+        <source>Mean mesh saliency of the segment (Lee et al. 2005), 0 to 1: how much its curvature stands out from its surroundings</source>
+        <translation>该分段的平均网格显著度（Lee 等，2005），0 到 1：其曲率相对周围的突出程度</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>接受</translation>
+    </message>
+    <message>
+        <source>Replace the shape&apos;s segments and labels with the suggestion (one undo step); edit them in the segment table afterwards</source>
+        <translation>用建议替换形状的分段和标签（一步撤销）；之后可在分段表中编辑</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>放弃</translation>
+    </message>
+    <message>
+        <source>Starting the automatic annotation…</source>
+        <translation>正在启动自动标注…</translation>
+    </message>
+    <message>
+        <source>Annotating %1…</source>
+        <translation>正在标注 %1…</translation>
+    </message>
+    <message>
+        <source>No suggestion for %1: &quot;Suggest&quot; runs the automatic annotation.</source>
+        <translation>%1 没有建议：“建议”将运行自动标注。</translation>
+    </message>
+    <message>
+        <source>Up %1 (estimated, confidence %2)</source>
+        <translation>向上 %1（估计，置信度 %2）</translation>
+    </message>
+    <message>
+        <source>Up %1 (given)</source>
+        <translation>向上 %1（给定）</translation>
+    </message>
+    <message>
+        <source>%1 segments as the %2, named from the %3</source>
+        <translation>%1 个分段，作为%2，按%3命名</translation>
+    </message>
+    <message>
+        <source>animal</source>
+        <translation>动物</translation>
+    </message>
+    <message>
+        <source>base</source>
+        <translation>基座</translation>
+    </message>
+    <message>
+        <source>skeleton</source>
+        <translation>骨架</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <source>VDR labels from %1 labelled base(s), %2 face overrides</source>
+        <translation>VDR 标签来自 %1 个已标注基座，%2 个面覆盖</translation>
+    </message>
+    <message>
+        <source>Salient: %1 (highest mesh saliency; no head found)</source>
+        <translation>显著：%1（网格显著度最高；未找到头部）</translation>
+    </message>
+    <message>
+        <source>Salient: %1</source>
+        <translation>显著：%1</translation>
+    </message>
+    <message>
+        <source>Skeleton of %1 joints with bone-heat weights</source>
+        <translation>含 %1 个关节的骨架及骨热权重</translation>
+    </message>
+    <message>
+        <source>Deformer: free-form lattice (no skeleton)</source>
+        <translation>变形器：自由变形晶格（无骨架）</translation>
+    </message>
+    <message>
+        <source>restricted</source>
+        <translation>受限</translation>
+    </message>
+    <message>
+        <source>free</source>
+        <translation>自由</translation>
+    </message>
+    <message>
+        <source>salient</source>
+        <translation>显著</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1%</translation>
+    </message>
+</context>
+<context>
+    <name>TermParameterPanel</name>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+</context>
+<context>
     <name>VdrLabel</name>
     <message>
         <source>expected &quot;free&quot; or &quot;restricted&quot;</source>
@@ -1783,43 +2054,43 @@
     </message>
     <message>
         <source>Animal deformation</source>
-        <translation>动物变形</translation>
+        <translation type="vanished">动物变形</translation>
     </message>
     <message>
         <source>How far the animal is bent away from its rest shape (E_df^a, Eq. 3)</source>
-        <translation>动物偏离其静止形状的程度（E_df^a，式 3）</translation>
+        <translation type="vanished">动物偏离其静止形状的程度（E_df^a，式 3）</translation>
     </message>
     <message>
         <source>Base deformation</source>
-        <translation>基座变形</translation>
+        <translation type="vanished">基座变形</translation>
     </message>
     <message>
         <source>How much the base is scaled away from its design (E_df^b, Eq. 4)</source>
-        <translation>基座相对其原始设计的缩放程度（E_df^b，式 4）</translation>
+        <translation type="vanished">基座相对其原始设计的缩放程度（E_df^b，式 4）</translation>
     </message>
     <message>
         <source>Registration</source>
-        <translation>配准</translation>
+        <translation type="vanished">配准</translation>
     </message>
     <message>
         <source>How well the animal&apos;s surface follows the base&apos;s functional zones (E_reg, Eq. 5)</source>
-        <translation>动物表面贴合基座功能区域的程度（E_reg，式 5）</translation>
+        <translation type="vanished">动物表面贴合基座功能区域的程度（E_reg，式 5）</translation>
     </message>
     <message>
         <source>Visual salience</source>
-        <translation>视觉显著性</translation>
+        <translation type="vanished">视觉显著性</translation>
     </message>
     <message>
         <source>How much of the animal&apos;s salient parts stays visible (E_vs, Eq. 6)</source>
-        <translation>动物显著部位保持可见的程度（E_vs，式 6）</translation>
+        <translation type="vanished">动物显著部位保持可见的程度（E_vs，式 6）</translation>
     </message>
     <message>
         <source>Gash</source>
-        <translation>切口</translation>
+        <translation type="vanished">切口</translation>
     </message>
     <message>
         <source>Penalty for cuts through the animal where base parts leave it (E_gash, Eq. 7)</source>
-        <translation>基座部件穿出动物处造成切口的惩罚（E_gash，式 7）</translation>
+        <translation type="vanished">基座部件穿出动物处造成切口的惩罚（E_gash，式 7）</translation>
     </message>
     <message>
         <source>Binding the deformer and the energy terms…</source>
@@ -1983,11 +2254,11 @@
     </message>
     <message>
         <source>Attachment</source>
-        <translation>连接</translation>
+        <translation type="vanished">连接</translation>
     </message>
     <message>
         <source>Keeps the animal attached to the base so the merged object is one piece</source>
-        <translation>使动物与基础形状保持连接，让合并后的物体成为一个整体</translation>
+        <translation type="vanished">使动物与基础形状保持连接，让合并后的物体成为一个整体</translation>
     </message>
     <message>
         <source>Refining%4: generation %1 of at most %2, E = %3</source>
@@ -2008,6 +2279,57 @@
     <message>
         <source>expected finite numbers</source>
         <translation>应为有限数字</translation>
+    </message>
+    <message>
+        <source>Finding the skeleton (mean curvature flow)…</source>
+        <translation>正在求骨架（平均曲率流）…</translation>
+    </message>
+    <message>
+        <source>Estimating the upright…</source>
+        <translation>正在估计直立方向…</translation>
+    </message>
+    <message>
+        <source>Segmenting (shape diameter function)…</source>
+        <translation>正在分段（形状直径函数）…</translation>
+    </message>
+    <message>
+        <source>Naming the segments, suggesting labels and salience…</source>
+        <translation>正在命名分段、建议标签和显著性…</translation>
+    </message>
+    <message>
+        <source>Computing the skinning weights (bone heat)…</source>
+        <translation>正在计算蒙皮权重（骨热）…</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>%1: the automatic annotation failed (%2)</source>
+        <translation>%1：自动标注失败（%2）</translation>
+    </message>
+    <message>
+        <source>%1: the automatic annotation failed (unknown error)</source>
+        <translation>%1：自动标注失败（未知错误）</translation>
+    </message>
+    <message>
+        <source>a loose fragment of %1 faces: removed after the merge</source>
+        <translation>一个包含 %1 个面的游离碎片：合并后已移除</translation>
+    </message>
+    <message>
+        <source>role %1 and category &quot;%2&quot; from %3</source>
+        <translation>角色 %1 和类别“%2”来自 %3</translation>
+    </message>
+    <message>
+        <source>%1 was not used: %2</source>
+        <translation>%1 未被使用：%2</translation>
+    </message>
+</context>
+<context>
+    <name>zm::doc::DesignSession</name>
+    <message>
+        <source>rigid placement (no segment pairs)</source>
+        <translation>刚性放置（无分段配对）</translation>
     </message>
 </context>
 <context>
@@ -2220,6 +2542,49 @@
     <message>
         <source>code</source>
         <translation>代码</translation>
+    </message>
+</context>
+<context>
+    <name>zm::gui::BatchDock</name>
+    <message>
+        <source>Batch</source>
+        <translation>批处理</translation>
+    </message>
+    <message>
+        <source>No batch open (File ▸ Open Batch…)</source>
+        <translation>未打开批处理（文件 ▸ 打开批处理…）</translation>
+    </message>
+    <message>
+        <source>Sort by %1</source>
+        <translation>按 %1 排序</translation>
+    </message>
+    <message>
+        <source>%1: no batch manifest (batch.json) there</source>
+        <translation>%1：那里没有批处理清单（batch.json）</translation>
+    </message>
+    <message>
+        <source>%1: %2 pairs, %3 done, %4 failed, %5 pending</source>
+        <translation>%1：%2 对，%3 完成，%4 失败，%5 待处理</translation>
+    </message>
+    <message>
+        <source>%1
+E %2 · kept %3</source>
+        <translation>%1
+E %2 · 保留 %3</translation>
+    </message>
+    <message>
+        <source>%1
+kernel score %2, coincidence %3, intrusion %4
+Double-click to open it as a project</source>
+        <translation>%1
+核分数 %2，重合 %3，侵入 %4
+双击以项目方式打开</translation>
+    </message>
+    <message>
+        <source>%1
+%2</source>
+        <translation>%1
+%2</translation>
     </message>
 </context>
 <context>
