@@ -122,13 +122,13 @@ void SuggestionPanel::setShapeId(const QString& id) {
     refresh();
 }
 
-bool SuggestionPanel::isRunning() const { return job_->isRunning(); }
+bool SuggestionPanel::isRunning() const { return job_->isRunning() || !waiting_.empty(); }
 
 void SuggestionPanel::cancel() { job_->cancel(); }
 
 bool SuggestionPanel::suggest(const QString& id, bool keepSegmentation, bool useShapeDefaults) {
     const doc::ProjectShape* p = doc_->findShape(id);
-    if (!p || job_->isRunning()) return false;
+    if (!p || isRunning()) return false;  // the button is disabled meanwhile
     doc::AnnotationRequest r;
     r.shapeId = id;
     r.file = p->source.isLibrary() ? p->source.name : p->source.path;
@@ -145,7 +145,12 @@ bool SuggestionPanel::suggest(const QString& id, bool keepSegmentation, bool use
 }
 
 bool SuggestionPanel::start(doc::AnnotationRequest r) {
-    if (!doc_->findShape(r.shapeId) || job_->isRunning()) return false;
+    if (!doc_->findShape(r.shapeId)) return false;
+    if (job_->isRunning()) {
+        waiting_.push_back(std::make_shared<doc::AnnotationRequest>(std::move(r)));
+        refresh();
+        return true;
+    }
     if (r.shapeId != shapeId_) setShapeId(r.shapeId);
     // The controls show what this run does (Import mesh decides them itself).
     role_->setCurrentIndex(std::max(0, role_->findData(int(r.role))));
@@ -166,6 +171,12 @@ void SuggestionPanel::finish(const doc::AnnotationResult& r) {
     }
     refresh();
     emit runFinished();
+    // The next waiting import (a shape closed meanwhile is skipped).
+    while (!job_->isRunning() && !waiting_.empty()) {
+        const std::shared_ptr<doc::AnnotationRequest> next = waiting_.front();
+        waiting_.pop_front();
+        start(std::move(*next));
+    }
 }
 
 void SuggestionPanel::refresh() {
@@ -173,7 +184,7 @@ void SuggestionPanel::refresh() {
     const bool running = job_->isRunning() && job_->shapeId() == shapeId_;
     const doc::AnnotationSuggestion* g = doc_->suggestion(shapeId_);
     setEnabled(s != nullptr);
-    suggest_->setEnabled(s && !job_->isRunning());
+    suggest_->setEnabled(s && !isRunning());
     progress_->setVisible(running);
     cancel_->setVisible(running);
     accept_->setEnabled(g != nullptr);

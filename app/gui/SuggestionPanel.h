@@ -12,6 +12,9 @@
 // open sheet, ...) ends with `failed` carrying the message that names the file.
 #include <QWidget>
 
+#include <deque>
+#include <memory>
+
 class QCheckBox;
 class QComboBox;
 class QLabel;
@@ -42,9 +45,13 @@ public:
     /// segmentation choice (the shape's own role and category unless `useShapeDefaults`
     /// is false). False when a run is in progress or `id` names no shape.
     bool suggest(const QString& id, bool keepSegmentation = false, bool useShapeDefaults = true);
-    /// Starts the annotation as requested (Import mesh: with the manifest's up axis).
+    /// Starts the annotation as requested (Import mesh: with the manifest's up axis); while
+    /// another one runs it waits in a queue (several meshes imported at once). False when
+    /// the request names no shape.
     bool start(doc::AnnotationRequest request);
+    /// A run is in progress or waiting.
     bool isRunning() const;
+    /// Cancels the run in progress (waiting ones follow).
     void cancel();
 
     QTableWidget* table() const { return table_; }
@@ -69,6 +76,7 @@ private:
 
     doc::ProjectDocument* doc_;
     doc::AnnotationJob* job_;
+    std::deque<std::shared_ptr<doc::AnnotationRequest>> waiting_;
     QString shapeId_;
     QComboBox* role_;
     QComboBox* category_;

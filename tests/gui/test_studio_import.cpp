@@ -7,6 +7,7 @@
 //    replaces the shape's segments and labels as one undo step, Undo brings back the shape
 //    as imported and the suggestion, Redo accepts again;
 //  * Cancel stops a running annotation: no suggestion, no message, the shape unchanged;
+//  * two meshes imported in a row both get their suggestion (the second one waits);
 //  * a mesh the annotation cannot handle (an open sheet: its shape diameter is undefined)
 //    gives a message naming the file, and the shape stays as imported;
 //  * a raw benchmark horse (shared data; role from the folder's manifest.csv) gets a
@@ -194,6 +195,18 @@ private slots:
         QVERIFY(errorBoxes(w_.get()).isEmpty());
         QCOMPARE(doc()->shape(id)->segmentIds().size(), std::size_t(1));
         QVERIFY(panel()->suggestButton()->isEnabled());
+    }
+
+    void twoImportsInARowBothGetASuggestion() {
+        // The second import's annotation waits for the first one's (one worker).
+        const QString a = import(rawMesh("stool", QStringLiteral("raw-stool.off")));
+        const QString b = import(rawMesh("vase", QStringLiteral("raw-vase.off")));
+        QVERIFY(!a.isEmpty() && !b.isEmpty() && a != b);
+        QVERIFY(panel()->isRunning());
+        QTRY_VERIFY_WITH_TIMEOUT(!panel()->isRunning(), 120000);
+        QVERIFY2(errorBoxes(w_.get()).isEmpty(), qPrintable(w_->lastError()));
+        QVERIFY(doc()->suggestion(a));
+        QVERIFY(doc()->suggestion(b));
     }
 
     void aMeshTheAnnotationCannotHandleGivesAMessage() {
