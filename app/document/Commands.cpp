@@ -329,6 +329,7 @@ AcceptSuggestionCommand::AcceptSuggestionCommand(ProjectDocument* doc, const QSt
         oldSegments_ = p->shape->faceSegments;
         oldAnnotations_ = p->shape->annotations;
         oldEdited_ = p->segmentationEdited;
+        oldDeformerEdited_ = p->deformerEdited;
     }
     const QString name = shapeName(doc, shapeId);
     setText(accept ? tr("Accept the suggested annotation of %1").arg(name) : tr("Discard the suggested annotation of %1").arg(name));
@@ -340,8 +341,9 @@ void AcceptSuggestionCommand::redo() {
     if (accept_) {
         p->shape->faceSegments = suggestion_->faceSegments;
         p->shape->annotations = suggestion_->annotations;
-        // The project file must keep the suggested segmentation: the mesh file has none.
+        // The project file must keep the suggested segmentation and rig: the mesh file has none.
         p->segmentationEdited = true;
+        p->deformerEdited = suggestion_->annotations.lbs.has_value() || suggestion_->annotations.ffd.has_value();
     }
     DocumentEditor::setSuggestion(doc_, shapeId_, nullptr);
     if (accept_) DocumentEditor::segmentationEdited(doc_, shapeId_);
@@ -354,6 +356,7 @@ void AcceptSuggestionCommand::undo() {
         p->shape->faceSegments = oldSegments_;
         p->shape->annotations = oldAnnotations_;
         p->segmentationEdited = oldEdited_;
+        p->deformerEdited = oldDeformerEdited_;
     }
     DocumentEditor::setSuggestion(doc_, shapeId_, suggestion_);
     if (accept_) DocumentEditor::segmentationEdited(doc_, shapeId_);

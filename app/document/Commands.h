@@ -173,6 +173,7 @@ private:
     std::vector<int> oldSegments_;
     ShapeAnnotations oldAnnotations_;
     bool oldEdited_ = false;
+    bool oldDeformerEdited_ = false;
 };
 
 }  // namespace zm::doc

@@ -37,6 +37,9 @@ struct ProjectShape {
     ShapeSource source;
     std::shared_ptr<zm::Shape> shape;   ///< edited only through commands
     bool segmentationEdited = false;    ///< faces were painted: the project stores faceSegments
+    /// The deformer (skeleton + weights, or an FFD lattice) came from an accepted suggestion,
+    /// not from the mesh's sidecars: the project stores it.
+    bool deformerEdited = false;
 };
 
 /// Everything a project file holds (and what setContents replaces the document with).

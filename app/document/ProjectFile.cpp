@@ -33,6 +33,34 @@ QString zoneText(VdrLabel::Zone z) {
     return z == VdrLabel::Zone::Restricted ? QStringLiteral("restricted") : QStringLiteral("free");
 }
 
+QString encodeVertices(const std::vector<Vec3>& v);
+
+/// An accepted suggestion's deformer (the mesh file has no sidecar for it): the skeleton's
+/// joints (base64 float64) and bones, the weights (vertices × bones, base64 float64,
+/// column-major), or the FFD lattice size.
+QJsonObject deformerToJson(const ShapeAnnotations& a) {
+    QJsonObject d;
+    if (a.lbs) {
+        d.insert(QStringLiteral("kind"), QStringLiteral("lbs"));
+        d.insert(QStringLiteral("jointCount"), a.lbs->skeleton.jointCount());
+        d.insert(QStringLiteral("joints"), encodeVertices(a.lbs->skeleton.joints));
+        QJsonArray bones;
+        for (const Bone& b : a.lbs->skeleton.bones) bones.append(QJsonArray{b.parent, b.child});
+        d.insert(QStringLiteral("bones"), bones);
+        const SkinningWeights& w = a.lbs->weights;
+        d.insert(QStringLiteral("weightRows"), static_cast<int>(w.rows()));
+        d.insert(QStringLiteral("weightCols"), static_cast<int>(w.cols()));
+        QByteArray bytes(static_cast<qsizetype>(w.size()) * static_cast<qsizetype>(sizeof(double)), Qt::Uninitialized);
+        auto* out = reinterpret_cast<uchar*>(bytes.data());
+        for (Eigen::Index i = 0; i < w.size(); ++i, out += sizeof(double)) qToLittleEndian<double>(w.data()[i], out);
+        d.insert(QStringLiteral("weights"), QString::fromLatin1(bytes.toBase64()));
+    } else if (a.ffd) {
+        d.insert(QStringLiteral("kind"), QStringLiteral("ffd"));
+        d.insert(QStringLiteral("lattice"), QJsonArray{a.ffd->nx, a.ffd->ny, a.ffd->nz});
+    }
+    return d;
+}
+
 QJsonObject shapeToJson(const ProjectShape& p, const QString& projectDir) {
     const zm::Shape& s = *p.shape;
     QJsonObject o;
@@ -78,6 +106,7 @@ QJsonObject shapeToJson(const ProjectShape& p, const QString& projectDir) {
         for (int seg : s.faceSegments) faces.append(seg);
         o.insert(QStringLiteral("faceSegments"), faces);
     }
+    if (p.deformerEdited) o.insert(QStringLiteral("deformer"), deformerToJson(s.annotations));
     return o;
 }
 
@@ -248,6 +277,67 @@ private:
 QString at(const QString& path, const QString& key) { return path.isEmpty() ? key : path + QLatin1Char('.') + key; }
 QString at(const QString& path, qsizetype index) { return path + QStringLiteral("[%1]").arg(index); }
 
+/// Reads deformerToJson's object into shape.annotations (sizes checked against the mesh).
+void deformerFromJson(const Reader& r, const QJsonObject& d, const QString& path, zm::Shape& shape) {
+    const QString kind = r.string(d.value(QStringLiteral("kind")), at(path, QStringLiteral("kind")));
+    if (kind == QLatin1String("ffd")) {
+        const QString lp = at(path, QStringLiteral("lattice"));
+        const QJsonArray l = r.array(d.value(QStringLiteral("lattice")), lp);
+        if (l.size() != 3) r.fail(lp, tr("expected three lattice sizes"));
+        FfdDeformerSpec ffd;
+        int* n[3] = {&ffd.nx, &ffd.ny, &ffd.nz};
+        for (int k = 0; k < 3; ++k) {
+            *n[k] = r.integer(l.at(k), at(lp, k));
+            if (*n[k] < 2 || *n[k] > 64) r.fail(at(lp, k), tr("expected a lattice size from 2 to 64"));
+        }
+        shape.annotations.ffd = ffd;
+        shape.annotations.lbs.reset();
+        return;
+    }
+    if (kind != QLatin1String("lbs")) r.fail(at(path, QStringLiteral("kind")), tr("expected \"lbs\" or \"ffd\""));
+    LbsDeformerSpec lbs;
+    const int nj = r.integer(d.value(QStringLiteral("jointCount")), at(path, QStringLiteral("jointCount")));
+    if (nj < 2 || nj > 100000) r.fail(at(path, QStringLiteral("jointCount")), tr("expected 2 to 100000 joints"));
+    const QByteArray jb = r.binary(d.value(QStringLiteral("joints")), at(path, QStringLiteral("joints")),
+                                   static_cast<qsizetype>(nj) * 3 * static_cast<qsizetype>(sizeof(double)));
+    const auto* jin = reinterpret_cast<const uchar*>(jb.constData());
+    lbs.skeleton.joints.resize(static_cast<std::size_t>(nj));
+    for (int j = 0; j < nj; ++j)
+        for (int k = 0; k < 3; ++k, jin += sizeof(double)) {
+            const double x = qFromLittleEndian<double>(jin);
+            if (!std::isfinite(x)) r.fail(at(path, QStringLiteral("joints")), tr("joint %1 is not finite").arg(j));
+            lbs.skeleton.joints[static_cast<std::size_t>(j)][k] = x;
+        }
+    const QString bp = at(path, QStringLiteral("bones"));
+    const QJsonArray bones = r.array(d.value(QStringLiteral("bones")), bp);
+    if (bones.isEmpty()) r.fail(bp, tr("expected at least one bone"));
+    for (qsizetype i = 0; i < bones.size(); ++i) {
+        const QJsonArray b = r.array(bones.at(i), at(bp, i));
+        if (b.size() != 2) r.fail(at(bp, i), tr("expected [parent, child]"));
+        Bone bone{r.integer(b.at(0), at(at(bp, i), qsizetype(0))), r.integer(b.at(1), at(at(bp, i), qsizetype(1)))};
+        if (bone.parent < 0 || bone.parent >= nj || bone.child < 0 || bone.child >= nj || bone.parent == bone.child)
+            r.fail(at(bp, i), tr("joins joints %1 and %2 (the skeleton has %3)").arg(bone.parent).arg(bone.child).arg(nj));
+        lbs.skeleton.bones.push_back(bone);
+    }
+    const int rows = r.integer(d.value(QStringLiteral("weightRows")), at(path, QStringLiteral("weightRows")));
+    const int cols = r.integer(d.value(QStringLiteral("weightCols")), at(path, QStringLiteral("weightCols")));
+    if (rows != shape.mesh.vertexCount() || cols != lbs.skeleton.boneCount())
+        r.fail(at(path, QStringLiteral("weights")), tr("are %1 × %2 but the mesh has %3 vertices and the skeleton %4 bones "
+                                                       "(did the mesh file change?)")
+                                                        .arg(rows).arg(cols).arg(shape.mesh.vertexCount()).arg(lbs.skeleton.boneCount()));
+    const QByteArray wb = r.binary(d.value(QStringLiteral("weights")), at(path, QStringLiteral("weights")),
+                                   static_cast<qsizetype>(rows) * cols * static_cast<qsizetype>(sizeof(double)));
+    lbs.weights.resize(rows, cols);
+    const auto* win = reinterpret_cast<const uchar*>(wb.constData());
+    for (Eigen::Index i = 0; i < lbs.weights.size(); ++i, win += sizeof(double)) {
+        const double x = qFromLittleEndian<double>(win);
+        if (!std::isfinite(x)) r.fail(at(path, QStringLiteral("weights")), tr("weight %1 is not finite").arg(i));
+        lbs.weights.data()[i] = x;
+    }
+    shape.annotations.lbs = std::move(lbs);
+    shape.annotations.ffd.reset();
+}
+
 ProjectShape shapeFromJson(const Reader& r, const QJsonObject& o, const QString& path, const QString& projectDir,
                            const ShapeResolver& resolver) {
     ProjectShape p;
@@ -355,6 +445,11 @@ ProjectShape shapeFromJson(const Reader& r, const QJsonObject& o, const QString&
             overrides[face] = ov;
         }
         shape.annotations.faceOverrides = std::move(overrides);
+    }
+    if (o.contains(QStringLiteral("deformer"))) {
+        deformerFromJson(r, r.object(o.value(QStringLiteral("deformer")), at(path, QStringLiteral("deformer"))),
+                         at(path, QStringLiteral("deformer")), shape);
+        p.deformerEdited = true;
     }
     p.shape = std::make_shared<zm::Shape>(std::move(shape));
     return p;

@@ -11,13 +11,15 @@
 //  * a mesh the annotation cannot handle (an open sheet: its shape diameter is undefined)
 //    gives a message naming the file, and the shape stays as imported;
 //  * a raw benchmark horse (shared data; role from the folder's manifest.csv) gets a
-//    skeleton, leg names and a salient head, and accepting it makes it the animal.
+//    skeleton, leg names and a salient head, and accepting it makes it the animal; a saved
+//    and reopened project keeps its skeleton and weights.
 #include "gui/LabelsDock.h"
 #include "gui/MainWindow.h"
 #include "gui/SegmentTableModel.h"
 #include "gui/SuggestionPanel.h"
 
 #include "document/ProjectDocument.h"
+#include "document/ProjectFile.h"
 #include "document/ShapeCatalog.h"
 #include "io/MeshIO.h"
 #include "library/DefaultLibrary.h"
@@ -273,6 +275,24 @@ private slots:
         for (const auto& [sid, info] : s->annotations.segments) salient += info.salient;
         QVERIFY(salient >= 1);
         QCOMPARE(doc()->animalId(), id);
+        // Saved and reopened: the accepted skeleton and weights come back (the mesh file
+        // has no .tgf / .dmat sidecars), so the animal can be designed from the project.
+        const QString project = tmp_.filePath(QStringLiteral("horse.zoomorph"));
+        doc::saveProject(doc()->contents(), project);
+        const doc::ProjectContents back = doc::loadProject(project);
+        const doc::ProjectShape* reopened = nullptr;
+        for (const doc::ProjectShape& p : back.shapes)
+            if (p.id == id) reopened = &p;
+        QVERIFY(reopened && reopened->deformerEdited);
+        const auto& lbs = reopened->shape->annotations.lbs;
+        QVERIFY(lbs);
+        QCOMPARE(lbs->skeleton.jointCount(), s->annotations.lbs->skeleton.jointCount());
+        QVERIFY(lbs->skeleton.joints == s->annotations.lbs->skeleton.joints);
+        QVERIFY(lbs->weights == s->annotations.lbs->weights);
+        QVERIFY(reopened->shape->faceSegments == s->faceSegments);
+        // Undo restores the shape as imported, without a stored deformer.
+        doc()->undoStack()->undo();
+        QVERIFY(!doc()->findShape(id)->deformerEdited);
     }
 };
 
