@@ -2333,6 +2333,46 @@ Die Form bleibt, wie sie war: Segmentieren und beschriften Sie sie von Hand, ode
         <source>%1 was not used: %2</source>
         <translation>%1 wurde nicht verwendet: %2</translation>
     </message>
+    <message>
+        <source>expected three lattice sizes</source>
+        <translation>drei Gittergrößen erwartet</translation>
+    </message>
+    <message>
+        <source>expected a lattice size from 2 to 64</source>
+        <translation>eine Gittergröße von 2 bis 64 erwartet</translation>
+    </message>
+    <message>
+        <source>expected &quot;lbs&quot; or &quot;ffd&quot;</source>
+        <translation>„lbs“ oder „ffd“ erwartet</translation>
+    </message>
+    <message>
+        <source>expected 2 to 100000 joints</source>
+        <translation>2 bis 100000 Gelenke erwartet</translation>
+    </message>
+    <message>
+        <source>joint %1 is not finite</source>
+        <translation>Gelenk %1 ist nicht endlich</translation>
+    </message>
+    <message>
+        <source>expected at least one bone</source>
+        <translation>mindestens ein Knochen erwartet</translation>
+    </message>
+    <message>
+        <source>expected [parent, child]</source>
+        <translation>[Eltern, Kind] erwartet</translation>
+    </message>
+    <message>
+        <source>joins joints %1 and %2 (the skeleton has %3)</source>
+        <translation>verbindet die Gelenke %1 und %2 (das Skelett hat %3)</translation>
+    </message>
+    <message>
+        <source>are %1 × %2 but the mesh has %3 vertices and the skeleton %4 bones (did the mesh file change?)</source>
+        <translation>sind %1 × %2, aber das Netz hat %3 Ecken und das Skelett %4 Knochen (wurde die Netzdatei geändert?)</translation>
+    </message>
+    <message>
+        <source>weight %1 is not finite</source>
+        <translation>Gewicht %1 ist nicht endlich</translation>
+    </message>
 </context>
 <context>
     <name>zm::doc::DesignSession</name>

@@ -2324,6 +2324,46 @@ The shape stays as it was: segment and label it by hand, or choose other setting
         <source>%1 was not used: %2</source>
         <translation>%1 未被使用：%2</translation>
     </message>
+    <message>
+        <source>expected three lattice sizes</source>
+        <translation>应为三个晶格尺寸</translation>
+    </message>
+    <message>
+        <source>expected a lattice size from 2 to 64</source>
+        <translation>晶格尺寸应为 2 到 64</translation>
+    </message>
+    <message>
+        <source>expected &quot;lbs&quot; or &quot;ffd&quot;</source>
+        <translation>应为“lbs”或“ffd”</translation>
+    </message>
+    <message>
+        <source>expected 2 to 100000 joints</source>
+        <translation>关节数应为 2 到 100000</translation>
+    </message>
+    <message>
+        <source>joint %1 is not finite</source>
+        <translation>关节 %1 不是有限值</translation>
+    </message>
+    <message>
+        <source>expected at least one bone</source>
+        <translation>应至少有一根骨骼</translation>
+    </message>
+    <message>
+        <source>expected [parent, child]</source>
+        <translation>应为 [父, 子]</translation>
+    </message>
+    <message>
+        <source>joins joints %1 and %2 (the skeleton has %3)</source>
+        <translation>连接关节 %1 和 %2（骨架有 %3 个）</translation>
+    </message>
+    <message>
+        <source>are %1 × %2 but the mesh has %3 vertices and the skeleton %4 bones (did the mesh file change?)</source>
+        <translation>为 %1 × %2，但网格有 %3 个顶点、骨架有 %4 根骨骼（网格文件是否已更改？）</translation>
+    </message>
+    <message>
+        <source>weight %1 is not finite</source>
+        <translation>权重 %1 不是有限值</translation>
+    </message>
 </context>
 <context>
     <name>zm::doc::DesignSession</name>
