@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QSet>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <map>
@@ -171,12 +172,16 @@ void SuggestionPanel::finish(const doc::AnnotationResult& r) {
     }
     refresh();
     emit runFinished();
-    // The next waiting import (a shape closed meanwhile is skipped).
-    while (!job_->isRunning() && !waiting_.empty()) {
-        const std::shared_ptr<doc::AnnotationRequest> next = waiting_.front();
-        waiting_.pop_front();
-        start(std::move(*next));
-    }
+    // The next waiting import (a shape closed meanwhile is skipped), from the event loop:
+    // starting a run replaces the job's watcher, which may be the one emitting right now.
+    if (!waiting_.empty())
+        QTimer::singleShot(0, this, [this] {
+            while (!job_->isRunning() && !waiting_.empty()) {
+                const std::shared_ptr<doc::AnnotationRequest> next = waiting_.front();
+                waiting_.pop_front();
+                start(std::move(*next));
+            }
+        });
 }
 
 void SuggestionPanel::refresh() {
