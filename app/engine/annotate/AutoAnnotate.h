@@ -18,7 +18,8 @@
 //     and the upright position (SegmentNaming.h: "leg-front-left", "seat", ...).
 //     Suggestions, written into the annotations and listed in the report for the user to
 //     accept or edit: animals get their head segment marked salient (the paper's
-//     salience, Section 6.3, is usually the face; the head is found on the skeleton);
+//     salience, Section 6.3, is usually the face; the head is found on the skeleton), or,
+//     without a head, the segment of the highest mean mesh saliency (MeshSaliency.h);
 //     bases get VDR labels transferred by segment role from `labelReferences`
 //     (LabelTransfer.h; the CLI passes the default library's bases).
 // For animals the skeleton is computed before the upright, whose legs cue uses its ends.
@@ -35,6 +36,9 @@
 #include "annotate/UprightEstimate.h"
 #include "shape/Shape.h"
 
+#include <atomic>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,7 +48,7 @@ namespace zm {
 struct AnnotateOptions {
     std::optional<ShapeRole> role;  ///< unset: the shape's annotations.role
     std::optional<UpAxis> up;       ///< unset: estimated
-    bool segment = true;            ///< false: keep the shape's segmentation
+    bool segment = true;            ///< false: keep the shape's segmentation (then named and suggested if it has no names yet)
     bool rig = true;                ///< skeleton + weights for animals
     cgal::SdfOptions sdf;
     double minSegmentArea = 0.005;  ///< fraction of the surface area
@@ -55,7 +59,18 @@ struct AnnotateOptions {
     int proxyFaces = 100000;
     bool name = true;                      ///< name the segments (else "part-K")
     bool suggest = true;                   ///< salience (animals) and VDR labels (bases)
-    std::vector<const Shape*> labelReferences;  ///< labelled bases for label transfer
+    /// Animals: mesh saliency per segment (MeshSaliency.h; a fraction of a second), reported,
+    /// and the most salient segment suggested salient when no head was found.
+    bool saliency = true;
+    std::vector<const Shape*> labelReferences;  ///< labelled bases for label transfer (DefaultLabelReferences.h)
+    /// Called before each step — "skeleton", "upright", "segmentation", "names", "weights" —
+    /// with a rough fraction of the work done (segmentation is most of it), on the calling
+    /// thread: the studio shows it while an import is annotated.
+    std::function<void(const std::string& step, double fraction)> progress;
+    /// Polled between the steps (CGAL's SDF and flow cannot be interrupted inside): once
+    /// true, annotateShape throws CancelledError and `shape` is left part-annotated, so
+    /// annotate a copy when a cancel must leave the original as it was.
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 struct AnnotateReport {
@@ -74,6 +89,8 @@ struct AnnotateReport {
     double proxySeconds = 0;         ///< decimation + transfer back
     std::string namingMethod;        ///< "skeleton", "position" or empty (not named)
     std::vector<std::string> salientSuggested;  ///< names of segments suggested salient
+    bool salientByMeshSaliency = false;  ///< chosen by mesh saliency (no head found), not as the head
+    std::map<int, double> segmentSaliency;  ///< animals: area-weighted mean mesh saliency per segment, 0..1
     LabelTransferReport labels;      ///< bases: the transferred VDR labels
     std::vector<std::string> messages;
 };
