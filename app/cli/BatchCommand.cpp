@@ -144,6 +144,15 @@ BatchOptions optionsFor(const Invocation& in, const std::string& source, int des
 #ifdef ZM_HAVE_MPI
 int runMpiBatch(const Invocation& in) {
     MpiSession session;
+    // mpirun's default binding (to one core per rank for -n 1 and 2) pins each rank's designs to
+    // one core: measured, 6 pairs took 45.0 s with -n 2 and 32.0 s with --bind-to none
+    // (docs/benchmarks.md). Say so; the run goes on.
+    if (const int cores = coresThisProcessMayUse();
+        cores == 1 && std::thread::hardware_concurrency() > 1)
+        std::cerr << ("[batch] warning: MPI rank " + std::to_string(session.rank()) +  // one write: ranks interleave
+                      " may run on 1 core only (mpirun's default binding), so each design's threads share it; "
+                      "run mpirun with --bind-to none\n")
+                  << std::flush;
     if (session.rank() != 0) {
         runMpiWorker(session);
         return kExitOk;

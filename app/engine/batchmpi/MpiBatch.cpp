@@ -9,10 +9,15 @@
 #include <mpi.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <stdexcept>
 #include <thread>
+
+#if defined(__linux__)
+#include <sched.h>
+#endif
 
 namespace zm {
 
@@ -161,6 +166,15 @@ void MpiSession::releaseWorkers() {
     if (rank_ != 0 || released_) return;
     released_ = true;
     for (int r = 1; r < size_; ++r) sendText("stop", r, kStop);
+}
+
+int coresThisProcessMayUse() {
+#if defined(__linux__)
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
+#endif
+    return std::max(1u, std::thread::hardware_concurrency());
 }
 
 void runMpiWorker(MpiSession& session) {

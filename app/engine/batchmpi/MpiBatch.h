@@ -36,6 +36,11 @@ private:
     bool released_ = false;
 };
 
+/// The cores this process may run on (its CPU affinity; the hardware's count where that is
+/// unknown). mpirun binds each rank to one core by default when there are at most two ranks,
+/// and the designs a rank starts inherit it: their threads then share that core.
+int coresThisProcessMayUse();
+
 /// Ranks 1..N-1: runs the tasks rank 0 sends, one at a time, until it releases them.
 void runMpiWorker(MpiSession& session);
 
