@@ -188,7 +188,10 @@ int runBatch(const Args& args) {
     }
     std::string source;
     const std::vector<BatchPair> pairs = pairsFor(in.p, source);
-    const int jobs = static_cast<int>(in.p.number("jobs", 1, 1, 256));
+    // Default: one design per core, one thread each — 1.25x the pairs per minute of one design
+    // on both cores (docs/benchmarks.md, "Batch design").
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int jobs = static_cast<int>(in.p.number("jobs", cores, 1, 256));
     const BatchOptions o = optionsFor(in, source, jobs);
     std::cerr << "[batch] " << pairs.size() << " pairs into " << o.outDir << ", " << jobs << " at a time, " << o.threadsPerDesign
               << " thread(s) each\n";
