@@ -23,7 +23,7 @@ namespace zm::cli {
 int runEnergy(const Args& args) {
     ArgParser p;
     p.option("base").option("animal").option("config").option("weights").option("terms").option("proxy-faces")
-        .option("base-seg").option("animal-seg").option("plugin-path", true).option("benchmark").option("param", true).flag("json");
+        .option("base-proxy-faces").option("animal-proxy-faces").option("base-seg").option("animal-seg").option("plugin-path", true).option("benchmark").option("param", true).flag("json");
     p.parse(args);
     if (!p.has("base") || !p.has("animal") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph energy --base SHAPE --animal SHAPE [--config PHI.json] [--weights TERM=W,...] [--terms LIST] [--param TERM.NAME=VALUE] [--json]");
@@ -32,6 +32,9 @@ int runEnergy(const Args& args) {
     ProblemOptions options;
     const int proxy = static_cast<int>(p.number("proxy-faces", 4000, 0, 1e7));
     options.baseProxyFaces = options.animalProxyFaces = proxy;
+    // Each proxy on its own (0: full resolution), to see which one an energy figure depends on.
+    options.baseProxyFaces = static_cast<int>(p.number("base-proxy-faces", proxy, 0, 1e7));
+    options.animalProxyFaces = static_cast<int>(p.number("animal-proxy-faces", proxy, 0, 1e7));
     const EnergyWeights weights = p.has("weights") ? parseWeights(p.value("weights")) : EnergyWeights{};
 
     PluginHost host;

@@ -1,14 +1,17 @@
 // `zoomorph zone --base SHAPE --points FILE [--seg FILE] [--annotations FILE] [--json]
-//  [--no-repair]`
+//  [--no-repair] [--proxy-faces N]`
 // The zone r(p) of Eq. (1) (Section 6.1) of each point of FILE with respect to the base
 // shape's volumetric design restriction: one line per point, 1 (free) or -1
 // (restricted); with --json an array of {zone, inside, distance, face}. Face indices
-// refer to the mesh as loaded (after the safe repairs unless --no-repair).
+// refer to the mesh as loaded (after the safe repairs unless --no-repair). With
+// --proxy-faces, the zones of the base's proxy of N faces, as the energy sees them
+// (face indices are then the proxy's).
 #include "ArgParser.h"
 #include "Commands.h"
 #include "ShapeArgument.h"
 
 #include "core/Error.h"
+#include "proxy/ShapeProxy.h"
 #include "vdr/PointList.h"
 #include "vdr/ZoneField.h"
 
@@ -18,11 +21,19 @@
 
 namespace zm::cli {
 
+namespace {
+
+std::string describeLabel(const VdrLabel& l) {
+    return std::string(l.infinite() ? "infinite " : "finite ") + (l.alpha() > 0 ? "free" : "restricted");
+}
+
+}  // namespace
+
 int runZone(const Args& args) {
     ArgParser p;
-    p.option("base").option("points").option("seg").option("annotations").flag("json").flag("no-repair");
+    p.option("base").option("points").option("seg").option("annotations").flag("json").flag("no-repair").option("proxy-faces");
     p.parse(args);
-    const char* usage = "usage: zoomorph zone --base SHAPE --points FILE [--seg FILE] [--json]";
+    const char* usage = "usage: zoomorph zone --base SHAPE --points FILE [--seg FILE] [--proxy-faces N] [--json]";
     if (!p.positionals().empty() || !p.has("base") || !p.has("points")) throw UsageError("", usage);
 
     // Points first: a bad points file is reported before a possibly slow shape load.
@@ -31,7 +42,10 @@ int runZone(const Args& args) {
         p.value("base"), {p.value("seg"), p.value("annotations"), !p.has("no-repair")});
     for (const std::string& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
 
-    const ZoneField field(loaded.shape);
+    std::unique_ptr<Shape> proxy;
+    if (p.has("proxy-faces"))
+        proxy = makeProxyShape(loaded.shape, static_cast<int>(p.number("proxy-faces", 4000, 4, 1e7)), nullptr);
+    const ZoneField field(proxy ? *proxy : loaded.shape);
     ZoneQueryResult result;
     field.evaluate(points, result);
 
@@ -41,7 +55,8 @@ int runZone(const Args& args) {
             j.push_back({{"zone", static_cast<int>(result.zone[i])},
                          {"inside", result.inside[i] != 0},
                          {"distance", result.distance[i]},
-                         {"face", result.face[i]}});
+                         {"face", result.face[i]},
+                         {"faceLabel", describeLabel(field.labels()[static_cast<std::size_t>(result.face[i])])}});
         std::cout << j.dump(2) << "\n";
     } else {
         std::string out;

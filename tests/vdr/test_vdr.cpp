@@ -18,7 +18,9 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <limits>
 #include <random>
 
@@ -385,6 +387,61 @@ private slots:
                      qPrintable(where + " face " + QString::number(s.distance.face)));
             QCOMPARE(z.zone(c.p), c.zone);
         }
+    }
+
+    // Outside a convex edge between differently labelled faces, the face p lies most in
+    // front of gives the label (ZoneField.h), not the lowest face index.
+    void labelBorderEdgeTakesTheFaceInFront() {
+        const zm::ZoneField z(zmtest::vdrUnitCube(), cubeLabels());
+        // Edge between the top (y = 1, Infinite Restricted) and x = 1 (Finite Free, 0.5).
+        // Beside the edge: in front of x = 1, gamma = |(0.4, 0.1)| = 0.41 < 0.5 -> free
+        // (the lowest index, the top, said restricted).
+        QCOMPARE(z.zone({1.4, 1.1, 0.4}), 1);
+        // Above the edge: in front of the top -> restricted.
+        QCOMPARE(z.zone({1.1, 1.4, 0.4}), -1);
+        // Beside the edge but beyond beta: x = 1's Finite Free gives -alpha = restricted.
+        QCOMPARE(z.zone({1.6, 1.1, 0.4}), -1);
+        // Corner (0, 0, 0) seen mostly from x < 0: the Finite Restricted x = 0 face decides
+        // (gamma = 0.47 < 0.5 -> restricted); the lowest index (y = 0, free) said free.
+        QCOMPARE(z.zone({-0.45, -0.1, -0.1}), -1);
+    }
+
+    // The zones do not depend on how the surface is triangulated or numbered: a decimated
+    // proxy of a base must see the zones the full mesh has (measured on table + bird: the
+    // energy saw a head above the table top as free, the full-resolution merge cut it away).
+    void zonesDoNotDependOnTheTriangulation() {
+        const zm::TriangleMesh cube = zmtest::vdrUnitCube();
+        const std::vector<VdrLabel> labels = cubeLabels();
+        // Every triangle split in four at its edge midpoints, the faces numbered backwards.
+        zm::TriangleMesh fine;
+        fine.vertices = cube.vertices;
+        std::map<std::pair<int, int>, int> midpoint;
+        auto mid = [&](int a, int b) {
+            const auto key = std::minmax(a, b);
+            auto [it, added] = midpoint.try_emplace({key.first, key.second}, static_cast<int>(fine.vertices.size()));
+            if (added) fine.vertices.push_back(0.5 * (cube.vertices[a] + cube.vertices[b]));
+            return it->second;
+        };
+        std::vector<VdrLabel> fineLabels;
+        for (std::size_t f = 0; f < cube.faces.size(); ++f) {
+            const zm::Tri& t = cube.faces[f];
+            const int ab = mid(t[0], t[1]), bc = mid(t[1], t[2]), ca = mid(t[2], t[0]);
+            for (const zm::Tri& child : {zm::Tri{t[0], ab, ca}, zm::Tri{ab, t[1], bc}, zm::Tri{ca, bc, t[2]}, zm::Tri{ab, bc, ca}}) {
+                fine.faces.push_back(child);
+                fineLabels.push_back(labels[f]);
+            }
+        }
+        std::reverse(fine.faces.begin(), fine.faces.end());
+        std::reverse(fineLabels.begin(), fineLabels.end());
+        const zm::ZoneField coarseField(cube, labels), fineField(fine, fineLabels);
+        int differ = 0, nearBorder = 0;
+        for (const Vec3& p : randomPoints(4000, Vec3(-0.8, -0.8, -0.8), Vec3(1.8, 1.8, 1.8), 7)) {
+            const int a = coarseField.zone(p), b = fineField.zone(p);
+            differ += a != b;
+            nearBorder += coarseField.query(p).distance.feature != zm::TriangleFeature::Interior;
+        }
+        QVERIFY2(nearBorder > 1000, qPrintable(QString::number(nearBorder)));  // the test does reach the edges
+        QVERIFY2(differ == 0, qPrintable(QString("%1 of 4000 points change zone with the triangulation").arg(differ)));
     }
 
     // Issue 14: a Finite Free part that the paired animal segment really lies along is

@@ -1,43 +1,11 @@
 #include "energy/DesignProblem.h"
 
 #include "core/Error.h"
-#include "proxy/AttributeTransfer.h"
-#include "proxy/MeshDecimation.h"
+#include "proxy/ShapeProxy.h"
 
 #include <algorithm>
 
 namespace zm {
-namespace {
-
-/// Proxy of a shape: decimated mesh with segments (and weights) carried over.
-std::unique_ptr<Shape> makeProxy(const Shape& full, int targetFaces, Eigen::MatrixXd* weightsOut) {
-    auto proxy = std::make_unique<Shape>();
-    proxy->name = full.name + " (proxy)";
-    proxy->annotations = full.annotations;
-    proxy->annotations.faceOverrides.clear();  // face indices differ; overrides are carried below
-    if (targetFaces <= 0 || full.mesh.faceCount() <= targetFaces) {
-        proxy->mesh = full.mesh;
-        proxy->faceSegments = full.faceSegments;
-        proxy->annotations.faceOverrides = full.annotations.faceOverrides;
-        if (weightsOut && full.annotations.lbs) *weightsOut = full.annotations.lbs->weights;
-        return proxy;
-    }
-    proxy->mesh = decimateMesh(full.mesh, targetFaces);
-    const std::vector<int> closest = closestSourceFaces(full.mesh, proxy->mesh);
-    if (full.segmented()) {
-        proxy->faceSegments.reserve(closest.size());
-        for (int f : closest) proxy->faceSegments.push_back(full.faceSegments[f]);
-    }
-    for (int f = 0; f < static_cast<int>(closest.size()); ++f)
-        if (auto it = full.annotations.faceOverrides.find(closest[f]); it != full.annotations.faceOverrides.end())
-            proxy->annotations.faceOverrides[f] = it->second;
-    if (weightsOut && full.annotations.lbs && full.annotations.lbs->weights.size())
-        *weightsOut = transferVertexRows(full.mesh, full.annotations.lbs->weights, proxy->mesh, true);
-    if (proxy->annotations.lbs) proxy->annotations.lbs->weights.resize(0, 0);  // held in proxyWeights_
-    return proxy;
-}
-
-}  // namespace
 
 DesignProblem::DesignProblem(const Shape& base, const Shape& animal, const ProblemOptions& options)
     : options_(options), base_(base), animal_(animal) {
@@ -69,8 +37,8 @@ DesignProblem::DesignProblem(const Shape& base, const Shape& animal, const Probl
     if (animal_.annotations.lbs)
         for (Vec3& j : animal_.annotations.lbs->skeleton.joints) j = placementScale_ * j + placementOffset_;
 
-    baseProxy_ = makeProxy(base_, options_.baseProxyFaces, nullptr);
-    animalProxy_ = makeProxy(animal_, options_.animalProxyFaces, &proxyWeights_);
+    baseProxy_ = makeProxyShape(base_, options_.baseProxyFaces, nullptr);
+    animalProxy_ = makeProxyShape(animal_, options_.animalProxyFaces, &proxyWeights_);
     baseModel_ = std::make_unique<BaseDeformationModel>(*baseProxy_);
     fullBaseModel_ = std::make_unique<BaseDeformationModel>(base_);
     baseLabels_ = faceLabels(*baseProxy_);

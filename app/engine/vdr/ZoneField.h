@@ -6,6 +6,14 @@
 // Usage per energy evaluation: updateVertices(deformed base vertices) -- a BVH refit --
 // then evaluate(animal vertices, result).
 //
+// Eq. (1) takes the label of "the" closest face. Outside a convex edge or corner the closest
+// point is on the edge, shared by several faces; where they carry different labels (a table
+// top's restricted upper face and its free side), the face whose plane p lies most in front
+// of (largest n·(p - c)) gives the label: above the edge the top's, beside it the side's.
+// Without this rule the lowest face index decided, and a decimated proxy of the same base
+// decided differently from the full mesh: the energy saw a bird's head above a table top as
+// free (and visible) while the merge of the full mesh carved it away.
+//
 // Preconditions: one label per base face, each beta > 0 or +inf (not NaN), otherwise
 // UsageError; the base mesh as SignedDistanceField.h requires (non-empty, indices in
 // range, finite, outward). Thread safety: const queries are concurrent;
@@ -57,8 +65,13 @@ public:
     const SignedDistanceField& distanceField() const { return field_; }
 
 private:
+    int labelledFace(const DistanceSample& d) const;
+
     SignedDistanceField field_;
     std::vector<VdrLabel> labels_;
+    // Faces around each vertex (CSR), and whether they carry different labels.
+    std::vector<int> vertexFaceStart_, vertexFaces_;
+    std::vector<std::uint8_t> labelBorderVertex_;
 };
 
 }  // namespace zm
