@@ -59,6 +59,7 @@ void completeRequest(const ArgParser& p, DesignSetup& setup, int smoothLevels) {
     DesignRequest& r = setup.request;
     r.removeBaseSegments = removalOptions(p);
     r.automaticRemovals = !p.has("no-auto-remove");
+    r.fillEnclosedVoids = !p.has("keep-voids");
     if (p.has("voxel")) r.merge.voxelSize = p.number("voxel", 0, 1e-9, 1e9);
     r.smoothLevels = smoothLevels;
     r.problem = setup.problem;
@@ -75,6 +76,8 @@ void completeRequest(const ArgParser& p, DesignSetup& setup, int smoothLevels) {
 void printOutcome(const DesignOutcome& d, const std::string& output) {
     const DesignReport& r = d.report;
     for (int faces : r.looseFragmentsRemoved) std::cerr << "note: removed a loose fragment of " << faces << " faces\n";
+    for (int faces : r.enclosedVoidsFilled)
+        std::cerr << "note: filled an air pocket sealed inside the result (its wall: " << faces << " faces)\n";
     std::cerr << "[quality] " << qualitySummary(r.quality) << " (" << r.quality.seconds << " s)\n";
     for (const RemovalReport& x : r.automaticRemovals)
         if (x.decision.removed)
@@ -128,7 +131,7 @@ int runDesign(const Args& args) {
     ArgParser p;
     declareDesignOptions(p);
     p.option("output").option("voxel").option("report").option("render").option("export-parts")
-        .option("remove-base-segment", true).option("start").flag("smooth").option("smooth-levels").flag("no-auto-remove");
+        .option("remove-base-segment", true).option("start").flag("smooth").option("smooth-levels").flag("no-auto-remove").flag("keep-voids");
     p.parse(args);
     if (!p.has("base") || !p.has("animal") || !p.has("output") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph design --base SHAPE --animal SHAPE -o RESULT.ply [--weights T=W,...] [--seed N] [--voxel SIZE] [--report R.json] [--render P.png] [--export-parts DIR] [--start PHI.json]");

@@ -113,6 +113,8 @@ QStringList removalLines(const zm::DesignReport& report) {
                    .arg(label(report.requestedRemovalNames.at(k), report.requestedRemovals[k]));
     for (const RemovalReport& r : report.automaticRemovals) out << decisionLine(r);
     for (int faces : report.looseFragmentsRemoved) out << tr("a loose fragment of %1 faces: removed after the merge").arg(faces);
+    for (int faces : report.enclosedVoidsFilled)
+        out << tr("an air pocket sealed inside the result (its wall: %1 faces): filled").arg(faces);
     return out;
 }
 

@@ -509,6 +509,44 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(UsageError, loopSubdivide(cube, 0));
     }
 
+    void fillsSealedAirPocketsAndKeepsRealPieces() {
+        // A solid cube with a pocket: the pocket's wall is a smaller cube facing inwards
+        // (negative volume). A separate solid box beside it is a real piece, and an open
+        // inward-facing patch is not a pocket (no volume to speak of): both stay.
+        auto append = [](TriangleMesh& to, const TriangleMesh& m, bool inwards) {
+            const int base = to.vertexCount();
+            for (const Vec3& v : m.vertices) to.vertices.push_back(v);
+            for (Tri t : m.faces) {
+                if (inwards) std::swap(t[1], t[2]);
+                to.faces.push_back({t[0] + base, t[1] + base, t[2] + base});
+            }
+        };
+        TriangleMesh mesh;
+        append(mesh, columnBox(Vec3(0, 0, 0), Vec3(1, 1, 1), {}), false);
+        append(mesh, columnBox(Vec3(0.3, 0.3, 0.3), Vec3(0.6, 0.6, 0.6), {}), true);  // the pocket
+        append(mesh, columnBox(Vec3(2, 0, 0), Vec3(2.5, 0.5, 0.5), {}), false);        // a real piece
+        TriangleMesh openPatch = columnBox(Vec3(4, 0, 0), Vec3(4.2, 0.2, 0.2), {});
+        openPatch.faces.resize(2);  // one side only: open
+        append(mesh, openPatch, true);
+        const double patch = -openPatch.signedVolume();  // what the inward patch adds to the sum
+        QCOMPARE(printabilityReport(mesh).topology.components, 4);
+        QVERIFY(std::abs(mesh.signedVolume() - (1.0 - 0.027 + 0.125 + patch)) < 1e-9);
+
+        const std::vector<int> filled = fillEnclosedVoids(mesh);
+        QCOMPARE(filled, std::vector<int>{12});
+        const PrintabilityReport after = printabilityReport(mesh);
+        QCOMPARE(after.topology.components, 3);  // cube, box, open patch
+        QCOMPARE(mesh.faceCount(), 12 + 12 + 2);
+        QVERIFY2(std::abs(after.volume - (1.0 + 0.125 + patch)) < 1e-9, qPrintable(QString::number(after.volume)));
+        // Nothing to fill the second time; a mesh that is all pocket (inside out) is left alone.
+        QVERIFY(fillEnclosedVoids(mesh).empty());
+        TriangleMesh insideOut;
+        append(insideOut, columnBox(Vec3(0, 0, 0), Vec3(1, 1, 1), {}), true);
+        append(insideOut, columnBox(Vec3(2, 0, 0), Vec3(3, 1, 1), {}), true);
+        QVERIFY(fillEnclosedVoids(insideOut).empty());
+        QCOMPARE(insideOut.faceCount(), 24);
+    }
+
     void refusesImpossibleInputsBeforeAllocating() {
         MergeInputs in = columnBase();
         MergeOptions o;

@@ -4,7 +4,9 @@
 #include "vdr/MeshQuery.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
+#include <unordered_set>
 
 namespace zm {
 
@@ -65,22 +67,14 @@ PrintabilityReport printabilityReport(const TriangleMesh& mesh) {
 
 namespace zm {
 
-std::vector<int> removeSmallComponents(TriangleMesh& mesh, double fraction) {
-    int count = 0;
-    const std::vector<int> comp = faceComponents(mesh, &count);
-    if (count <= 1) return {};
-    std::vector<int> sizes(count, 0);
-    for (int c : comp) ++sizes[c];
-    const int largest = *std::max_element(sizes.begin(), sizes.end());
-    std::vector<int> removed;
-    for (int c = 0; c < count; ++c)
-        if (sizes[c] < fraction * largest) removed.push_back(sizes[c]);
-    if (removed.empty()) return {};
+namespace {
+
+/// Keeps the faces of the components with keep[c], dropping the vertices no face uses.
+void keepComponents(TriangleMesh& mesh, const std::vector<int>& faceComponent, const std::vector<char>& keep) {
     std::vector<Tri> kept;
     for (int f = 0; f < mesh.faceCount(); ++f)
-        if (sizes[comp[f]] >= fraction * largest) kept.push_back(mesh.faces[f]);
+        if (keep[faceComponent[f]]) kept.push_back(mesh.faces[f]);
     mesh.faces = std::move(kept);
-    // Drop the vertices no face uses any more.
     std::vector<int> remap(mesh.vertices.size(), -1);
     std::vector<Vec3> vertices;
     for (Tri& t : mesh.faces)
@@ -92,6 +86,58 @@ std::vector<int> removeSmallComponents(TriangleMesh& mesh, double fraction) {
             t[k] = remap[t[k]];
         }
     mesh.vertices = std::move(vertices);
+}
+
+}  // namespace
+
+std::vector<int> removeSmallComponents(TriangleMesh& mesh, double fraction) {
+    int count = 0;
+    const std::vector<int> comp = faceComponents(mesh, &count);
+    if (count <= 1) return {};
+    std::vector<int> sizes(count, 0);
+    for (int c : comp) ++sizes[c];
+    const int largest = *std::max_element(sizes.begin(), sizes.end());
+    std::vector<int> removed;
+    std::vector<char> keep(count, 1);
+    for (int c = 0; c < count; ++c)
+        if (sizes[c] < fraction * largest) {
+            removed.push_back(sizes[c]);
+            keep[c] = 0;
+        }
+    if (!removed.empty()) keepComponents(mesh, comp, keep);
+    return removed;
+}
+
+std::vector<int> fillEnclosedVoids(TriangleMesh& mesh) {
+    int count = 0;
+    const std::vector<int> comp = faceComponents(mesh, &count);
+    if (count <= 1) return {};
+    // A component is closed when each of its directed edges has its opposite.
+    std::unordered_set<std::uint64_t> directed;
+    auto key = [](int a, int b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b); };
+    for (const Tri& t : mesh.faces)
+        for (int k = 0; k < 3; ++k) directed.insert(key(t[k], t[(k + 1) % 3]));
+    std::vector<char> closed(count, 1);
+    std::vector<double> volume(count, 0.0);
+    std::vector<int> sizes(count, 0);
+    for (int f = 0; f < mesh.faceCount(); ++f) {
+        const Tri& t = mesh.faces[f];
+        const int c = comp[f];
+        ++sizes[c];
+        for (int k = 0; k < 3; ++k)
+            if (!directed.count(key(t[(k + 1) % 3], t[k]))) closed[c] = 0;
+        volume[c] += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]])) / 6.0;
+    }
+    std::vector<int> removed;
+    std::vector<char> keep(count, 1);
+    for (int c = 0; c < count; ++c)
+        if (closed[c] && volume[c] < 0) {
+            removed.push_back(sizes[c]);
+            keep[c] = 0;
+        }
+    // Nothing but cavities (an inside-out mesh) is not a solid with air pockets: leave it.
+    if (removed.empty() || static_cast<int>(removed.size()) == count) return {};
+    keepComponents(mesh, comp, keep);
     return removed;
 }
 

@@ -34,4 +34,11 @@ namespace zm {
 /// Removes connected components with fewer than `fraction` of the largest component's
 /// faces (debris left by carving at voxel scale). Returns the face counts removed.
 std::vector<int> removeSmallComponents(TriangleMesh& mesh, double fraction);
+
+/// Fills the cavities sealed inside the solid: removes every closed component whose signed
+/// volume is negative (an inward-facing surface, the wall of an air pocket the merge enclosed
+/// between the animal and the base: table + cow left two, under the top between the cow's
+/// back and the apron). The result is the same solid without the pocket, which a print
+/// could not empty, and its pieces are the physical pieces. Returns the face counts removed.
+std::vector<int> fillEnclosedVoids(TriangleMesh& mesh);
 }  // namespace zm

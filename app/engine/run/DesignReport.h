@@ -91,6 +91,7 @@ struct DesignReport {
     std::vector<int> removedBaseSegments;
     long long restrictedAnimalVoxels = 0;
     std::vector<int> looseFragmentsRemoved;  ///< faces of each loose fragment dropped
+    std::vector<int> enclosedVoidsFilled;    ///< faces of the wall of each sealed air pocket filled
     PrintabilityReport printability;
     DesignQuality quality;
     double searchSeconds = 0, refineSeconds = 0, mergeSeconds = 0, totalSeconds = 0;

@@ -121,7 +121,8 @@ json removalsJson(const DesignReport& r) {
     json automatic = json::array();
     for (const RemovalReport& d : r.automaticRemovals) automatic.push_back(removalJson(d));
     json j = {{"requested", r.requestedRemovals}, {"automatic", automatic}, {"removedBaseSegments", r.removedBaseSegments},
-              {"restrictedAnimalVoxels", r.restrictedAnimalVoxels}, {"looseFragmentsRemoved", r.looseFragmentsRemoved}};
+              {"restrictedAnimalVoxels", r.restrictedAnimalVoxels}, {"looseFragmentsRemoved", r.looseFragmentsRemoved},
+              {"enclosedVoidsFilled", r.enclosedVoidsFilled}};
     j["requestedNames"] = r.requestedRemovalNames;
     return j;
 }
@@ -135,6 +136,8 @@ void removalsFrom(const json& j, DesignReport& r) {
     r.removedBaseSegments = j.at("removedBaseSegments").get<std::vector<int>>();
     r.restrictedAnimalVoxels = j.at("restrictedAnimalVoxels").get<long long>();
     r.looseFragmentsRemoved = j.at("looseFragmentsRemoved").get<std::vector<int>>();
+    // Absent in reports written before session 9.
+    r.enclosedVoidsFilled = j.value("enclosedVoidsFilled", std::vector<int>{});
 }
 
 json runJson(const DesignReport& r) {

@@ -27,6 +27,8 @@ struct DesignDefaults {
     static constexpr bool kAutomaticRemovals = true;
     /// Loose fragments under this fraction of the main piece's faces are dropped and reported.
     static constexpr double kLooseFragmentFraction = 0.005;
+    /// Air pockets sealed inside the result are filled (Printability.h, fillEnclosedVoids).
+    static constexpr bool kFillEnclosedVoids = true;
 };
 
 /// One animal of a design (several animals: Fig. 19a).
@@ -58,6 +60,7 @@ struct DesignRequest {
     bool automaticRemovals = DesignDefaults::kAutomaticRemovals;
     MergeOptions merge;
     double looseFragmentFraction = DesignDefaults::kLooseFragmentFraction;
+    bool fillEnclosedVoids = DesignDefaults::kFillEnclosedVoids;
     int smoothLevels = 0;                 ///< Loop subdivision levels of the result (0..3)
 
     /// Continue from an earlier run: its prepared problem of the first animal (then

@@ -121,7 +121,7 @@ private:
     MergeResult merged_;
     std::vector<std::vector<std::uint8_t>> salience_;
     std::vector<int> taken_;  ///< base segments paired so far
-    std::vector<int> debris_;
+    std::vector<int> debris_, voids_;
 };
 
 void Runner::notify(DesignProgress p) {
@@ -242,7 +242,9 @@ void Runner::merge() {
         in_, request_.merge,
         [this](double f, const std::string& what) { notify(merging(f, what)); },
         control_.flag());
-    // Voxel-scale debris from carving (under 0.5% of the main piece) is dropped and reported.
+    // Sealed air pockets are filled, then voxel-scale debris from carving (under 0.5% of the
+    // main piece) is dropped; both are reported.
+    if (request_.fillEnclosedVoids) voids_ = fillEnclosedVoids(merged_.mesh);
     debris_ = removeSmallComponents(merged_.mesh, request_.looseFragmentFraction);
     if (request_.smoothLevels > 0) {
         notify(at(Stage::Smooth));
@@ -272,6 +274,7 @@ void Runner::report() {
     r.removedBaseSegments = merged_.stats.removedBaseSegments;
     r.restrictedAnimalVoxels = merged_.stats.restrictedAnimalVoxels;
     r.looseFragmentsRemoved = debris_;
+    r.enclosedVoidsFilled = voids_;
     r.mergeSeconds = merged_.stats.seconds;
     r.voxelSize = merged_.stats.voxelSize;
     r.smoothLevels = request_.smoothLevels;
