@@ -9,6 +9,7 @@
 #include "run/DesignRun.h"
 #include "run/SearchSummary.h"
 
+#include <cstdlib>
 #include <algorithm>
 #include <cmath>
 #include <csignal>
@@ -68,7 +69,7 @@ void declareDesignOptions(ArgParser& p) {
         .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("refine-step").option("refine-step-per-bone")
         .option("search-nodes").option("search-seconds").option("search-depth").option("search-branching").flag("placements-compete").option("pose").option("terms")
         .option("param", true)
-        .option("correspondence");
+        .option("correspondence").option("animal-scale-range");
 }
 
 OptimizerOptions optimizerOptionsFrom(const ArgParser& p, const PluginHost& host) {
@@ -83,6 +84,19 @@ OptimizerOptions optimizerOptionsFrom(const ArgParser& p, const PluginHost& host
     o.searchMaxDepth = static_cast<int>(p.number("search-depth", o.searchMaxDepth, 1, 64));
     o.searchBranching = static_cast<int>(p.number("search-branching", o.searchBranching, 0, 1e6));
     o.placementsCompete = p.has("placements-compete");
+    if (p.has("animal-scale-range")) {
+        // MIN,MAX of σ: the animal's scale relative to its placement (its diagonal equal to the base's).
+        const std::string v = p.value("animal-scale-range");
+        const std::size_t comma = v.find(',');
+        char* end = nullptr;
+        const double lo = comma == std::string::npos ? 0 : std::strtod(v.c_str(), &end);
+        const bool loOk = comma != std::string::npos && end == v.c_str() + comma;
+        const double hi = loOk ? std::strtod(v.c_str() + comma + 1, &end) : 0;
+        if (!loOk || *end != '\0' || !(lo >= 0.05) || !(hi <= 20) || !(lo <= hi))
+            throw UsageError("", "--animal-scale-range expects MIN,MAX with 0.05 <= MIN <= MAX <= 20 (got \"" + v + "\")");
+        o.minAnimalScale = lo;
+        o.maxAnimalScale = hi;
+    }
     if (p.has("weights")) o.weights = parseWeights(p.value("weights"));
     o.terms = termsOption(p, host);  // the defaults, in their order, without --terms
     o.termParameters = paramOptions(p, host, o.terms);
