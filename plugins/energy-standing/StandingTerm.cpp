@@ -108,13 +108,14 @@ sdk::ParameterSchema StandingTerm::parameters() const {
          "the term to vanish.",
          Type::Real, 0.05, 1e-3, 0.5, {}},
         {"contact-band", "Contact band",
-         "Vertices within this fraction of the object's height above its lowest point rest on the ground.",
-         Type::Real, 0.01, 1e-4, 0.2, {}},
+         "Vertices within this fraction of the object's height above its lowest point rest on the ground. Half "
+         "the design-quality check's band (1 %): the merge can round a thin foot off by about a voxel.",
+         Type::Real, 0.005, 1e-4, 0.2, {}},
     };
 }
 
 double StandingTerm::evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) {
-    const StandingAnalysis s = analyseStanding(context, params.get("contact-band", 0.01));
+    const StandingAnalysis s = analyseStanding(context, params.get("contact-band", 0.005));
     if (!s.valid) return std::numeric_limits<double>::infinity();
     const double m0 = params.get("margin", 0.05);
     return std::max(0.0, m0 - s.marginRelative) / m0;

@@ -11,7 +11,12 @@
 //                      volume (open, flat) both are weighted by their area instead.
 //   ground, contacts   along the base's up direction u (EvaluationContext::up): the lowest
 //                      vertex of either shape is the ground g; every vertex within
-//                      `contact-band` × the scene's height of g touches it. Animal vertices
+//                      `contact-band` × the scene's height of g touches it. The band (0.5 %)
+//                      is half the quality check's (1 %): with the same band the refinement
+//                      settled designs whose feet lay just inside it, and the merge, which
+//                      rounds a thin foot off by up to a voxel (~0.4 % of a chair's height),
+//                      left them tipping (chair + horse: E_st 0 while the result's margin
+//                      was −0.19; with 0.5 % E_st is 5.9 for that configuration). Animal vertices
 //                      in restricted zones (r = −1 of Eq. 1) are neither ground nor contact:
 //                      the merge carves them away, so they hold nothing up.
 //   support polygon S  the convex hull of the contacts projected onto the ground plane.
