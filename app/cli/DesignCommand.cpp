@@ -62,11 +62,11 @@ void completeRequest(const ArgParser& p, DesignSetup& setup, int smoothLevels) {
     if (p.has("voxel")) r.merge.voxelSize = p.number("voxel", 0, 1e-9, 1e9);
     r.smoothLevels = smoothLevels;
     r.problem = setup.problem;
-    r.animals[0].pins = posePins(p, *setup.problem);
+    r.animals[0].pins = posePins(p, *setup.problem, *setup.host);
     r.optimizer.seedCorrespondences = requestedCorrespondences(p, *setup.problem);
     if (p.has("start")) {
         r.start = DesignStart::Refine;
-        r.startConfiguration = readConfigurationFor(p.value("start"), *setup.problem);
+        r.startConfiguration = readConfigurationFor(p.value("start"), *setup.problem, *setup.host);
         r.startFrom = "refined from " + p.value("start");
         r.origin = "start";
     }
@@ -104,8 +104,7 @@ void exportParts(const DesignOutcome& d, const DesignSetup& setup, const std::st
     for (std::size_t k = 1; k < d.deformedAnimals.size(); ++k) {
         Shape more = setup.moreAnimals[k - 1].shape;
         more.mesh = d.deformedAnimals[k];
-        more.annotations.lbs.reset();
-        more.annotations.ffd.reset();
+        more.annotations.clearDeformer();
         saveShape(more, dir, "deformed-animal-" + std::to_string(k + 1), "ply");
     }
     writeConfiguration((std::filesystem::path(dir) / "configuration.json").string(), d.configuration);

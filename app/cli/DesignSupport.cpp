@@ -5,6 +5,7 @@
 #include "TermList.h"
 
 #include "core/Error.h"
+#include "energy/AnimalDeformerBinding.h"
 #include "io/AtomicFile.h"
 #include "run/DesignRun.h"
 #include "run/SearchSummary.h"
@@ -105,6 +106,13 @@ DesignSetup prepareDesign(const ArgParser& p, bool allowSeveralAnimals) {
     s.request.baseId = s.base.meshPath;
     s.request.animals.push_back({s.animal.shape, s.animal.meshPath, {}});
     for (const LoadedShape& a : s.moreAnimals) s.request.animals.push_back({a.shape, a.meshPath, {}});
+    // An animal whose deformer no loaded plugin provides: named by its annotations file.
+    auto checkDeformer = [&](const LoadedShape& a) {
+        if (a.shape.annotations.role != ShapeRole::Animal) return;  // DesignProblem says what is wrong
+        requireDeformer(*s.host, a.shape.annotations, a.annotationsPath.empty() ? a.meshPath : a.annotationsPath);
+    };
+    checkDeformer(s.animal);
+    for (const LoadedShape& a : s.moreAnimals) checkDeformer(a);
     std::cerr << "[prepare] " << s.base.shape.name << " + " << s.animal.shape.name << "\n";
     s.problem = prepareDesignProblem(s.request);
     return s;
@@ -157,21 +165,19 @@ std::vector<std::vector<std::pair<int, int>>> requestedCorrespondences(const Arg
     return {pairs};
 }
 
-std::map<int, Vec3> posePins(const ArgParser& p, const DesignProblem& problem) {
+std::map<int, Vec3> posePins(const ArgParser& p, const DesignProblem& problem, PluginHost& host) {
     std::map<int, Vec3> pins;
     if (!p.has("pose")) return pins;
-    const Configuration pose = readConfigurationFor(p.value("pose"), problem);
+    const Configuration pose = readConfigurationFor(p.value("pose"), problem, host);
     if (pose.pinnedHandles.empty())
         throw UsageError("", "option --pose: " + p.value("pose") + " pins no handles (list them in \"pinnedHandles\")");
     for (int h : pose.pinnedHandles) pins[h] = pose.animalHandles[h];
     return pins;
 }
 
-Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem) {
+Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem, PluginHost& host) {
     Configuration c = readConfiguration(path);
-    const ShapeAnnotations& a = problem.animal().annotations;
-    const std::size_t handles = a.lbs ? a.lbs->skeleton.joints.size()
-                                      : static_cast<std::size_t>(a.ffd->nx) * a.ffd->ny * a.ffd->nz;
+    const std::size_t handles = bindAnimalDeformer(problem, host)->restHandles().size();  // the deformer's count
     if (c.animalHandles.size() != handles)
         throw InputError(path, "has " + std::to_string(c.animalHandles.size()) + " animal handles; the " + problem.deformerId() +
                                    " deformer of '" + problem.animal().name + "' has " + std::to_string(handles));

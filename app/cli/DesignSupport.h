@@ -55,12 +55,13 @@ nlohmann::ordered_json correspondenceJson(const std::vector<std::pair<int, int>>
 void writeJsonFile(const std::string& path, const nlohmann::ordered_json& j);
 /// --pose PHI.json: the handles PHI pins ("pinnedHandles") at PHI's positions (the first
 /// animal's pins). Throws UsageError when PHI pins none.
-std::map<int, Vec3> posePins(const ArgParser& p, const DesignProblem& problem);
+std::map<int, Vec3> posePins(const ArgParser& p, const DesignProblem& problem, PluginHost& host);
 /// --correspondence "ANIMAL=BASE,...": segment names of the first animal and the base (Section
 /// 8, directing the search): a correspondence the search evaluates under every turn and
 /// expands. Throws UsageError for a malformed item or an unknown segment name.
 std::vector<std::vector<std::pair<int, int>>> requestedCorrespondences(const ArgParser& p, const DesignProblem& problem);
-/// Reads a configuration and checks it fits the problem (handle and scale counts).
-Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem);
+/// Reads a configuration and checks it fits the problem (handle and scale counts; the handle
+/// count is the bound deformer's).
+Configuration readConfigurationFor(const std::string& path, const DesignProblem& problem, PluginHost& host);
 
 }  // namespace zm::cli

@@ -75,6 +75,9 @@ nlohmann::ordered_json summary(const LoadedShape& loaded) {
                          {"weights", {lbs.weights.rows(), lbs.weights.cols()}}};
     } else if (s.annotations.ffd) {
         j["deformer"] = {{"type", "ffd"}, {"lattice", {s.annotations.ffd->nx, s.annotations.ffd->ny, s.annotations.ffd->nz}}};
+    } else if (s.annotations.pluginDeformer) {
+        // A plugin's block (SDK 1.3), as the file has it: only the plugin knows its keys.
+        j["deformer"] = nlohmann::ordered_json::parse(s.annotations.pluginDeformer->json);
     }
     return j;
 }

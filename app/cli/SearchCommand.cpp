@@ -27,7 +27,7 @@ int runSearch(const Args& args) {
     DesignSetup setup = prepareDesign(p);
     OptimizerOptions options = setup.request.optimizer;
     options.placementRoots = !p.has("no-placements");
-    options.pinnedHandles = posePins(p, *setup.problem);
+    options.pinnedHandles = posePins(p, *setup.problem, *setup.host);
     options.seedCorrespondences = requestedCorrespondences(p, *setup.problem);
     DesignOptimizer optimizer(*setup.problem, *setup.host, options);
     const CorrespondenceSearchResult r = optimizer.searchCorrespondence(printOptimizerProgress, &gInterrupted);
@@ -78,7 +78,7 @@ int runRefine(const Args& args) {
     installInterruptHandler("refine");
     DesignSetup setup = prepareDesign(p);
     const OptimizerOptions& options = setup.request.optimizer;
-    const Configuration start = readConfigurationFor(p.value("configuration"), *setup.problem);
+    const Configuration start = readConfigurationFor(p.value("configuration"), *setup.problem, *setup.host);
     DesignOptimizer optimizer(*setup.problem, *setup.host, options);
     if (start.deformationNormalizer > 0) optimizer.pool().setDeformationNormalizer(start.deformationNormalizer);
     if (p.has("base-weight")) {

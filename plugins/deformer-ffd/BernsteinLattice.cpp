@@ -20,6 +20,18 @@ std::vector<Eigen::Vector3d> LatticeGrid::points() const {
     return out;
 }
 
+std::vector<std::array<int, 2>> LatticeGrid::edges() const {
+    std::vector<std::array<int, 2>> out;
+    for (int k = 0; k < dims[2]; ++k)
+        for (int j = 0; j < dims[1]; ++j)
+            for (int i = 0; i < dims[0]; ++i) {
+                if (i + 1 < dims[0]) out.push_back({index(i, j, k), index(i + 1, j, k)});
+                if (j + 1 < dims[1]) out.push_back({index(i, j, k), index(i, j + 1, k)});
+                if (k + 1 < dims[2]) out.push_back({index(i, j, k), index(i, j, k + 1)});
+            }
+    return out;
+}
+
 LatticeGrid enclosingLattice(sdk::MeshView mesh, std::array<int, 3> dims, double margin) {
     for (int a = 0; a < 3; ++a)
         if (dims[a] < 2)

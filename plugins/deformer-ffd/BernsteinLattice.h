@@ -37,6 +37,8 @@ struct LatticeGrid {
     Eigen::Vector3d point(int i, int j, int k) const;
     /// All control points of the undeformed lattice, in index order.
     std::vector<Eigen::Vector3d> points() const;
+    /// Index pairs of neighbouring control points along x, y and z (the lattice's lines).
+    std::vector<std::array<int, 2>> edges() const;
 };
 
 LatticeGrid enclosingLattice(sdk::MeshView mesh, std::array<int, 3> dims, double margin);

@@ -28,6 +28,8 @@ public:
     bool fitHandles(const std::vector<int>& vertexIds, const std::vector<Eigen::Vector3d>& targets,
                     const std::vector<Eigen::Vector3d>& initial, const std::vector<bool>& pinned,
                     std::vector<Eigen::Vector3d>& handles) override;
+    /// SDK 1.3: the lattice edges (neighbouring control points along each axis).
+    std::vector<std::array<int, 2>> handleEdges() const override { return grid_.edges(); }
 
     const LatticeGrid& grid() const { return grid_; }
     const Eigen::MatrixXd& basis() const { return basis_; }

@@ -68,6 +68,7 @@ void LbsDeformer::bind(const sdk::AnimalRig& rig, const sdk::ParameterValues& pa
 
     std::vector<Eigen::Vector3d> joints(rig.joints.begin(), rig.joints.end());
     std::vector<std::array<int, 2>> bones(rig.bones.begin(), rig.bones.end());
+    bones_ = bones;
     validity_.bind(joints, bones, get("max-bone-stretch"), get("max-joint-angle-change"));
 
     SkinningArapSolver::Options o;

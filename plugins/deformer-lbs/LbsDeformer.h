@@ -30,6 +30,8 @@ public:
     bool fitHandles(const std::vector<int>& vertexIds, const std::vector<Eigen::Vector3d>& targets,
                     const std::vector<Eigen::Vector3d>& initial, const std::vector<bool>& pinned,
                     std::vector<Eigen::Vector3d>& handles) override;
+    /// SDK 1.3: the bones (parent joint, child joint) are drawn between the joint handles.
+    std::vector<std::array<int, 2>> handleEdges() const override { return bones_; }
 
     // For tests and diagnostics.
     const SkinningArapSolver& solver() const { return solver_; }
@@ -41,6 +43,7 @@ private:
     SkinningArapSolver solver_;
     BoneValidity validity_;
     std::vector<Eigen::Vector3d> restJoints_;
+    std::vector<std::array<int, 2>> bones_;
     SkinningArapSolver::Transforms previous_;         // last solution (0 rows: none)
     std::vector<Eigen::Vector3d> previousHandles_;    // its joint positions
     bool bound_ = false;

@@ -52,10 +52,11 @@ DesignProblem::DesignProblem(const Shape& base, const Shape& animal, const Probl
         if (lbs.skeleton.empty()) throw InputError(animal_.name, "the LBS deformer has no skeleton");
         if (lbs.weights.rows() != animal_.mesh.vertexCount() || lbs.weights.cols() != lbs.skeleton.boneCount())
             throw InputError(animal_.name, "the LBS deformer needs skinning weights with one row per vertex and one column per bone");
-    } else if (animal_.annotations.ffd) {
-        deformerId_ = "ffd";
+    } else if (animal_.annotations.hasDeformer()) {
+        deformerId_ = animal_.annotations.deformerId();  // ffd, or a plugin's (SDK 1.3)
     } else {
-        throw InputError(animal_.name, "the animal has no deformer (annotations \"deformer\": lbs with a skeleton, or ffd)");
+        throw InputError(animal_.name, "the animal has no deformer (annotations \"deformer\": lbs with a skeleton, "
+                                       "ffd, or a plugin deformer's type)");
     }
 
     // Place the animal in the base's frame (see the header).
@@ -106,6 +107,9 @@ sdk::AnimalRig DesignProblem::rigFor(const Shape& shape, const Eigen::MatrixXd* 
     }
     if (animal_.annotations.ffd)
         rig.lattice = {animal_.annotations.ffd->nx, animal_.annotations.ffd->ny, animal_.annotations.ffd->nz};
+    if (animal_.annotations.pluginDeformer) rig.deformerBlock = animal_.annotations.pluginDeformer->json;
+    rig.placementScale = placementScale_;
+    rig.placementOffset = {placementOffset_.x(), placementOffset_.y(), placementOffset_.z()};
     return rig;
 }
 

@@ -52,7 +52,8 @@ public:
     const BaseDeformationModel& fullBaseModel() const { return *fullBaseModel_; }
     const std::vector<VdrLabel>& baseProxyLabels() const { return baseLabels_; }
 
-    /// The animal deformer id ("lbs", "ffd") and the rig of the proxy / of the full mesh.
+    /// The animal deformer id ("lbs", "ffd" or a plugin's, ShapeAnnotations::deformerId()) and
+    /// the rig of the proxy / of the full mesh (views into this problem).
     const std::string& deformerId() const { return deformerId_; }
     sdk::AnimalRig proxyRig() const;
     sdk::AnimalRig fullRig() const;

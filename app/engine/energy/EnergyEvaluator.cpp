@@ -1,6 +1,7 @@
 #include "energy/EnergyEvaluator.h"
 
 #include "core/Error.h"
+#include "energy/AnimalDeformerBinding.h"
 #include "energy/AnimalPlacement.h"
 #include "energy/SalienceViews.h"
 #include "vdr/ReplacedSegments.h"
@@ -238,10 +239,7 @@ EnergyEvaluator::EnergyEvaluator(const DesignProblem& problem, PluginHost& host,
     if (termIds.empty())
         throw UsageError("", "no energy terms: no loaded plugin provides a default term (see `zoomorph plugins`)");
     checkTermParameters(host, termIds, parameters);
-    deformer_ = host.createDeformer(problem.deformerId());
-    sdk::ParameterValues deformerParams = sdk::defaultsOf(deformer_->parameters());
-    for (const auto& [name, value] : problem.options().deformerParameters) deformerParams.set(name, value);
-    deformer_->bind(problem.proxyRig(), deformerParams);
+    deformer_ = bindAnimalDeformer(problem, host);
     for (const std::string& id : termIds) terms_.push_back(host.createEnergyTerm(id));
     termParameters_.resize(terms_.size());
     prepared_.assign(terms_.size(), false);

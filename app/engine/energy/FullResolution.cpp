@@ -1,14 +1,12 @@
 #include "energy/FullResolution.h"
 
+#include "energy/AnimalDeformerBinding.h"
 #include "energy/AnimalPlacement.h"
 
 namespace zm {
 
 TriangleMesh deformedFullAnimal(const DesignProblem& problem, PluginHost& host, const Configuration& phi) {
-    auto deformer = host.createDeformer(problem.deformerId());
-    sdk::ParameterValues params = sdk::defaultsOf(deformer->parameters());
-    for (const auto& [name, value] : problem.options().deformerParameters) params.set(name, value);
-    deformer->bind(problem.fullRig(), params);
+    const auto deformer = bindAnimalDeformer(problem, host, true);
     TriangleMesh animal = problem.animal().mesh;
     const std::vector<Vec3> handles = unplacedHandles(phi, problem.animalCentre(), problem.up());
     deformer->deform({handles.data(), handles.size()}, animal.vertices);

@@ -328,6 +328,7 @@ std::unique_ptr<GuardedDeformer> PluginHost::createDeformer(const std::string& i
         g->record_ = f->record;
         g->library_ = libraries_[f->record];
         g->id_ = id;
+        g->sdkMinor_ = records_[f->record].sdkMinor;
         try {
             g->deformer_ = f->makeDeformer();
         } catch (...) {
@@ -435,6 +436,16 @@ bool GuardedDeformer::fitHandles(const std::vector<int>& vertexIds, const std::v
                                  const std::vector<Eigen::Vector3d>& initial, const std::vector<bool>& pinned,
                                  std::vector<Eigen::Vector3d>& handles) {
     return guard("fitHandles", [&] { return deformer_->fitHandles(vertexIds, targets, initial, pinned, handles); });
+}
+std::vector<std::array<int, 2>> GuardedDeformer::handleEdges() const {
+    if (sdkMinor_ < 3) return {};
+    std::vector<std::array<int, 2>> edges = guard("handleEdges", [&] { return deformer_->handleEdges(); });
+    // What is drawn must index real handles: edges that do not are dropped, not drawn wrong.
+    const int n = static_cast<int>(restHandles().size());
+    std::erase_if(edges, [n](const std::array<int, 2>& e) {
+        return e[0] < 0 || e[1] < 0 || e[0] >= n || e[1] >= n || e[0] == e[1];
+    });
+    return edges;
 }
 
 }  // namespace zm

@@ -15,6 +15,7 @@
 
 #include <zoomorph/sdk/Plugin.h>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -91,6 +92,9 @@ public:
     bool fitHandles(const std::vector<int>& vertexIds, const std::vector<Eigen::Vector3d>& targets,
                     const std::vector<Eigen::Vector3d>& initial, const std::vector<bool>& pinned,
                     std::vector<Eigen::Vector3d>& handles);
+    /// The SDK 1.3 display edges between handles; empty for a plugin built against 1.0–1.2
+    /// (never called on it: its vtable has no such entry).
+    std::vector<std::array<int, 2>> handleEdges() const;
 
 private:
     friend class PluginHost;
@@ -100,6 +104,7 @@ private:
     std::unique_ptr<sdk::AnimalDeformer> deformer_;
     PluginHost* host_ = nullptr;
     int record_ = -1;
+    int sdkMinor_ = 0;
     std::string id_;
 };
 

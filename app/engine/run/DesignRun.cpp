@@ -4,6 +4,7 @@
 #include "run/SearchSummary.h"
 
 #include "core/Error.h"
+#include "energy/AnimalDeformerBinding.h"
 #include "energy/FullResolution.h"
 #include "merge/LoopSmoothing.h"
 #include "merge/Printability.h"
@@ -141,12 +142,20 @@ std::function<void(const OptimizerProgress&)> Runner::optimizerProgress(int anim
 
 DesignOutcome Runner::run() {
     checkRequest(request_);
+    // Every animal's deformer must be loaded before anything is computed (the message names
+    // the animal — its name and the caller's id: a path, a project id — and lists the loaded
+    // deformers).
+    for (const DesignAnimal& a : request_.animals)
+        if (a.shape.annotations.role == ShapeRole::Animal)
+            requireDeformer(host_, a.shape.annotations,
+                            a.id.empty() || a.id == a.shape.name ? a.shape.name : a.shape.name + " (" + a.id + ")");
     notify(at(Stage::Prepare));
     out_.problem = request_.problem ? request_.problem : prepareDesignProblem(request_);
     out_.search = request_.search;
     OptimizerOptions options = request_.optimizer;
     options.pinnedHandles = request_.animals[0].pins;
     DesignOptimizer optimizer(*out_.problem, host_, options);
+    out_.handleEdges = optimizer.pool()[0].deformer().handleEdges();
     const OptimizerResult first = designFirst(optimizer);
     out_.configuration = first.refined;
     out_.report.animals.push_back(animalReport(request_.animals[0], *out_.problem, first));

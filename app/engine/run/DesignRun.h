@@ -22,6 +22,7 @@
 
 #include "energy/DesignProblem.h"
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -65,6 +66,9 @@ struct DesignOutcome {
     Configuration configuration;
     Shape deformedBase;                        ///< full resolution, as merged
     std::vector<TriangleMesh> deformedAnimals; ///< full resolution, in design order
+    /// How to draw the first animal's handles: pairs of handle indices the deformer joins
+    /// (SDK 1.3 handleEdges(): LBS bones, FFD lattice lines; empty for older plugins).
+    std::vector<std::array<int, 2>> handleEdges;
 };
 
 /// The ProblemOptions of a design request (proxy faces, reproducible deformer evaluations).

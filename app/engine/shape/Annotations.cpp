@@ -26,6 +26,19 @@ Vec3 UpAxis::vector() const {
     return v;
 }
 
+std::string ShapeAnnotations::deformerId() const {
+    if (lbs) return "lbs";
+    if (ffd) return "ffd";
+    if (pluginDeformer) return pluginDeformer->type;
+    return {};
+}
+
+void ShapeAnnotations::clearDeformer() {
+    lbs.reset();
+    ffd.reset();
+    pluginDeformer.reset();
+}
+
 std::string toString(ShapeRole role) { return role == ShapeRole::Base ? "base" : "animal"; }
 
 ShapeRole parseRole(const std::string& text) {

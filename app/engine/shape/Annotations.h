@@ -63,6 +63,16 @@ struct FfdDeformerSpec {
     bool operator==(const FfdDeformerSpec&) const = default;
 };
 
+/// A deformer the engine does not know (SDK 1.3): the `.shape.json` "deformer" object of
+/// any type other than "lbs"/"ffd", kept as its JSON text (compact, keys in file order) and
+/// handed to the plugin whose deformer id is `type` (AnimalRig::deformerBlock). Written back
+/// unchanged on save.
+struct PluginDeformerSpec {
+    std::string type;
+    std::string json;  ///< the whole object, "type" included
+    bool operator==(const PluginDeformerSpec&) const = default;
+};
+
 /// Deformation constraints of base shapes (Section 6.2).
 struct EqualScaleConstraint {
     std::vector<int> segments;
@@ -90,7 +100,14 @@ struct ShapeAnnotations {
     std::map<int, FaceOverride> faceOverrides;  ///< keyed by face index
     std::optional<LbsDeformerSpec> lbs;
     std::optional<FfdDeformerSpec> ffd;
+    std::optional<PluginDeformerSpec> pluginDeformer;  ///< at most one of lbs, ffd, pluginDeformer
     BaseConstraints constraints;
+
+    /// The deformer id the annotations choose: "lbs", "ffd", the plugin block's type, or
+    /// empty when the shape has no deformer.
+    std::string deformerId() const;
+    bool hasDeformer() const { return !deformerId().empty(); }
+    void clearDeformer();
 };
 
 std::string toString(ShapeRole role);

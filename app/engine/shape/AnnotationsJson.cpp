@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <set>
 
@@ -164,6 +166,20 @@ Skeleton parseInlineSkeleton(ObjectReader& r, const std::string& file) {
     return s;
 }
 
+/// The "deformer" object of a plugin's type, as JSON text in file order (the document is
+/// read again as ordered JSON: the strict reader above sorts keys).
+PluginDeformerSpec pluginDeformerBlock(const std::string& text, const std::string& type, const std::string& file) {
+    const bool idLike = !type.empty() && type.size() <= 64 && std::all_of(type.begin(), type.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+    });
+    if (!idLike)
+        ObjectReader::failAt(file, "deformer.type",
+                             "expected \"lbs\", \"ffd\" or a plugin's deformer id (letters, digits, - _ .), got " +
+                                 quote(type));
+    const auto root = nlohmann::ordered_json::parse(text);
+    return PluginDeformerSpec{type, root.at("deformer").dump()};
+}
+
 }  // namespace
 
 ShapeAnnotations parseAnnotationsJson(const std::string& text, const std::string& file,
@@ -295,9 +311,11 @@ ShapeAnnotations parseAnnotationsJson(const std::string& text, const std::string
             ffd.nz = dims[2];
             a.ffd = ffd;
         } else {
-            ObjectReader::failAt(file, "deformer.type", "expected \"lbs\" or \"ffd\"");
+            // A plugin's deformer (SDK 1.3): its keys are the plugin's business, so they are
+            // not checked here; the plugin reads the block in bind().
+            a.pluginDeformer = pluginDeformerBlock(text, type, file);
         }
-        dr.rejectUnknownKeys();
+        if (!a.pluginDeformer) dr.rejectUnknownKeys();
     }
 
     if (const json* c = r.find("constraints")) {
@@ -328,7 +346,8 @@ ShapeAnnotations parseAnnotationsJson(const std::string& text, const std::string
         cr.rejectUnknownKeys();
     }
     r.rejectUnknownKeys();
-    if (a.lbs && a.ffd) ObjectReader::failAt(file, "deformer", "a shape has one deformer");
+    if ((a.lbs ? 1 : 0) + (a.ffd ? 1 : 0) + (a.pluginDeformer ? 1 : 0) > 1)
+        ObjectReader::failAt(file, "deformer", "a shape has one deformer");
     return a;
 }
 
@@ -385,6 +404,8 @@ std::string annotationsToJson(const ShapeAnnotations& a, const std::string& stem
         j["deformer"] = d;
     } else if (a.ffd) {
         j["deformer"] = {{"type", "ffd"}, {"lattice", {a.ffd->nx, a.ffd->ny, a.ffd->nz}}};
+    } else if (a.pluginDeformer) {
+        j["deformer"] = nlohmann::ordered_json::parse(a.pluginDeformer->json);  // verbatim
     }
     if (!a.constraints.empty()) {
         nlohmann::ordered_json c;

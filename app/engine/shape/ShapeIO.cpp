@@ -82,8 +82,8 @@ std::vector<std::string> checkShapeConsistency(const Shape& shape, const std::st
                                        std::to_string(a.lbs->skeleton.boneCount()) + " bones");
         if (!W.size()) warnings.push_back("LBS deformer has a skeleton but no skinning weights");
     }
-    if (a.role == ShapeRole::Animal && !a.lbs && !a.ffd)
-        warnings.push_back("animal shape has no deformer (add \"deformer\": lbs or ffd)");
+    if (a.role == ShapeRole::Animal && !a.hasDeformer())
+        warnings.push_back("animal shape has no deformer (add \"deformer\": lbs, ffd or a plugin deformer's type)");
     return warnings;
 }
 

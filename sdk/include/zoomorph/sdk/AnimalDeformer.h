@@ -11,6 +11,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace zm::sdk {
@@ -23,13 +24,27 @@ struct AnimalRig {
     ArrayView<std::array<int, 2>> bones;          ///< LBS: (parent joint, child joint)
     const Eigen::MatrixXd* weights = nullptr;     ///< LBS: vertices × bones, rows sum to 1
     std::array<int, 3> lattice{2, 2, 2};          ///< FFD: control points per axis (≥ 2)
+
+    // --- SDK 1.3 (appended: a plugin built against 1.0–1.2 reads only the members above).
+    /// The animal's `.shape.json` "deformer" object as JSON text (e.g.
+    /// `{"type":"bend","axis":"x","handles":5}`), for a deformer the host does not know
+    /// (any type other than "lbs" and "ffd"): the host keeps the block verbatim and hands it
+    /// to the plugin whose id() equals its "type". Empty for lbs/ffd. Parse it in bind() and
+    /// throw std::runtime_error naming the key for anything wrong.
+    std::string_view deformerBlock;
+    /// The host places the animal into the base's frame before binding: restMesh is
+    /// placementScale · p + placementOffset of the file's positions p. A block that holds
+    /// positions in the file's frame maps them with these.
+    double placementScale = 1;
+    std::array<double, 3> placementOffset{0, 0, 0};
 };
 
 class AnimalDeformer {
 public:
     virtual ~AnimalDeformer() = default;
 
-    /// Stable identifier used in shape annotations ("lbs", "ffd") and configurations.
+    /// Stable identifier used in shape annotations (the "type" of a `.shape.json` "deformer"
+    /// block: "lbs", "ffd", or a plugin's own, SDK 1.3) and configurations.
     virtual std::string id() const = 0;
     virtual ParameterSchema parameters() const { return {}; }
 
@@ -61,6 +76,15 @@ public:
                             std::vector<Eigen::Vector3d>& handles) {
         return false;
     }
+
+    // --- SDK 1.3 (appended after the 1.0 functions, so a 1.0–1.2 plugin keeps its vtable
+    // layout). The host calls it only on plugins built against 1.3 or later
+    // (zoomorph_plugin_sdk_minor()).
+
+    /// How to draw the handles: pairs of handle indices joined by a line in the studio
+    /// (LBS: the bones; FFD: the lattice edges). Called after bind(). Default: none (the
+    /// handles are drawn as points only).
+    virtual std::vector<std::array<int, 2>> handleEdges() const { return {}; }
 };
 
 }  // namespace zm::sdk
