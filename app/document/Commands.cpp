@@ -343,7 +343,7 @@ void AcceptSuggestionCommand::redo() {
         p->shape->annotations = suggestion_->annotations;
         // The project file must keep the suggested segmentation and rig: the mesh file has none.
         p->segmentationEdited = true;
-        p->deformerEdited = suggestion_->annotations.lbs.has_value() || suggestion_->annotations.ffd.has_value();
+        p->deformerEdited = suggestion_->annotations.hasDeformer();
     }
     DocumentEditor::setSuggestion(doc_, shapeId_, nullptr);
     if (accept_) DocumentEditor::segmentationEdited(doc_, shapeId_);

@@ -8,6 +8,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -50,6 +51,9 @@ struct DesignResult {
     std::vector<AnimalReport> animals;
     /// Pose constraints the refinement held (handle index → position, base frame).
     std::vector<std::pair<int, zm::Vec3>> pins;
+    /// Lines between the first animal's handles for the pose view, as its deformer draws
+    /// them (DesignOutcome::handleEdges); empty in results saved before SDK 1.3.
+    std::vector<std::array<int, 2>> handleEdges;
     /// The engine's structured report of the run (run/DesignReport.h) as the JSON that
     /// `zoomorph design --report` writes (run/DesignReportJson.h), stored under "report" in
     /// the project file (as a JSON object: the values kept, the keys sorted); empty in results

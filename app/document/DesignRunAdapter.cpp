@@ -139,6 +139,7 @@ std::shared_ptr<DesignResult> designResultFrom(const zm::DesignOutcome& outcome,
     result->quality = QString::fromStdString(qualitySummary(report.quality));
     for (const AnimalDesignReport& a : report.animals) result->animals.push_back(animalReportOf(a));
     for (const auto& [h, position] : first.pins) result->pins.emplace_back(h, position);
+    result->handleEdges = outcome.handleEdges;
     result->reportJson = designReportJson(report).dump();
     return result;
 }

@@ -37,7 +37,8 @@ QString encodeVertices(const std::vector<Vec3>& v);
 
 /// An accepted suggestion's deformer (the mesh file has no sidecar for it): the skeleton's
 /// joints (base64 float64) and bones, the weights (vertices × bones, base64 float64,
-/// column-major), or the FFD lattice size.
+/// column-major), the FFD lattice size, or a plugin deformer's block (SDK 1.3: kind
+/// "plugin", its type, and the block's JSON text as a string, kept byte for byte).
 QJsonObject deformerToJson(const ShapeAnnotations& a) {
     QJsonObject d;
     if (a.lbs) {
@@ -57,6 +58,10 @@ QJsonObject deformerToJson(const ShapeAnnotations& a) {
     } else if (a.ffd) {
         d.insert(QStringLiteral("kind"), QStringLiteral("ffd"));
         d.insert(QStringLiteral("lattice"), QJsonArray{a.ffd->nx, a.ffd->ny, a.ffd->nz});
+    } else if (a.pluginDeformer) {
+        d.insert(QStringLiteral("kind"), QStringLiteral("plugin"));
+        d.insert(QStringLiteral("type"), QString::fromStdString(a.pluginDeformer->type));
+        d.insert(QStringLiteral("block"), QString::fromStdString(a.pluginDeformer->json));
     }
     return d;
 }
@@ -183,6 +188,11 @@ QJsonObject resultToJson(const DesignResult& r) {
     if (!r.quality.isEmpty()) o.insert(QStringLiteral("quality"), r.quality);
     if (!r.animals.empty()) o.insert(QStringLiteral("animals"), animalsToJson(r.animals));
     if (!r.pins.empty()) o.insert(QStringLiteral("pins"), pinsToJson(r.pins));
+    if (!r.handleEdges.empty()) {
+        QJsonArray edges;
+        for (const auto& [a, b] : r.handleEdges) edges.append(QJsonArray{a, b});
+        o.insert(QStringLiteral("handleEdges"), edges);
+    }
     // The engine's design report, the same JSON as `zoomorph design --report` (as a Qt object:
     // its keys come back sorted, the values the same).
     const QJsonDocument report = QJsonDocument::fromJson(QByteArray::fromStdString(r.reportJson));
@@ -277,6 +287,23 @@ private:
 QString at(const QString& path, const QString& key) { return path.isEmpty() ? key : path + QLatin1Char('.') + key; }
 QString at(const QString& path, qsizetype index) { return path + QStringLiteral("[%1]").arg(index); }
 
+/// A plugin deformer's block: the type, and the block's text, which must be a JSON object
+/// whose "type" is that type.
+PluginDeformerSpec pluginDeformerFromJson(const Reader& r, const QJsonObject& d, const QString& path) {
+    const QString tp = at(path, QStringLiteral("type")), bp = at(path, QStringLiteral("block"));
+    const QString type = r.string(d.value(QStringLiteral("type")), tp);
+    if (type.isEmpty() || type == QLatin1String("lbs") || type == QLatin1String("ffd"))
+        r.fail(tp, tr("expected a plugin deformer's id"));
+    const QString text = r.string(d.value(QStringLiteral("block")), bp);
+    QJsonParseError error;
+    const QJsonDocument block = QJsonDocument::fromJson(text.toUtf8(), &error);
+    if (error.error != QJsonParseError::NoError || !block.isObject())
+        r.fail(bp, tr("is not the JSON text of an object (%1)").arg(error.error != QJsonParseError::NoError ? error.errorString() : tr("not an object")));
+    if (block.object().value(QStringLiteral("type")).toString() != type)
+        r.fail(bp, tr("has a \"type\" other than \"%1\"").arg(type));
+    return {type.toStdString(), text.toStdString()};
+}
+
 /// Reads deformerToJson's object into shape.annotations (sizes checked against the mesh).
 void deformerFromJson(const Reader& r, const QJsonObject& d, const QString& path, zm::Shape& shape) {
     const QString kind = r.string(d.value(QStringLiteral("kind")), at(path, QStringLiteral("kind")));
@@ -290,11 +317,17 @@ void deformerFromJson(const Reader& r, const QJsonObject& d, const QString& path
             *n[k] = r.integer(l.at(k), at(lp, k));
             if (*n[k] < 2 || *n[k] > 64) r.fail(at(lp, k), tr("expected a lattice size from 2 to 64"));
         }
+        shape.annotations.clearDeformer();
         shape.annotations.ffd = ffd;
-        shape.annotations.lbs.reset();
         return;
     }
-    if (kind != QLatin1String("lbs")) r.fail(at(path, QStringLiteral("kind")), tr("expected \"lbs\" or \"ffd\""));
+    if (kind == QLatin1String("plugin")) {
+        shape.annotations.clearDeformer();
+        shape.annotations.pluginDeformer = pluginDeformerFromJson(r, d, path);
+        return;
+    }
+    if (kind != QLatin1String("lbs"))
+        r.fail(at(path, QStringLiteral("kind")), tr("expected \"lbs\", \"ffd\" or \"plugin\", got \"%1\"").arg(kind));
     LbsDeformerSpec lbs;
     const int nj = r.integer(d.value(QStringLiteral("jointCount")), at(path, QStringLiteral("jointCount")));
     if (nj < 2 || nj > 100000) r.fail(at(path, QStringLiteral("jointCount")), tr("expected 2 to 100000 joints"));
@@ -334,8 +367,8 @@ void deformerFromJson(const Reader& r, const QJsonObject& d, const QString& path
         if (!std::isfinite(x)) r.fail(at(path, QStringLiteral("weights")), tr("weight %1 is not finite").arg(i));
         lbs.weights.data()[i] = x;
     }
+    shape.annotations.clearDeformer();
     shape.annotations.lbs = std::move(lbs);
-    shape.annotations.ffd.reset();
 }
 
 ProjectShape shapeFromJson(const Reader& r, const QJsonObject& o, const QString& path, const QString& projectDir,
@@ -455,6 +488,20 @@ ProjectShape shapeFromJson(const Reader& r, const QJsonObject& o, const QString&
     return p;
 }
 
+/// [[a, b], ...]: handle index pairs (not negative, distinct; checked against the handles when drawn).
+std::vector<std::array<int, 2>> handleEdgesFromJson(const Reader& r, const QJsonValue& v, const QString& path) {
+    std::vector<std::array<int, 2>> edges;
+    const QJsonArray a = r.array(v, path);
+    for (qsizetype i = 0; i < a.size(); ++i) {
+        const QJsonArray e = r.array(a.at(i), at(path, i));
+        if (e.size() != 2) r.fail(at(path, i), tr("expected [handle, handle]"));
+        const int h0 = r.integer(e.at(0), at(at(path, i), qsizetype(0))), h1 = r.integer(e.at(1), at(at(path, i), qsizetype(1)));
+        if (h0 < 0 || h1 < 0 || h0 == h1) r.fail(at(path, i), tr("expected two distinct handle indices"));
+        edges.push_back({h0, h1});
+    }
+    return edges;
+}
+
 std::vector<std::pair<int, Vec3>> pinsFromJson(const Reader& r, const QJsonValue& v, const QString& path) {
     std::vector<std::pair<int, Vec3>> pins;
     const QJsonArray a = r.array(v, path);
@@ -535,6 +582,8 @@ std::shared_ptr<const DesignResult> resultFromJson(const Reader& r, const QJsonO
     if (o.contains(QStringLiteral("animals")))
         res->animals = animalsFromJson(r, o.value(QStringLiteral("animals")), at(path, QStringLiteral("animals")), ids);
     if (o.contains(QStringLiteral("pins"))) res->pins = pinsFromJson(r, o.value(QStringLiteral("pins")), at(path, QStringLiteral("pins")));
+    if (o.contains(QStringLiteral("handleEdges")))
+        res->handleEdges = handleEdgesFromJson(r, o.value(QStringLiteral("handleEdges")), at(path, QStringLiteral("handleEdges")));
     if (o.contains(QStringLiteral("report"))) {
         const QJsonObject report = r.object(o.value(QStringLiteral("report")), at(path, QStringLiteral("report")));
         res->reportJson = QJsonDocument(report).toJson(QJsonDocument::Compact).toStdString();

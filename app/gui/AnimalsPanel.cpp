@@ -21,7 +21,7 @@ namespace {
 QString energyText(double v) { return std::isfinite(v) ? QString::number(v, 'g', 5) : QStringLiteral("∞"); }
 
 bool isAnimal(const zm::Shape& s) {
-    return s.annotations.role == ShapeRole::Animal || s.annotations.lbs || s.annotations.ffd;
+    return s.annotations.role == ShapeRole::Animal || s.annotations.hasDeformer();
 }
 }  // namespace
 

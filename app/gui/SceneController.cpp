@@ -96,9 +96,11 @@ void SceneController::updateHandles() {
         } catch (const Error&) {
             points.clear();  // an unreadable configuration: nothing to pose
         }
-        const zm::Shape* animal = doc_->shape(r->animalId);
-        if (animal && animal->annotations.lbs && animal->annotations.lbs->skeleton.jointCount() == static_cast<int>(points.size()))
-            for (const Bone& b : animal->annotations.lbs->skeleton.bones) bones.emplace_back(b.parent, b.child);
+        // The lines between handles are the deformer's (SDK 1.3 handleEdges(): bones, lattice
+        // lines, a bend deformer's axis), whatever deformer it is.
+        const int n = static_cast<int>(points.size());
+        for (const auto& [a, b] : r->handleEdges)
+            if (a >= 0 && b >= 0 && a < n && b < n) bones.emplace_back(a, b);
     }
     std::vector<int> pinned;
     for (const auto& [h, p] : doc_->designSetup().pins)

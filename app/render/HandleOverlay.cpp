@@ -158,6 +158,7 @@ void HandleOverlay::setVisible(bool visible) {
 
 bool HandleOverlay::visible() const { return d_->visible && !d_->positions.empty(); }
 int HandleOverlay::count() const { return static_cast<int>(d_->positions.size()); }
+const std::vector<std::pair<int, int>>& HandleOverlay::lines() const { return d_->bones; }
 HandleOverlay::Point HandleOverlay::position(int handle) const {
     return handle >= 0 && handle < count() ? d_->positions[static_cast<std::size_t>(handle)] : Point{0, 0, 0};
 }

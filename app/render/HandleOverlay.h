@@ -36,6 +36,8 @@ public:
 
     bool visible() const;
     int count() const;
+    /// The lines drawn between handles (the deformer's handle edges: bones, lattice lines).
+    const std::vector<std::pair<int, int>>& lines() const;
     Point position(int handle) const;
     bool pinned(int handle) const;
     int highlight() const;
