@@ -11,6 +11,9 @@
 #      SDK (find_package(Zoomorph COMPONENTS SDK) with CMAKE_PREFIX_PATH=<scratch>/usr),
 #      and the installed `zoomorph plugins --path <its build dir>` loads it; the installed
 #      `zoomorph energy` evaluates its term;
+#   4b. plugins/example-bend (an animal deformer, SDK 1.3) builds the same way; the installed
+#      `zoomorph design` designs with the example animal whose .shape.json asks for "bend",
+#      to a closed mesh, and without the plugin refuses that animal (exit 1, the type named);
 #   5. the tarball runs from wherever it is unpacked.
 # Usage: bash packaging/package-test.sh [BUILD_DIR]   (default $ZM_BUILD_DIR or ./build)
 # Environment: ZM_PACKAGE_TEST_DIR (scratch folder, default a new temporary one, removed
@@ -127,24 +130,32 @@ say "installed zoomorph design --base chair --animal horse --generations 3"
 say "design: wrote $(du -h "$WORK/x.ply" | cut -f1) mesh"
 
 # ---- 4. the example plugin, out of tree, against the installed SDK only
-EX_BUILD="$WORK/example-stability"
 gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
-say "building plugins/example-stability out of tree against $PREFIX"
-cmake -S "$ROOT/plugins/example-stability" -B "$EX_BUILD" "${gen[@]}" \
-      -DCMAKE_PREFIX_PATH="$PREFIX" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
-      -DCMAKE_BUILD_TYPE=Release >"$WORK/example-configure.log" 2>&1 ||
-  { cat "$WORK/example-configure.log" >&2; fail "configuring example-stability against the installed SDK"; }
-found_dir="$(sed -n 's/^Zoomorph_DIR:[A-Z]*=//p' "$EX_BUILD/CMakeCache.txt")"
-[ "$found_dir" = "$PREFIX/lib/cmake/Zoomorph" ] ||
-  fail "find_package(Zoomorph) found '$found_dir', not the installed $PREFIX/lib/cmake/Zoomorph"
-cmake --build "$EX_BUILD" -j "$JOBS" >"$WORK/example-build.log" 2>&1 ||
-  { cat "$WORK/example-build.log" >&2; fail "building example-stability"; }
-[ -f "$EX_BUILD/libexample_stability.so" ] && [ -f "$EX_BUILD/example_stability.zmplugin.json" ] ||
-  fail "the example build made no libexample_stability.so + example_stability.zmplugin.json"
-"$ZOOMORPH" plugins --json --path "$EX_BUILD" >"$WORK/plugins-example.json" 2>"$WORK/plugins.err" ||
-  { cat "$WORK/plugins.err" >&2; fail "installed 'zoomorph plugins --path'"; }
-[ "$(loaded_from "$EX_BUILD" <"$WORK/plugins-example.json")" -eq 1 ] ||
-  { "$ZOOMORPH" plugins --path "$EX_BUILD" >&2 || true; fail "the installed zoomorph does not load the example plugin"; }
+# build_example NAME LIBRARY: configures and builds plugins/NAME in $WORK/NAME against the
+# installed package only, checks that find_package found the installed copy, that the build
+# made libLIBRARY.so + LIBRARY.zmplugin.json, and that the installed zoomorph loads it.
+build_example() {
+  local name="$1" lib="$2" dir="$WORK/$1"
+  say "building plugins/$name out of tree against $PREFIX"
+  cmake -S "$ROOT/plugins/$name" -B "$dir" "${gen[@]}" \
+        -DCMAKE_PREFIX_PATH="$PREFIX" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
+        -DCMAKE_BUILD_TYPE=Release >"$WORK/$name-configure.log" 2>&1 ||
+    { cat "$WORK/$name-configure.log" >&2; fail "configuring $name against the installed SDK"; }
+  local found_dir
+  found_dir="$(sed -n 's/^Zoomorph_DIR:[A-Z]*=//p' "$dir/CMakeCache.txt")"
+  [ "$found_dir" = "$PREFIX/lib/cmake/Zoomorph" ] ||
+    fail "find_package(Zoomorph) found '$found_dir', not the installed $PREFIX/lib/cmake/Zoomorph"
+  cmake --build "$dir" -j "$JOBS" >"$WORK/$name-build.log" 2>&1 ||
+    { cat "$WORK/$name-build.log" >&2; fail "building $name"; }
+  [ -f "$dir/lib$lib.so" ] && [ -f "$dir/$lib.zmplugin.json" ] ||
+    fail "the $name build made no lib$lib.so + $lib.zmplugin.json"
+  "$ZOOMORPH" plugins --json --path "$dir" >"$WORK/plugins-$name.json" 2>"$WORK/plugins.err" ||
+    { cat "$WORK/plugins.err" >&2; fail "installed 'zoomorph plugins --path' ($name)"; }
+  [ "$(loaded_from "$dir" <"$WORK/plugins-$name.json")" -eq 1 ] ||
+    { "$ZOOMORPH" plugins --path "$dir" >&2 || true; fail "the installed zoomorph does not load $name"; }
+}
+EX_BUILD="$WORK/example-stability"
+build_example example-stability example_stability
 "$ZOOMORPH" energy --base chair --animal horse --terms stability --plugin-path "$EX_BUILD" \
     >"$WORK/energy.txt" 2>&1 || { cat "$WORK/energy.txt" >&2; fail "installed 'zoomorph energy --terms stability'"; }
 grep -qi "stability" "$WORK/energy.txt" || { cat "$WORK/energy.txt" >&2; fail "no stability term in 'zoomorph energy'"; }
@@ -156,6 +167,26 @@ say "example-stability: built against the installed SDK, loaded; $(grep -i stabi
 grep -q '"stability"' "$WORK/search-stability.json" ||
   fail "the search report has no stability energy per node (--terms +stability)"
 say "example-stability: takes part in 'zoomorph search --terms +stability'"
+
+# ---- 4b. the example deformer, out of tree, chosen by the example animal's .shape.json
+BEND_BUILD="$WORK/example-bend"
+# The example animal as the package installs it (beside the example's sources).
+BEND_ANIMAL="$PREFIX/share/doc/zoomorph/examples/example-bend/shapes/dolphin-bend.ply"
+[ -f "$BEND_ANIMAL" ] && [ -f "${BEND_ANIMAL%.ply}.shape.json" ] || fail "the .deb does not install the example animal $BEND_ANIMAL"
+build_example example-bend example_bend
+# Without the plugin: refused as an input error that names the type.
+set +e
+"$ZOOMORPH" design --base mug --animal "$BEND_ANIMAL" -o "$WORK/no-bend.ply" >"$WORK/no-bend.txt" 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 1 ] && grep -q '"bend"' "$WORK/no-bend.txt" ||
+  { cat "$WORK/no-bend.txt" >&2; fail "an animal asking for an unloaded deformer: exit $rc, expected 1 naming \"bend\""; }
+"$ZOOMORPH" design --base mug --animal "$BEND_ANIMAL" --plugin-path "$BEND_BUILD" --generations 3 \
+    -o "$WORK/bend.ply" --report "$WORK/bend.json" >"$WORK/bend-design.log" 2>&1 ||
+  { tail -20 "$WORK/bend-design.log" >&2; fail "installed 'zoomorph design' with the example deformer"; }
+grep -q '"deformer": "bend"' "$WORK/bend.json" || fail "the design report's configuration is not the bend deformer's"
+grep -q '"closed": true' "$WORK/bend.json" || fail "the design with the example deformer is not a closed mesh"
+say "example-bend: built against the installed SDK, loaded, chosen by the animal's .shape.json; design closed"
 
 # ---- 5. the portable tarball, unpacked somewhere else
 mkdir -p "$WORK/portable"

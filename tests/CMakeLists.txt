@@ -38,6 +38,21 @@ function(zm_add_qtest name)
   endif()
 endfunction()
 
+# zm_example_plugin(TARGET DIR MANIFEST OUTPUT_DIR SOURCES...): an outsiders' example plugin
+# (plugins/example-*) compiled against the in-tree SDK into a folder of its own (not
+# bin/plugins, so only the tests that ask for it by plugin path load it).
+function(zm_example_plugin target dir manifest outdir)
+  list(TRANSFORM ARGN PREPEND "${dir}/")
+  add_library(${target} MODULE ${ARGN})
+  target_link_libraries(${target} PRIVATE zm_sdk)
+  set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${outdir}" PREFIX "lib"
+                        CXX_VISIBILITY_PRESET hidden)
+  file(READ ${dir}/${manifest} _text)
+  string(REPLACE "@ZM_PLUGIN_LIBRARY@" "lib${target}.so" _text "${_text}")
+  string(REGEX REPLACE "\\.in$" "" _name "${manifest}")
+  file(WRITE "${outdir}/${_name}" "${_text}")
+endfunction()
+
 # Every tests/<area>/ with a CMakeLists.txt is a test area.
 file(GLOB _zm_test_areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(_area ${_zm_test_areas})

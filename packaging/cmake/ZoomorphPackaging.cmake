@@ -44,6 +44,9 @@ endif()
 # The out-of-tree example plugin, as source, for outsiders to copy.
 install(DIRECTORY "${ZM_SOURCE_ROOT}/plugins/example-stability/"
         DESTINATION share/doc/zoomorph/examples/example-stability)
+# The example deformer (SDK 1.3) with its example animal (shapes/).
+install(DIRECTORY "${ZM_SOURCE_ROOT}/plugins/example-bend/"
+        DESTINATION share/doc/zoomorph/examples/example-bend)
 
 # ---- CPack: common
 set(CPACK_PACKAGE_NAME "zoomorph")

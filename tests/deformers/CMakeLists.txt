@@ -21,3 +21,15 @@ add_executable(bench_deformers bench_deformers.cpp ProceduralMeshes.h ${_zm_defo
 target_include_directories(bench_deformers PRIVATE ${_zm_lbs} ${_zm_ffd} ${_zm_edf})
 target_link_libraries(bench_deformers PRIVATE zm_sdk)
 zm_project_target(bench_deformers)
+
+# The outsiders' example deformer (plugins/example-bend): its sources checked here against
+# hand-computed vertices, and the module built into a folder of its own (not bin/plugins, so
+# nothing else loads it) for the tests that load it by plugin path — the CLI and the studio.
+# Its out-of-tree build against the installed package is packaging/package-test.sh.
+set(_zm_bend ${CMAKE_SOURCE_DIR}/plugins/example-bend)
+zm_add_qtest(test_bend_deformer SOURCES test_bend_deformer.cpp ${_zm_bend}/BendDeformer.cpp
+  LIBS zm_sdk LABELS deformers TIMEOUT 60)
+target_include_directories(test_bend_deformer PRIVATE ${_zm_bend})
+set(ZM_EXAMPLE_BEND_DIR "${CMAKE_BINARY_DIR}/tests/example-bend-plugin" CACHE INTERNAL "")
+zm_example_plugin(zmtest_example_bend ${_zm_bend} example-bend.zmplugin.json.in ${ZM_EXAMPLE_BEND_DIR}
+                  BendDeformer.cpp Plugin.cpp)

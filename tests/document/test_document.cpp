@@ -286,6 +286,7 @@ private slots:
         r->seed = 18446744073709551615ull;  // does not fit a double
         r->voxelSize = 0.01;
         r->problems = {QStringLiteral("has 2 pieces")};
+        r->handleEdges = {{0, 1}, {1, 2}};  // the pose view's lines (SDK 1.3)
         const int steps = doc.undoStack()->index();
         QVERIFY(doc.setResult(r));
         QVERIFY(!doc.setResult(r));  // no change, no step
@@ -316,6 +317,7 @@ private slots:
         QCOMPARE(b.generations, 3);
         QCOMPARE(b.evaluations, 99);
         QCOMPARE(b.problems, r->problems);
+        QCOMPARE(b.handleEdges, r->handleEdges);
         QVERIFY(b.configuration.contains(QStringLiteral("animalHandles")));
         ProjectDocument again;
         again.setContents(loadProject(path, cachedResolver()), path);
@@ -324,6 +326,37 @@ private slots:
         QVERIFY(doc.setResult(nullptr));
         QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("Remove the design result"));
         QVERIFY(!serializeProject(doc.contents(), {}).contains("\"result\""));
+    }
+
+    // A plugin deformer's block (SDK 1.3) stored in the project comes back byte for byte, and
+    // the pose view's handle lines of a result are kept.
+    void pluginDeformerBlockIsStoredAndRestored() {
+        ProjectDocument doc;
+        openPair(doc);
+        ProjectContents c = doc.contents();
+        const QString block = QStringLiteral(R"({"type":"bend","handles":7,"axis":"x","x-note":{"b":[1,2]}})");
+        for (ProjectShape& s : c.shapes)
+            if (s.id == c.animalId) {
+                s.shape = std::make_shared<Shape>(*s.shape);
+                s.shape->annotations.clearDeformer();
+                s.shape->annotations.pluginDeformer = PluginDeformerSpec{"bend", block.toStdString()};
+                s.deformerEdited = true;
+            }
+        const QString path = tmp_.filePath(QStringLiteral("bend.zoomorph"));
+        const QByteArray bytes = serializeProject(c, path);
+        const ProjectContents back = parseProject(bytes, path, cachedResolver());
+        bool found = false;
+        for (const ProjectShape& s : back.shapes)
+            if (s.id == c.animalId) {
+                found = true;
+                QVERIFY(s.deformerEdited);
+                QVERIFY(!s.shape->annotations.lbs && !s.shape->annotations.ffd);
+                QVERIFY(s.shape->annotations.pluginDeformer);
+                QCOMPARE(s.shape->annotations.pluginDeformer->type, std::string("bend"));
+                QCOMPARE(QString::fromStdString(s.shape->annotations.pluginDeformer->json), block);
+            }
+        QVERIFY(found);
+        QCOMPARE(serializeProject(back, path), bytes);
     }
 
     void meshFilesAreReferencedRelativeAndAbsolute() {
@@ -400,6 +433,21 @@ private slots:
         QTest::newRow("result dangling shape")
             << QByteArray(result).replace("\"animal\": \"s1\"", "\"animal\": \"s7\"").replace("MESH", "{}")
             << "result.animal: refers to shape \"s7\"";
+        // A stored deformer (an accepted suggestion's, or a plugin deformer's block, SDK 1.3).
+        const QByteArray deformer = R"({"format": "zoomorph-project", "version": 1, "shapes": [{"id": "s1",
+            "source": {"library": "horse"}, "deformer": DEFORMER}]})";
+        QTest::newRow("deformer kind")
+            << QByteArray(deformer).replace("DEFORMER", R"({"kind": "spline"})")
+            << "shapes[0].deformer.kind: expected \"lbs\", \"ffd\" or \"plugin\", got \"spline\"";
+        QTest::newRow("plugin deformer block")
+            << QByteArray(deformer).replace("DEFORMER", R"({"kind": "plugin", "type": "bend", "block": "{\"type\": \"bend\","})")
+            << "shapes[0].deformer.block: is not the JSON text of an object";
+        QTest::newRow("plugin deformer type")
+            << QByteArray(deformer).replace("DEFORMER", R"({"kind": "plugin", "type": "bend", "block": "{\"type\": \"twist\"}"})")
+            << "shapes[0].deformer.block: has a \"type\" other than \"bend\"";
+        QTest::newRow("plugin deformer id")
+            << QByteArray(deformer).replace("DEFORMER", R"({"kind": "plugin", "type": "lbs", "block": "{\"type\": \"lbs\"}"})")
+            << "shapes[0].deformer.type: expected a plugin deformer's id";
         QTest::newRow("duplicate id")
             << QByteArray(R"({"format": "zoomorph-project", "version": 1, "shapes": [{"id": "s1", "source": {"library": "mug"}},
                   {"id": "s1", "source": {"library": "mug"}}]})")

@@ -29,17 +29,23 @@ if(TARGET zm_studio)
   if(TARGET zm_plugins)
     add_dependencies(test_studio_pose zm_plugins)
   endif()
+  # The outsiders' example deformer (plugins/example-bend, its module built by tests/deformers)
+  # loaded by plugin path: an animal that asks for it designs, and the pose view draws its handles.
+  if(TARGET zmtest_example_bend)
+    zm_add_qtest(test_studio_bend SOURCES test_studio_bend.cpp LIBS zm_studio LABELS gui GUI TIMEOUT 900)
+    add_dependencies(test_studio_bend zmtest_example_bend)
+    if(TARGET zm_plugins)
+      add_dependencies(test_studio_bend zm_plugins)
+    endif()
+    target_compile_definitions(test_studio_bend PRIVATE ZM_EXAMPLE_BEND_DIR="${ZM_EXAMPLE_BEND_DIR}"
+      ZM_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
+  endif()
   # The outsiders' example term (plugins/example-stability), compiled against the in-tree SDK
   # into a folder of its own: the studio must offer a third-party term like its own ones.
   set(_ex ${CMAKE_SOURCE_DIR}/plugins/example-stability)
   set(_exdir ${CMAKE_CURRENT_BINARY_DIR}/example-plugins)
-  add_library(zmtest_example_stability MODULE ${_ex}/StabilityTerm.cpp ${_ex}/Plugin.cpp)
-  target_link_libraries(zmtest_example_stability PRIVATE zm_sdk)
-  set_target_properties(zmtest_example_stability PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${_exdir}" PREFIX "lib"
-                        CXX_VISIBILITY_PRESET hidden)
-  file(READ ${_ex}/example-stability.zmplugin.json.in _exmanifest)
-  string(REPLACE "@ZM_PLUGIN_LIBRARY@" "libzmtest_example_stability.so" _exmanifest "${_exmanifest}")
-  file(WRITE "${_exdir}/example-stability.zmplugin.json" "${_exmanifest}")
+  zm_example_plugin(zmtest_example_stability ${_ex} example-stability.zmplugin.json.in ${_exdir}
+                    StabilityTerm.cpp Plugin.cpp)
   add_dependencies(test_studio zmtest_example_stability)
   target_compile_definitions(test_studio PRIVATE ZM_EXAMPLE_PLUGIN_DIR="${_exdir}")
   # Deliberately broken plugins from the plugin-host tests: the window must survive them.

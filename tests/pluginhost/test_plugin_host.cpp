@@ -227,6 +227,30 @@ private slots:
         QCOMPARE(term->evaluate(ctx, {}).value(), 1.0);
         QVERIFY(old->status == PluginRecord::Status::Loaded);
     }
+
+    // A deformer plugin built against 1.2 loads into the 1.3 host, binds to a rig that carries
+    // the 1.3 members, deforms, and is never asked for the 1.3 handleEdges() (its vtable has
+    // no such entry: the test plugin's override throws if it were called).
+    void sdk12DeformerLoadsAndIsNotAskedFor13Functions() {
+        const PluginRecord* old = find(host_, "test.v12-deformer");
+        QVERIFY(old);
+        QVERIFY2(old->status == PluginRecord::Status::Loaded, old->message.c_str());
+        QCOMPARE(old->sdkMinor, 2);
+        auto deformer = host_.createDeformer("old-spine");
+        const std::vector<Eigen::Vector3d> vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+        sdk::AnimalRig rig;
+        rig.restMesh.vertices = {vertices.data(), vertices.size()};
+        rig.deformerBlock = R"({"type":"old-spine"})";
+        rig.placementScale = 2;
+        deformer->bind(rig, {});
+        QCOMPARE(deformer->restHandles().size(), std::size_t(2));
+        QVERIFY(deformer->handleEdges().empty());
+        const std::vector<Eigen::Vector3d> handles = {{0, 0, 1}, {1, 1, 0}};
+        std::vector<Eigen::Vector3d> out;
+        deformer->deform({handles.data(), handles.size()}, out);
+        QCOMPARE(out.at(2), Eigen::Vector3d(1, 1, 1));
+        QVERIFY(old->status == PluginRecord::Status::Loaded);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestPluginHost)
