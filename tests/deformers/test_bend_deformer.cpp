@@ -163,8 +163,9 @@ private slots:
     }
 
     void deformerBlockReadsFlatObjects() {
-        const zm::sdk::DeformerBlock b(R"( {"type":"bend", "s":"a\"b\u00e9", "n":-2.5e1, "on":true, "off":false,
-                                           "z":null, "v":[1, 2.5, -3]} )");
+        // (A plain literal: moc misreads backslashes inside raw strings.)
+        const zm::sdk::DeformerBlock b(" {\"type\":\"bend\", \"s\":\"a\\\"b\\u00e9\", \"n\":-2.5e1, \"on\":true, "
+                                       "\"off\":false, \"z\":null, \"v\":[1, 2.5, -3]} ");
         QCOMPARE(b.string("type", ""), std::string("bend"));
         QCOMPARE(b.string("s", ""), std::string("a\"b\xc3\xa9"));
         QCOMPARE(b.number("n", 0), -25.0);
