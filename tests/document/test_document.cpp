@@ -439,14 +439,15 @@ private slots:
         QTest::newRow("deformer kind")
             << QByteArray(deformer).replace("DEFORMER", R"({"kind": "spline"})")
             << "shapes[0].deformer.kind: expected \"lbs\", \"ffd\" or \"plugin\", got \"spline\"";
+        // (Plain literals: moc misreads backslashes inside raw strings and drops the slots after them.)
         QTest::newRow("plugin deformer block")
-            << QByteArray(deformer).replace("DEFORMER", R"({"kind": "plugin", "type": "bend", "block": "{\"type\": \"bend\","})")
+            << QByteArray(deformer).replace("DEFORMER", "{\"kind\": \"plugin\", \"type\": \"bend\", \"block\": \"{\\\"type\\\": \\\"bend\\\",\"}")
             << "shapes[0].deformer.block: is not the JSON text of an object";
         QTest::newRow("plugin deformer type")
-            << QByteArray(deformer).replace("DEFORMER", R"({"kind": "plugin", "type": "bend", "block": "{\"type\": \"twist\"}"})")
+            << QByteArray(deformer).replace("DEFORMER", "{\"kind\": \"plugin\", \"type\": \"bend\", \"block\": \"{\\\"type\\\": \\\"twist\\\"}\"}")
             << "shapes[0].deformer.block: has a \"type\" other than \"bend\"";
         QTest::newRow("plugin deformer id")
-            << QByteArray(deformer).replace("DEFORMER", R"({"kind": "plugin", "type": "lbs", "block": "{\"type\": \"lbs\"}"})")
+            << QByteArray(deformer).replace("DEFORMER", "{\"kind\": \"plugin\", \"type\": \"lbs\", \"block\": \"{\\\"type\\\": \\\"lbs\\\"}\"}")
             << "shapes[0].deformer.type: expected a plugin deformer's id";
         QTest::newRow("duplicate id")
             << QByteArray(R"({"format": "zoomorph-project", "version": 1, "shapes": [{"id": "s1", "source": {"library": "mug"}},
