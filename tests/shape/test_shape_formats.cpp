@@ -101,8 +101,11 @@ private slots:
             << R"({"role": "base", "segments": {"0": {"salient": "yes"}}})" << "segments.0.salient: expected true or false";
         QTest::newRow("bad up") << R"({"role": "base", "up": "north"})" << "up: invalid up axis 'north'";
         QTest::newRow("future version") << R"({"role": "base", "version": 99})" << "version 99 is newer";
+        // Since SDK 1.3 any id-like type is a plugin deformer's block (test_plugin_deformer); a
+        // type that cannot be an id is refused.
         QTest::newRow("bad deformer")
-            << R"({"role": "animal", "deformer": {"type": "magic"}})" << "deformer.type: expected \"lbs\" or \"ffd\"";
+            << R"({"role": "animal", "deformer": {"type": "no such"}})"
+            << "deformer.type: expected \"lbs\", \"ffd\" or a plugin's deformer id";
         QTest::newRow("ffd lattice")
             << R"({"role": "animal", "deformer": {"type": "ffd", "lattice": [1, 4, 4]}})" << "each between 2 and 64";
         QTest::newRow("bone out of range")
