@@ -2,7 +2,7 @@
 // default pairs at small budgets and one that cannot be designed): rank 0 hands the pairs
 // out and writes the manifest; the three pairs are done, their meshes watertight, one on
 // each rank; the fourth failed with its message and did not stop the batch; a re-run under
-// MPI skips the done pairs.
+// MPI skips the done pairs. A rank bound to one core warns.
 #include "BatchTestSupport.h"
 
 #include "batch/BatchManifest.h"
@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <set>
+#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -68,6 +69,28 @@ private slots:
         r = run(QStringLiteral(ZM_MPIRUN), args);
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.err.contains("3 already done, 0 designed, 1 failed"), qPrintable(r.err));  // the failed pair is tried again
+    }
+
+    // mpirun binds a rank to one core unless told otherwise; the batch says so (measured: the
+    // designs of such a rank share that core, docs/benchmarks.md) and goes on. With
+    // --bind-to none it says nothing.
+    void aRankBoundToOneCoreWarns() {
+        if (std::thread::hardware_concurrency() < 2) QSKIP("one core: there is no binding to warn about");
+        writeText(at("one.txt"), "no-such-shape,dog\n");
+        auto batch = [&](const QString& binding, const QString& out) {
+            QStringList args = mpirun(1);
+            args << "--bind-to" << binding
+                 << QStringList{QStringLiteral(ZM_ZOOMORPH), "batch", "--pairs", QString::fromStdString(at("one.txt")),
+                                "-o", QString::fromStdString(at(out.toStdString())), "--mpi"};
+            return run(QStringLiteral(ZM_MPIRUN), args);
+        };
+        const QString warning = "may run on 1 core only (mpirun's default binding)";
+        const Run bound = batch("core", "bound");
+        QVERIFY2(bound.err.contains(warning), qPrintable(bound.err));
+        QVERIFY2(bound.err.contains("no-such-shape"), qPrintable(bound.err));  // the batch went on to its pair
+        const Run unbound = batch("none", "unbound");
+        QVERIFY2(!unbound.err.contains(warning), qPrintable(unbound.err));
+        QVERIFY2(unbound.err.contains("no-such-shape"), qPrintable(unbound.err));
     }
 };
 
