@@ -3,11 +3,15 @@
 // move when the configuration changes in a known way.
 #include "core/Error.h"
 #include "energy/EnergyEvaluator.h"
+#include "proxy/MeshDecimation.h"
+#include "proxy/ShapeProxy.h"
 #include "library/DefaultLibrary.h"
 
 #include <QtTest>
 
+#include <array>
 #include <cmath>
+#include <set>
 
 using namespace zm;
 
@@ -33,6 +37,37 @@ private slots:
         QVERIFY(problem_->animalProxy().mesh.faceCount() <= 3100);
         QCOMPARE(problem_->baseProxy().segmentIds().size(), problem_->base().segmentIds().size());
         QCOMPARE(problem_->animalProxy().segmentIds().size(), problem_->animal().segmentIds().size());
+    }
+
+    // The base proxy keeps every vertex of its segment and label borders (ShapeProxy.h), so no
+    // proxy face straddles two labels; a decimation without the borders loses most of them.
+    void baseProxyKeepsLabelBorders() {
+        const Shape& full = problem_->base();
+        const std::vector<int> classes = labelBorderClasses(full);
+        QCOMPARE(classes.size(), static_cast<std::size_t>(full.mesh.faceCount()));
+        std::vector<std::set<int>> around(full.mesh.vertices.size());
+        for (int f = 0; f < full.mesh.faceCount(); ++f)
+            for (int v : full.mesh.faces[f]) around[v].insert(classes[f]);
+        auto kept = [&](const TriangleMesh& proxy) {
+            std::set<std::array<double, 3>> at;
+            for (const Vec3& p : proxy.vertices) at.insert({p.x(), p.y(), p.z()});
+            int border = 0, found = 0;
+            for (std::size_t v = 0; v < around.size(); ++v) {
+                if (around[v].size() < 2) continue;
+                ++border;
+                const Vec3& p = full.mesh.vertices[v];
+                found += at.count({p.x(), p.y(), p.z()}) > 0;
+            }
+            return std::pair{border, found};
+        };
+        const auto [border, found] = kept(problem_->baseProxy().mesh);
+        QVERIFY2(border > 100, qPrintable(QString::number(border)));
+        QCOMPARE(found, border);
+        const auto [border2, foundUnconstrained] = kept(decimateMesh(full.mesh, 3000));
+        qInfo("chair: %d border vertices; the proxy keeps %d, a decimation without borders %d", border, found,
+              foundUnconstrained);
+        QVERIFY2(foundUnconstrained < border2 / 2,
+                 qPrintable(QString("%1 of %2 without the borders").arg(foundUnconstrained).arg(border2)));
     }
 
     void restConfiguration() {
