@@ -118,8 +118,12 @@ double CoincidenceTerm::evaluate(sdk::EvaluationContext& context, const sdk::Par
     for (std::size_t v = 0; v < animal.vertices.size; ++v)
         if (v < zones.size && zones[v] > 0) free.push_back(animal.vertices[v]);
     const PointGrid grid(tau, free);
+    // Only free faces count (SDK 1.4; all faces from an older host): see the header.
+    const auto faceZones = context.baseFaceZones();
+    const bool freeOnly = faceZones.size == base.faces.size;
     std::vector<double> area(base.vertices.size, 0.0);
     for (std::size_t f = 0; f < base.faces.size; ++f) {
+        if (freeOnly && faceZones[f] < 0) continue;
         const auto& t = base.faces[f];
         const double a = 0.5 * (base.vertices[t[1]] - base.vertices[t[0]]).cross(base.vertices[t[2]] - base.vertices[t[0]]).norm();
         for (int k = 0; k < 3; ++k) area[t[k]] += a / 3.0;

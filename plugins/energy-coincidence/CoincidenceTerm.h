@@ -8,8 +8,8 @@
 //
 //   E_co = 2 (1 − Σ_i A_i exp(−d_i² / τ²) / Σ_i A_i)
 //
-// over the deformed base proxy's vertices i, with A_i a third of the area of the faces
-// around i, d_i the distance from vertex i to the nearest animal vertex in a free zone
+// over the deformed base proxy's vertices i, with A_i a third of the area of the *free* faces
+// around i (EvaluationContext::baseFaceZones, SDK 1.4), d_i the distance from vertex i to the nearest animal vertex in a free zone
 // (r = +1 of Eq. 1: animal geometry in a restricted zone will be carved away and covers
 // nothing), and τ = `reach` × the scene diagonal. 0: every part of the base has animal on it;
 // 2: the animal is nowhere near the base. The factor 2 puts E_co on the range of the
@@ -17,8 +17,11 @@
 // that at the paper's default weights of 1 coverage counts as much as registration. With
 // range [0, 1] the design-quality suite's searches preferred animals standing beside the
 // base (chair + horse: the horse behind the chair, E 2.10, over torso → seat and four legs
-// → four legs, E 2.17; issue 14, session 5). Parts the animal may never cover (a seat's top, a
-// mug's inside) keep E_co above 0 for every configuration, which shifts it by a constant.
+// → four legs, E 2.17; issue 14, session 5). Restricted parts (a seat's sitting side, a mug's
+// inside) are left out of both sums: the animal may never cover them, so counting them only
+// diluted the term by the base's restricted share of its area — a mug (half its surface
+// is its inside) got half a chair's reward for the same covering (session 10). 0 with no
+// free face at all.
 #include <zoomorph/sdk/EnergyTerm.h>
 
 namespace zm::plugins {

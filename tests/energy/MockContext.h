@@ -13,6 +13,7 @@ public:
     std::vector<Eigen::Vector3i> faces;
     std::vector<Eigen::Vector3d> baseVertices;  ///< deformed base (coincidence)
     std::vector<Eigen::Vector3i> baseFaces;
+    std::vector<std::int8_t> baseZones;  ///< per base face, +1 free / -1 restricted (empty: not provided)
     std::vector<int> offsets{0}, neighbours, samples;
     std::vector<std::uint8_t> salient, inside;
     std::vector<std::int8_t> zones;
@@ -52,6 +53,7 @@ public:
     double deformationNormalizer() override { return normalizer; }
     zm::sdk::MeshView baseRest() override { return {}; }
     zm::sdk::MeshView baseDeformed() override { return {v(baseVertices), v(baseFaces)}; }
+    zm::sdk::ArrayView<std::int8_t> baseFaceZones() override { return v(baseZones); }
     zm::sdk::ArrayView<Eigen::Vector3d> baseSegmentScales() override { return v(scales); }
     zm::sdk::ArrayView<std::int8_t> animalVertexZones() override { return v(zones); }
     zm::sdk::ArrayView<std::uint8_t> animalVertexInsideBase() override { return v(inside); }

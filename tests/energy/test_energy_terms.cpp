@@ -181,6 +181,31 @@ private slots:
         QCOMPARE(t.evaluate(c, p), 2.0);
     }
 
+    void coincidenceCountsOnlyTheFreeBase() {
+        // The unit square of the test above, its face (1,0)–(1,1)–(0,1) restricted (SDK 1.4
+        // baseFaceZones): only the free face's corners count, 1/6 of area each, 1/2 in all.
+        MockContext c;
+        plugins::CoincidenceTerm t;
+        c.baseVertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+        c.baseFaces = {{0, 1, 3}, {1, 2, 3}};
+        c.zones = {1, 1};
+        sdk::ParameterValues p;
+        // One free animal vertex on corner (0,0) (only in the free face), one far away.
+        c.deformedVertices = {{0, 0, 0}, {5, 5, 5}};
+        p.set("reach", 0.01 / c.sceneDiagonal());
+        QVERIFY(std::abs(t.evaluate(c, p) - 2 * (1.0 - 1.0 / 6.0)) < 1e-12);  // every face counted: 5/3
+        c.baseZones = {1, -1};
+        QVERIFY(std::abs(t.evaluate(c, p) - 2 * (1.0 - (1.0 / 6.0) / 0.5)) < 1e-12);  // free only: 4/3
+        // On corner (1,1), which only the restricted face has: it covers nothing free.
+        c.deformedVertices = {{1, 1, 0}, {5, 5, 5}};
+        QCOMPARE(t.evaluate(c, p), 2.0);
+        c.baseZones = {};
+        QVERIFY(std::abs(t.evaluate(c, p) - 2 * (1.0 - 1.0 / 6.0)) < 1e-12);
+        // No free face at all: nothing to measure.
+        c.baseZones = {-1, -1};
+        QCOMPARE(t.evaluate(c, p), 0.0);
+    }
+
     void coincidenceGridAgreesWithBruteForce() {
         // The term finds each base vertex's nearest free animal vertex in a grid of cell τ
         // (dense over the points' cells, hashed when those would be more than 4 M). Against

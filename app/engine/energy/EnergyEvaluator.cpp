@@ -171,6 +171,15 @@ public:
         return alone_;
     }
 
+    sdk::ArrayView<std::int8_t> baseFaceZones() override {
+        if (baseFaceZones_.empty()) {  // once per problem: the proxy's labels do not change
+            const std::vector<VdrLabel>& labels = zones_.labels();
+            baseFaceZones_.resize(labels.size());
+            for (std::size_t f = 0; f < labels.size(); ++f) baseFaceZones_[f] = labels[f].alpha() < 0 ? -1 : 1;
+        }
+        return {baseFaceZones_.data(), baseFaceZones_.size()};
+    }
+
     const std::vector<Vec3>& deformedAnimal() { return animalDeformed_; }
     const std::vector<Vec3>& deformedBase() { return baseDeformed_; }
     const std::vector<std::int8_t>& zones() { return result_.zone; }
@@ -224,6 +233,7 @@ private:
     std::vector<Tri> baseFaces_, animalFaces_;
     ZoneQueryResult result_;
     std::vector<std::uint8_t> drawn_;
+    std::vector<std::int8_t> baseFaceZones_;  ///< not reset by begin(), like alone_
     TriangleMesh baseMesh_, animalMesh_;
     sdk::SalientVisibility visibility_, alone_;
     bool haveAlone_ = false;  // not reset by begin(): it does not depend on the configuration

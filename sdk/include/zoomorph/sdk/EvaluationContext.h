@@ -81,6 +81,13 @@ public:
         static const SalientVisibility none;
         return none;
     }
+
+    // --- SDK 1.4 (appended: a plugin built against 1.0–1.3 reads only the functions above).
+    /// The VDR sign of each face of the base proxy (baseDeformed().faces, same order): +1
+    /// where the face's label is free (α ≥ 0 in Eq. 1: the animal may cover it), −1 where it
+    /// is restricted (a seat's sitting side, a mug's inside). The same for every
+    /// configuration of a problem. Empty when the host does not provide it.
+    virtual ArrayView<std::int8_t> baseFaceZones() { return {}; }
 };
 
 }  // namespace zm::sdk
