@@ -16,6 +16,8 @@
 #include "shape/ShapeIO.h"
 
 #include <QtTest>
+#include <QProcess>
+#include <QTemporaryDir>
 
 #include <set>
 
@@ -69,6 +71,37 @@ private slots:
         QCOMPARE(legsRight, 4);
         QVERIFY(n.headSegment >= 0);
         QCOMPARE(s.annotations.segments.at(n.headSegment).name, std::string("head"));
+    }
+
+    void annotatingTwiceGivesTheSameRig() {
+        // CGAL's mean curvature flow orders its edge collapses by pointer (CgalSkeleton.cpp):
+        // before session 10 the same mesh gave a different skeleton on every `zoomorph
+        // annotate` of the quality suite's real horse 388 (21–23 joints; three runs, three
+        // skeletons), so the suite's real pairs changed from run to run. Two runs of the
+        // command line, each a process of its own as the suite runs them, must write the
+        // same skeleton and weights to the bit.
+        ZM_REQUIRE_SHARED_DATA();
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QByteArray tgf[2], dmat[2];
+        for (int run = 0; run < 2; ++run) {
+            const QString sub = dir.filePath(QString::number(run));
+            QVERIFY(QDir().mkpath(sub));
+            QVERIFY(QFile::copy(QString::fromStdString(zmtest::sharedPath("benchmark/388.off")), sub + "/horse.off"));
+            QVERIFY(QFile::copy(QString::fromStdString(zmtest::sharedPath("benchmark/388_0.seg")), sub + "/horse.seg"));
+            QProcess p;
+            p.start(ZM_ZOOMORPH, QStringList{"annotate", sub + "/horse.off", "--role", "animal", "--up", "+y",
+                                             "--keep-segmentation", "--force"});
+            QVERIFY(p.waitForFinished(600000));
+            QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+            QFile a(sub + "/horse.tgf"), w(sub + "/horse-weights.dmat");
+            QVERIFY(a.open(QIODevice::ReadOnly) && w.open(QIODevice::ReadOnly));
+            tgf[run] = a.readAll();
+            dmat[run] = w.readAll();
+        }
+        QVERIFY(!tgf[0].isEmpty());
+        QCOMPARE(tgf[1], tgf[0]);
+        QVERIFY(dmat[1] == dmat[0]);
     }
 
     void realStandingHorseGetsFourLegsAndASalientHead() {

@@ -7,9 +7,14 @@
 
 #include <boost/graph/adjacency_list.hpp>
 
+#include <exception>
+#include <thread>
+
 namespace zm::cgal {
 
-CurveSkeleton meanCurvatureSkeleton(const TriangleMesh& mesh) {
+namespace {
+
+CurveSkeleton skeletonOnThisThread(const TriangleMesh& mesh) {
     using K = CGAL::Simple_cartesian<double>;
     using Mesh = CGAL::Surface_mesh<K::Point_3>;
     using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
@@ -30,6 +35,30 @@ CurveSkeleton meanCurvatureSkeleton(const TriangleMesh& mesh) {
     }
     for (auto e : CGAL::make_range(edges(skeleton)))
         out.edges.emplace_back(static_cast<int>(source(e, skeleton)), static_cast<int>(target(e, skeleton)));
+    return out;
+}
+
+}  // namespace
+
+// CGAL's mean curvature flow copies the mesh into a Polyhedron_3 and keeps the edges to
+// collapse in a std::set of edge handles, which are pointers: the skeleton depends on the
+// order of the addresses its allocations get. In a process whose other threads (TBB, Qt)
+// have allocated and freed memory, that order changes from run to run — the same mesh gave
+// a different skeleton (21 to 23 joints) on every `zoomorph annotate` (session 10). On a
+// thread of its own the flow allocates from a fresh malloc arena, in the same order every
+// time.
+CurveSkeleton meanCurvatureSkeleton(const TriangleMesh& mesh) {
+    CurveSkeleton out;
+    std::exception_ptr failure;
+    std::thread worker([&] {
+        try {
+            out = skeletonOnThisThread(mesh);
+        } catch (...) {
+            failure = std::current_exception();
+        }
+    });
+    worker.join();
+    if (failure) std::rethrow_exception(failure);
     return out;
 }
 
