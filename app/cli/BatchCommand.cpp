@@ -36,7 +36,8 @@ namespace zm::cli {
 namespace {
 const char* kUsage =
     "usage: zoomorph batch (--library DIR [--top K] | --pairs FILE [--library DIR]) -o OUT [--jobs N] [--threads T]\n"
-    "                      [--timeout SECONDS] [--no-retry] [--index FILE] [--mpi] [-- DESIGN OPTIONS...]";
+    "                      [--timeout SECONDS] [--no-retry] [--index FILE] [--mpi [--worker-timeout SECONDS]]\n"
+    "                      [-- DESIGN OPTIONS...]";
 
 std::atomic<int> gStop{0};
 
@@ -57,13 +58,14 @@ Invocation parse(const Args& args) {
     const auto dash = std::find(args.begin(), args.end(), "--");
     in.designOptions.assign(dash == args.end() ? dash : dash + 1, args.end());
     in.p.option("library").option("top").option("pairs").option("output").option("jobs").option("threads")
-        .option("timeout").option("index").flag("no-retry").flag("mpi");
+        .option("timeout").option("index").option("worker-timeout").flag("no-retry").flag("mpi");
     in.p.parse(Args(args.begin(), dash));
     const ArgParser& p = in.p;
     if (!p.has("output") || !p.positionals().empty() || (!p.has("library") && !p.has("pairs"))) throw UsageError("", kUsage);
     if (p.has("top") && p.has("pairs")) throw UsageError("", "give --top (pairs from the ranking) or --pairs FILE, not both");
     for (const std::string& o : in.designOptions)
-        for (const char* own : {"--base", "--animal", "--output", "-o", "--report", "--render"})
+        for (const char* own : {"--base", "--animal", "--output", "-o", "--report", "--render", "--base-seg", "--animal-seg",
+                                "--base-annotations", "--animal-annotations"})
             if (o == own || o.rfind(std::string(own) + "=", 0) == 0)
                 throw UsageError("", "the design option " + o + " is the batch's own (it sets it for every pair)");
     return in;
@@ -124,6 +126,11 @@ int finish(const BatchSummary& s, const std::string& out) {
         std::cerr << "zoomorph batch: stopped; run the same command again to do the " << s.pending << " pending pair(s)\n";
         return kExitInterrupted;
     }
+    if (s.noWorkerLeft) {
+        std::cerr << "zoomorph batch: every worker was lost; run the same command again to do the " << s.pending
+                  << " pending pair(s)\n";
+        return kExitIoError;
+    }
     return kExitOk;
 }
 
@@ -138,6 +145,7 @@ BatchOptions optionsFor(const Invocation& in, const std::string& source, int des
     o.retryFailed = !in.p.has("no-retry");
     o.stop = &gStop;
     o.progress = printProgress;
+    o.annotated = [](const AutoAnnotationResult& r) { std::cerr << "[batch] " << autoAnnotationLine(r) << "\n"; };
     return o;
 }
 
@@ -164,14 +172,28 @@ int runMpiBatch(const Invocation& in) {
     const char* localSize = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
     const int designsHere = std::max(1, (localSize ? std::atoi(localSize) - 1 : session.size() - 1) + localJobs);
     const BatchOptions o = optionsFor(in, source, designsHere);
+    const double workerTimeout = in.p.number("worker-timeout", 60, 1, 1e6);
     std::cerr << "[batch] MPI: " << session.size() << " rank(s), " << session.size() - 1 << " worker(s) + " << localJobs
               << " design(s) on rank 0; " << pairs.size() << " pairs into " << o.outDir << "\n";
+    if (session.size() > 1)
+        std::cerr << (MpiSession::recoveryEnabled()
+                          ? "[batch] MPI: recovery on: a worker rank silent for " + std::to_string(static_cast<int>(workerTimeout)) +
+                                " s is taken for dead and its pair run again elsewhere\n"
+                          : std::string("[batch] MPI: a worker rank that dies ends the whole job (run mpirun with "
+                                        "--enable-recovery to lose only its pair; a re-run resumes either way)\n"));
     BatchSummary s;
     {
-        const std::unique_ptr<PairExecutor> executor = makeMpiExecutor(session, localJobs);
+        const std::unique_ptr<PairExecutor> executor = makeMpiExecutor(session, localJobs, workerTimeout);
         s = zm::runBatch(pairs, *executor, o);
     }
-    return finish(s, o.outDir);
+    const int code = finish(s, o.outDir);
+    if (!session.lostWorkers().empty()) {
+        std::string ranks;
+        for (int r : session.lostWorkers()) ranks += (ranks.empty() ? "" : ", ") + std::to_string(r);
+        std::cerr << "[batch] MPI: lost worker rank(s) " << ranks << "; their pairs were run again\n";
+        session.endWithoutFinalize(code);  // MPI_Finalize can wait forever for a dead rank (MpiBatch.h)
+    }
+    return code;
 }
 #endif
 }  // namespace

@@ -67,7 +67,7 @@ void markWritingOutputs() {
 
 void declareDesignOptions(ArgParser& p) {
     p.option("base").option("animal", true).option("weights").option("seed").option("threads").option("generations")
-        .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("refine-step").option("refine-step-per-bone")
+        .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("base-annotations").option("animal-annotations").option("refine-step").option("refine-step-per-bone")
         .option("search-nodes").option("search-seconds").option("search-depth").option("search-branching").flag("placements-compete").option("pose").option("terms")
         .option("param", true)
         .option("correspondence").option("animal-scale-range");
@@ -113,8 +113,10 @@ DesignSetup prepareDesign(const ArgParser& p, bool allowSeveralAnimals) {
     s.host = std::make_unique<PluginHost>();
     loadPlugins(*s.host, p.values("plugin-path"));
     s.request.optimizer = optimizerOptionsFrom(p, *s.host);  // usage errors before the shapes are loaded
-    s.base = resolveShapeArgument(p.value("base"), {p.value("base-seg"), ""});
-    s.animal = resolveShapeArgument(p.values("animal")[0], {p.value("animal-seg"), ""});
+    // --base-annotations / --animal-annotations: a NAME.shape.json from elsewhere (zoomorph
+    // batch passes the annotation it made for a shape labelled by manifest.csv only).
+    s.base = resolveShapeArgument(p.value("base"), {p.value("base-seg"), p.value("base-annotations")});
+    s.animal = resolveShapeArgument(p.values("animal")[0], {p.value("animal-seg"), p.value("animal-annotations")});
     for (std::size_t k = 1; k < p.values("animal").size(); ++k) s.moreAnimals.push_back(resolveShapeArgument(p.values("animal")[k]));
     s.request.base = s.base.shape;
     s.request.baseId = s.base.meshPath;

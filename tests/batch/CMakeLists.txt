@@ -9,12 +9,24 @@ zm_add_qtest(test_batch_cli SOURCES test_batch_cli.cpp LIBS zm_batch LABELS batc
 add_dependencies(test_batch_cli zoomorph)
 target_compile_definitions(test_batch_cli PRIVATE ZM_ZOOMORPH="$<TARGET_FILE:zoomorph>")
 
+# Shapes labelled by manifest.csv only: a default base plus benchmark 381 (an animal by the
+# manifest alone), annotated by the batch into OUT/.annotations, designed, reused on resume;
+# skips with the reason when ../shared/data is absent.
+zm_add_qtest(test_batch_autoannotate SOURCES test_batch_autoannotate.cpp LIBS zm_batch LABELS batch TIMEOUT 1500)
+add_dependencies(test_batch_autoannotate zoomorph)
+target_compile_definitions(test_batch_autoannotate PRIVATE ZM_ZOOMORPH="$<TARGET_FILE:zoomorph>")
+
 # The same across three MPI ranks (mpirun --oversubscribe; as root it needs --allow-run-as-root).
 if(ZM_HAVE_MPI)
   find_program(ZM_MPIRUN NAMES mpirun mpiexec)
   zm_add_qtest(test_batch_mpi SOURCES test_batch_mpi.cpp LIBS zm_batch LABELS batch TIMEOUT 1200)
   add_dependencies(test_batch_mpi zoomorph)
   target_compile_definitions(test_batch_mpi PRIVATE ZM_ZOOMORPH="$<TARGET_FILE:zoomorph>" ZM_MPIRUN="${ZM_MPIRUN}")
+  # A worker rank killed with SIGKILL mid-batch under mpirun --enable-recovery: only its pair
+  # is lost, and run again by the other worker.
+  zm_add_qtest(test_batch_mpi_recovery SOURCES test_batch_mpi_recovery.cpp LIBS zm_batch LABELS batch TIMEOUT 1200)
+  add_dependencies(test_batch_mpi_recovery zoomorph)
+  target_compile_definitions(test_batch_mpi_recovery PRIVATE ZM_ZOOMORPH="$<TARGET_FILE:zoomorph>" ZM_MPIRUN="${ZM_MPIRUN}")
 endif()
 
 # The gallery page in a real headless browser (Debian's chromium): loads, every picture

@@ -53,7 +53,37 @@ json recordJson(const PairRecord& r) {
         j["timings"] = {{"searchSeconds", r.searchSeconds}, {"refineSeconds", r.refineSeconds}, {"mergeSeconds", r.mergeSeconds}};
     }
     j["files"] = {{"mesh", r.mesh}, {"report", r.report}, {"picture", r.picture}, {"log", r.log}};
+    j["autoAnnotated"] = r.autoAnnotated;
     return j;
+}
+
+json annotatedJson(const AnnotatedShape& a) {
+    return {{"shape", a.shape},           {"mesh", a.mesh},
+            {"annotations", a.annotations}, {"segmentation", a.segmentation},
+            {"role", toString(a.role)},   {"category", a.category},
+            {"up", a.up},                 {"upSuggested", a.upSuggested},
+            {"segmentationKept", a.segmentationKept}, {"segments", a.segments},
+            {"rigged", a.rigged},         {"seconds", a.seconds},
+            {"madeAt", a.madeAt},         {"error", a.error}};
+}
+
+AnnotatedShape annotatedFrom(const json& j) {
+    AnnotatedShape a;
+    a.shape = j.at("shape").get<std::string>();
+    a.mesh = j.value("mesh", std::string());
+    a.annotations = j.value("annotations", std::string());
+    a.segmentation = j.value("segmentation", std::string());
+    a.role = parseRole(j.value("role", std::string("base")));
+    a.category = j.value("category", std::string());
+    a.up = j.value("up", std::string());
+    a.upSuggested = j.value("upSuggested", false);
+    a.segmentationKept = j.value("segmentationKept", false);
+    a.segments = j.value("segments", 0);
+    a.rigged = j.value("rigged", false);
+    a.seconds = j.value("seconds", 0.0);
+    a.madeAt = j.value("madeAt", std::string());
+    a.error = j.value("error", std::string());
+    return a;
 }
 
 PairRecord recordFrom(const json& j, const std::string& file) {
@@ -84,6 +114,7 @@ PairRecord recordFrom(const json& j, const std::string& file) {
     r.report = f.at("report").get<std::string>();
     r.picture = f.at("picture").get<std::string>();
     r.log = f.at("log").get<std::string>();
+    r.autoAnnotated = j.value("autoAnnotated", std::vector<std::string>{});
     return r;
 }
 
@@ -119,6 +150,12 @@ PairRecord* BatchManifest::find(const std::string& name) {
     return nullptr;
 }
 
+AnnotatedShape* BatchManifest::annotated(const std::string& shape) {
+    for (AnnotatedShape& a : annotatedShapes)
+        if (a.shape == shape) return &a;
+    return nullptr;
+}
+
 int BatchManifest::count(PairRecord::Status s) const {
     int n = 0;
     for (const PairRecord& r : records) n += r.status == s;
@@ -139,6 +176,8 @@ std::string manifestJsonText(const BatchManifest& m) {
                     {"pending", m.count(PairRecord::Status::Pending)}};
     j["pairs"] = json::array();
     for (const PairRecord& r : m.records) j["pairs"].push_back(recordJson(r));
+    j["annotatedShapes"] = json::array();
+    for (const AnnotatedShape& a : m.annotatedShapes) j["annotatedShapes"].push_back(annotatedJson(a));
     return j.dump(2) + "\n";
 }
 
@@ -152,7 +191,7 @@ std::string manifestCsvText(const BatchManifest& m) {
     o << "name,base,animal,status,kernelScore,energy";
     for (const std::string& id : termIds) o << ",E_" << csvField(id);
     o << ",animalKept,salientKept,coincidence,intrusion,stands,standMarginRelative,pieces,closed,manifold,"
-         "normalDeviationP90Degrees,faces,seconds,worker,mesh,report,picture,error\n";
+         "normalDeviationP90Degrees,faces,seconds,worker,mesh,report,picture,error,autoAnnotated\n";
     for (const PairRecord& r : m.records) {
         const bool done = r.status == PairRecord::Status::Done;
         o << csvField(r.pair.name()) << ',' << csvField(r.pair.base) << ',' << csvField(r.pair.animal) << ','
@@ -172,7 +211,10 @@ std::string manifestCsvText(const BatchManifest& m) {
         else
             o << ",,,,,,,,,,,";
         o << ',' << csvNumber(r.seconds) << ',' << csvField(r.worker) << ',' << csvField(r.mesh) << ',' << csvField(r.report)
-          << ',' << csvField(r.picture) << ',' << csvField(r.error) << '\n';
+          << ',' << csvField(r.picture) << ',' << csvField(r.error) << ',';
+        std::string names;
+        for (const std::string& n : r.autoAnnotated) names += (names.empty() ? "" : ";") + n;
+        o << csvField(names) << '\n';
     }
     return o.str();
 }
@@ -195,6 +237,7 @@ BatchManifest readBatchManifest(const std::string& outDir) {
         m.source = j.value("source", std::string());
         m.designOptions = j.value("designOptions", std::vector<std::string>{});
         for (const json& p : j.at("pairs")) m.records.push_back(recordFrom(p, path));
+        for (const json& a : j.value("annotatedShapes", json::array())) m.annotatedShapes.push_back(annotatedFrom(a));
     } catch (const Error&) {
         throw;
     } catch (const std::exception& e) {

@@ -30,6 +30,27 @@ struct PairRecord {
     double searchSeconds = 0, refineSeconds = 0, mergeSeconds = 0;
     // Files, relative to the batch folder:
     std::string mesh, report, picture, log;
+    /// Names of the pair's shapes designed with an annotation the batch made (shapes
+    /// labelled by manifest.csv only, batch/AutoAnnotation.h).
+    std::vector<std::string> autoAnnotated;
+};
+
+/// A shape the batch annotated itself before designing it (batch/AutoAnnotation.h).
+struct AnnotatedShape {
+    std::string shape;         ///< the index's name ("381")
+    std::string mesh;          ///< the mesh file (in the library; never written to)
+    std::string annotations;   ///< NAME.shape.json made by the batch, relative to the batch folder
+    std::string segmentation;  ///< the NAME.seg passed with it, relative to the batch folder
+    ShapeRole role = ShapeRole::Base;
+    std::string category;
+    std::string up;            ///< the up axis used ("+y")
+    bool upSuggested = false;  ///< '?' in manifest.csv: the axis the annotation suggested
+    bool segmentationKept = false;  ///< the mesh's own NAME.seg / NAME_0.seg (else an SDF segmentation)
+    int segments = 0;
+    bool rigged = false;       ///< animals: skeleton and bone-heat weights
+    double seconds = 0;        ///< annotation time when it was made
+    std::string madeAt;        ///< UTC
+    std::string error;         ///< why it could not be annotated (its pairs failed with it)
 };
 
 std::string toString(PairRecord::Status s);
@@ -39,7 +60,10 @@ struct BatchManifest {
     std::string source;                     ///< "--library DIR --top K" or "--pairs FILE"
     std::vector<std::string> designOptions; ///< passed to every `zoomorph design`
     std::vector<PairRecord> records;        ///< in pair order
+    std::vector<AnnotatedShape> annotatedShapes;  ///< by first use; one per shape
 
+    /// The shape named `shape` of annotatedShapes, or nullptr.
+    AnnotatedShape* annotated(const std::string& shape);
     /// The record named `name` (BatchPair::name()), or nullptr.
     PairRecord* find(const std::string& name);
     int count(PairRecord::Status s) const;

@@ -63,6 +63,8 @@ std::vector<BatchPair> rankedPairs(const LibraryIndex& index, int top) {
         p.animalName = a.name;
         p.up = b.up.empty() ? "+y" : b.up;
         p.kernelScore = ps.score;
+        p.baseLabels = manifestLabels(b);
+        p.animalLabels = manifestLabels(a);
         pairs.push_back(std::move(p));
     }
     if (pairs.empty())
@@ -96,13 +98,34 @@ std::vector<BatchPair> readPairsFile(const std::string& path) {
     return pairs;
 }
 
+std::optional<ManifestLabels> manifestLabels(const IndexedShape& s) {
+    if (s.labelSource != "manifest") return std::nullopt;
+    ManifestLabels l;
+    l.shape = s.name;
+    l.role = s.role;
+    l.category = s.category;
+    l.up = s.up.empty() ? "+y" : s.up;
+    l.upKnown = s.upKnown && !s.up.empty();
+    return l;
+}
+
 void scorePairs(std::vector<BatchPair>& pairs, const LibraryIndex& index) {
     const ScoreTable table = index.scoreTable();
+    // A side of a pairs file is the indexed shape when it is that shape's mesh file.
+    auto isMeshOf = [&](const std::string& side, const IndexedShape& s) {
+        std::error_code ec;
+        return fs::equivalent(fs::path(side), fs::path(index.folder()) / s.meshPath, ec);
+    };
     for (BatchPair& p : pairs) {
         const int b = table.find(p.baseName), a = table.find(p.animalName);
         if (b >= 0 && a >= 0) p.kernelScore = table.scores(b, a);
         if (b >= 0)
-            if (const auto s = index.shape(p.baseName); s && !s->up.empty()) p.up = s->up;
+            if (const auto s = index.shape(p.baseName)) {
+                if (!s->up.empty()) p.up = s->up;
+                if (isMeshOf(p.base, *s)) p.baseLabels = manifestLabels(*s);
+            }
+        if (a >= 0)
+            if (const auto s = index.shape(p.animalName); s && isMeshOf(p.animal, *s)) p.animalLabels = manifestLabels(*s);
     }
 }
 

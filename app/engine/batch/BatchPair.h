@@ -10,16 +10,33 @@
 #include "catalog/LibraryIndex.h"
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace zm {
+
+/// What the library index knows of a shape that has no NAME.shape.json: the role,
+/// category and up axis manifest.csv gives it (catalog/Manifest.h). The batch annotates
+/// such a shape itself before designing it (batch/AutoAnnotation.h).
+struct ManifestLabels {
+    std::string shape;   ///< the index's name of the shape ("381", "sub/cow")
+    ShapeRole role = ShapeRole::Base;
+    std::string category;
+    std::string up = "+y";
+    bool upKnown = true;  ///< false: '?' in manifest.csv (the annotation suggests an axis)
+};
 
 struct BatchPair {
     std::string base, animal;          ///< what `zoomorph design --base/--animal` get (absolute paths)
     std::string baseName, animalName;  ///< short names (library names, or file stems)
     std::string up = "+y";             ///< the base's up axis, for the contact sheet
     double kernelScore = std::numeric_limits<double>::quiet_NaN();  ///< NaN: not ranked
+    /// Set for a side labelled by manifest.csv only (from the index; not in the manifest).
+    std::optional<ManifestLabels> baseLabels, animalLabels;
+    /// The annotation files the batch made for such a side (OUT/.annotations/...), passed to
+    /// `zoomorph design` as --base-seg/--base-annotations (--animal-...); empty: the mesh's own.
+    std::string baseSegmentation, baseAnnotations, animalSegmentation, animalAnnotations;
 
     /// "BASE+ANIMAL" with '/' and other characters unsafe in a folder name as '_': the
     /// pair's key in the manifest and its output folder OUT/<name>/.
@@ -35,7 +52,11 @@ std::vector<BatchPair> rankedPairs(const LibraryIndex& index, int top);
 /// and line for a malformed line or a file without pairs.
 std::vector<BatchPair> readPairsFile(const std::string& path);
 
-/// Fills in kernelScore (and up) of pairs whose base and animal names are in the index.
+/// The labels of an indexed shape that has them from manifest.csv only; nothing otherwise.
+std::optional<ManifestLabels> manifestLabels(const IndexedShape& shape);
+
+/// Fills in kernelScore (and up) of pairs whose base and animal names are in the index, and
+/// the manifest labels of sides that are the index's mesh files.
 void scorePairs(std::vector<BatchPair>& pairs, const LibraryIndex& index);
 
 }  // namespace zm

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <map>
 
 namespace fs = std::filesystem;
 
@@ -55,6 +56,45 @@ std::deque<int> mergeRecords(BatchManifest& m, const std::vector<BatchPair>& pai
 }
 
 int stopLevel(const BatchOptions& o) { return o.stop ? o.stop->load() : 0; }
+
+/// The shapes of the pairs to run that manifest.csv alone labels: annotated once each (or an
+/// earlier run's annotation reused) and given to their pairs. Returns the records whose
+/// shape could not be annotated, with the reason.
+std::map<int, std::string> annotateManifestShapes(BatchManifest& m, const std::deque<int>& todo, const BatchOptions& o) {
+    std::map<std::string, AutoAnnotationResult> made;  // by mesh path
+    std::map<int, std::string> failed;
+    for (const int index : todo) {
+        if (stopLevel(o) > 0) break;  // no pair starts now
+        PairRecord& r = m.records[static_cast<std::size_t>(index)];
+        r.autoAnnotated.clear();
+        auto side = [&](const std::string& mesh, const std::optional<ManifestLabels>& labels, std::string& seg,
+                        std::string& annotations) {
+            seg.clear();
+            annotations.clear();
+            if (!labels || !needsAutoAnnotation(mesh)) return;
+            auto it = made.find(mesh);
+            if (it == made.end()) {
+                it = made.emplace(mesh, autoAnnotate(o.outDir, mesh, *labels)).first;
+                const AnnotatedShape& a = it->second.shape;
+                if (AnnotatedShape* old = m.annotated(a.shape)) *old = a;
+                else m.annotatedShapes.push_back(a);
+                if (o.annotated) o.annotated(it->second);
+            }
+            const AutoAnnotationResult& res = it->second;
+            if (!res.ok()) {
+                failed.emplace(index, res.shape.error);
+                return;
+            }
+            seg = res.segmentationPath;
+            annotations = res.annotationsPath;
+            r.autoAnnotated.push_back(labels->shape);
+        };
+        side(r.pair.base, r.pair.baseLabels, r.pair.baseSegmentation, r.pair.baseAnnotations);
+        side(r.pair.animal, r.pair.animalLabels, r.pair.animalSegmentation, r.pair.animalAnnotations);
+    }
+    if (!made.empty()) writeBatchManifest(o.outDir, m);
+    return failed;
+}
 }  // namespace
 
 std::string progressText(const BatchProgress& p) {
@@ -86,6 +126,7 @@ BatchSummary runBatch(const std::vector<BatchPair>& pairs, PairExecutor& executo
     m.designOptions = o.designOptions;
     std::deque<int> todo = mergeRecords(m, pairs, o, s.skipped);
     writeBatchManifest(o.outDir, m);
+    const std::map<int, std::string> unannotated = annotateManifestShapes(m, todo, o);
 
     BatchProgress p;
     p.total = static_cast<int>(todo.size());
@@ -100,6 +141,7 @@ BatchSummary runBatch(const std::vector<BatchPair>& pairs, PairExecutor& executo
     report(nullptr);
 
     bool interrupted = false;
+    std::map<int, int> lostWorkers;  // per record: how many workers died with it
     for (;;) {
         bool started = false;
         while (stopLevel(o) == 0 && !todo.empty() && executor.idle() > 0) {
@@ -107,6 +149,15 @@ BatchSummary runBatch(const std::vector<BatchPair>& pairs, PairExecutor& executo
             todo.pop_front();
             PairRecord& r = m.records[static_cast<std::size_t>(index)];
             const PairFiles f = pairFiles(o.outDir, r.pair);
+            if (const auto bad = unannotated.find(index); bad != unannotated.end()) {
+                r.status = PairRecord::Status::Failed;
+                r.error = bad->second;
+                r.finishedAt = utcNow();
+                ++p.finished, ++p.failed;
+                writeBatchManifest(o.outDir, m);
+                report(&r);
+                continue;
+            }
             try {
                 preparePairFolder(f);
                 executor.start({index, designCommand(o.zoomorph, r.pair, f, o.designOptions, o.threadsPerDesign), f.log,
@@ -127,9 +178,30 @@ BatchSummary runBatch(const std::vector<BatchPair>& pairs, PairExecutor& executo
             interrupted = true;
         }
         if (executor.running() == 0 && (todo.empty() || stopLevel(o) > 0)) break;
+        if (executor.running() == 0 && executor.idle() == 0) {  // every worker lost
+            s.noWorkerLeft = true;
+            break;
+        }
         const std::optional<PairFinished> done = executor.wait(200);
         if (!done) continue;
         PairRecord& r = m.records.at(static_cast<std::size_t>(done->record));
+        if (done->workerLost) {
+            ++s.workersLost;
+            r.worker = done->worker;
+            r.finishedAt = utcNow();
+            if (++lostWorkers[done->record] >= 2) {
+                r.status = PairRecord::Status::Failed;
+                r.error = "its worker died twice while designing it (last: " + done->lostReason + ")";
+                ++p.finished, ++p.failed;
+            } else {
+                r.status = PairRecord::Status::Pending;
+                r.error = done->lostReason + "; the pair is run again";
+                todo.push_front(done->record);
+            }
+            writeBatchManifest(o.outDir, m);
+            report(&r);
+            continue;
+        }
         completeRecord(r, done->result, o.outDir);
         r.worker = done->worker;
         ++s.ran;

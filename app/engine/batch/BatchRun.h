@@ -13,6 +13,18 @@
 // recorded); *stop >= 2 also interrupts them (they stay pending). A pair that fails — a
 // crash, a bad mesh, a plugin fault, a timeout — is recorded with its message; it never
 // ends the batch. What ends it early is a manifest that cannot be written (IoError).
+//
+// Shapes labelled by the library's manifest.csv only (no NAME.shape.json): before the
+// first design, each such shape of the pairs to run is annotated once (or an earlier run's
+// annotation reused) into OUT/.annotations (batch/AutoAnnotation.h) and its designs get
+// that annotation; the manifest lists them (annotatedShapes, and per pair autoAnnotated).
+// A shape that cannot be annotated fails its pairs with the message, nothing else.
+//
+// A worker that dies with a pair (PairFinished::workerLost, an MPI rank gone silent) hands
+// the pair back: it is run again, first of the remaining ones, by another worker; a pair
+// whose worker died twice is recorded failed (it may be what kills them). When no worker
+// is left, the remaining pairs stay pending (noWorkerLeft) for a re-run.
+#include "batch/AutoAnnotation.h"
 #include "batch/BatchManifest.h"
 #include "batch/PairExecutor.h"
 
@@ -46,6 +58,7 @@ struct BatchOptions {
     bool retryFailed = true;
     const std::atomic<int>* stop = nullptr;
     std::function<void(const BatchProgress&)> progress;
+    std::function<void(const AutoAnnotationResult&)> annotated;  ///< once per auto-annotated shape
 };
 
 struct BatchSummary {
@@ -54,6 +67,8 @@ struct BatchSummary {
     int ran = 0, done = 0, failed = 0;  ///< of this run
     int pending = 0;   ///< left for a re-run (stopped, interrupted)
     bool stopped = false;
+    bool noWorkerLeft = false;  ///< every worker was lost with pairs to do (they stay pending)
+    int workersLost = 0;        ///< tasks handed back by an executor whose worker died
     double seconds = 0;
     BatchManifest manifest;  ///< as written last
 };

@@ -23,12 +23,16 @@ struct PairFinished {
     int record = -1;
     ProcessResult result;
     std::string worker;  ///< "local 1", "rank 2"
+    /// The worker that had the task died (an MPI rank that went silent, batchmpi/MpiBatch.h):
+    /// the design did not end, `result` means nothing, and the pair is to be run again.
+    bool workerLost = false;
+    std::string lostReason;  ///< "rank 2 sent nothing for 60 s"
 };
 
 class PairExecutor {
 public:
     virtual ~PairExecutor() = default;
-    /// How many more tasks can start now.
+    /// How many more tasks can start now (0 for good when every worker is lost).
     virtual int idle() const = 0;
     /// Tasks started and not yet returned by wait().
     virtual int running() const = 0;

@@ -59,6 +59,11 @@ std::vector<std::string> designCommand(const std::string& zoomorph, const BatchP
                                        const std::vector<std::string>& designOptions, int threads) {
     std::vector<std::string> argv = {zoomorph, "design", "--base", pair.base, "--animal", pair.animal, "-o", f.mesh,
                                      "--report", f.report, "--render", f.picture};
+    // The annotation the batch made for a side labelled by manifest.csv only (batch/AutoAnnotation.h).
+    if (!pair.baseAnnotations.empty())
+        argv.insert(argv.end(), {"--base-seg", pair.baseSegmentation, "--base-annotations", pair.baseAnnotations});
+    if (!pair.animalAnnotations.empty())
+        argv.insert(argv.end(), {"--animal-seg", pair.animalSegmentation, "--animal-annotations", pair.animalAnnotations});
     const bool threadsGiven = std::any_of(designOptions.begin(), designOptions.end(), [](const std::string& o) {
         return o == "--threads" || o.rfind("--threads=", 0) == 0;
     });

@@ -18,8 +18,9 @@ struct PairFiles {
 PairFiles pairFiles(const std::string& outDir, const BatchPair& pair);
 
 /// `zoomorph design --base B --animal A -o result.ply --report report.json --render
-/// render.png [--threads T] DESIGN OPTIONS...`; --threads T is added when T > 0 and the
-/// options do not give --threads already.
+/// render.png [--base-seg S --base-annotations J] [--animal-seg S --animal-annotations J]
+/// [--threads T] DESIGN OPTIONS...`; the annotation files when the batch made them for a
+/// side (BatchPair), --threads T when T > 0 and the options do not give --threads already.
 std::vector<std::string> designCommand(const std::string& zoomorph, const BatchPair& pair, const PairFiles& files,
                                        const std::vector<std::string>& designOptions, int threads);
 
