@@ -181,17 +181,24 @@ int runMpiBatch(const Invocation& in) {
                                 " s is taken for dead and its pair run again elsewhere\n"
                           : std::string("[batch] MPI: a worker rank that dies ends the whole job (run mpirun with "
                                         "--enable-recovery to lose only its pair; a re-run resumes either way)\n"));
-    BatchSummary s;
-    {
-        const std::unique_ptr<PairExecutor> executor = makeMpiExecutor(session, localJobs, workerTimeout);
-        s = zm::runBatch(pairs, *executor, o);
+    int code = kExitOk;
+    try {
+        BatchSummary s;
+        {
+            const std::unique_ptr<PairExecutor> executor = makeMpiExecutor(session, localJobs, workerTimeout);
+            s = zm::runBatch(pairs, *executor, o);
+        }
+        code = finish(s, o.outDir);
+    } catch (const std::exception& e) {
+        if (session.lostWorkers().empty()) throw;
+        std::cerr << std::string("zoomorph batch: ") + e.what() + "\n";
+        code = dynamic_cast<const IoError*>(&e) ? kExitIoError : kExitInputError;
     }
-    const int code = finish(s, o.outDir);
     if (!session.lostWorkers().empty()) {
         std::string ranks;
         for (int r : session.lostWorkers()) ranks += (ranks.empty() ? "" : ", ") + std::to_string(r);
-        std::cerr << "[batch] MPI: lost worker rank(s) " << ranks << "; their pairs were run again\n";
-        session.endWithoutFinalize(code);  // MPI_Finalize can wait forever for a dead rank (MpiBatch.h)
+        std::cerr << "[batch] MPI: lost worker rank(s) " + ranks + "; their pairs were handed to other workers\n";
+        session.endWithoutFinalize(code);  // MPI_Finalize can wait forever after a lost rank (MpiBatch.h)
     }
     return code;
 }

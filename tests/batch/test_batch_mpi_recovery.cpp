@@ -91,20 +91,25 @@ private slots:
 
         // The first design of a worker rank: kill the rank (not the design) with SIGKILL.
         std::optional<RunningDesign> victim;
+        QString err;
         for (int waited = 0; waited < 300000 && !victim; waited += 100) {
             QTest::qWait(100);
-            QVERIFY2(mpirun.state() == QProcess::Running, qPrintable(QString::fromUtf8(mpirun.readAllStandardError())));
+            err += QString::fromUtf8(mpirun.readAllStandardError());
+            QVERIFY2(mpirun.state() == QProcess::Running, qPrintable(err));
             victim = findDesign(out);
         }
         QVERIFY2(victim, "no design of a worker rank appeared");
         QCOMPARE(::kill(victim->worker, SIGKILL), 0);
 
         QVERIFY2(mpirun.waitForFinished(900000), "mpirun did not end after a worker rank was killed");
-        const QString err = QString::fromUtf8(mpirun.readAllStandardError());
+        err += QString::fromUtf8(mpirun.readAllStandardError());
+        // (Under --enable-recovery mpirun exits 0 whatever the ranks' status: the log and the
+        // manifest below say how the batch went.)
         QVERIFY2(mpirun.exitStatus() == QProcess::NormalExit && mpirun.exitCode() == 0, qPrintable(err));
+        QVERIFY2(err.contains("[batch] 4 pairs: 0 already done, 4 designed, 0 failed, 0 pending"), qPrintable(err));
         QVERIFY2(err.contains("recovery on: a worker rank silent for 10 s"), qPrintable(err));
         QVERIFY2(err.contains("sent nothing for 10 s (taken for dead); the pair is run again"), qPrintable(err));
-        QVERIFY2(err.contains("lost worker rank(s)"), qPrintable(err));
+        QVERIFY2(err.contains("lost worker rank(s) "), qPrintable(err));
         // The killed rank's design died with it (PR_SET_PDEATHSIG), it did not go on writing.
         QVERIFY(!fs::exists("/proc/" + std::to_string(victim->design)));
 

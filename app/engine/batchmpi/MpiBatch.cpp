@@ -28,6 +28,8 @@ namespace zm {
 
 namespace {
 enum Tag { kTask = 1, kResult = 2, kStop = 3, kInterrupt = 4, kHeartbeat = 5 };
+constexpr const char* kStopText = "stop";
+constexpr const char* kStopWithoutFinalizeText = "stop without MPI_Finalize";  // a worker was lost
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -301,10 +303,13 @@ bool MpiSession::recoveryEnabled() {
 void MpiSession::releaseWorkers() {
     if (rank_ != 0 || released_) return;
     released_ = true;
+    // After a lost worker nobody calls MPI_Finalize: a rank whose MPI_Finalize starts after
+    // rank 0 has ended waits forever (measured, docs/batch.md), so the workers end as rank 0 does.
+    const std::string stop = lost_.empty() ? kStopText : kStopWithoutFinalizeText;
     // Lost ranks too: one that was only silent (stopped, cut off) ends when it hears this.
     for (int r = 1; r < size_; ++r) {
         try {
-            outbox_->send("stop", r, kStop);
+            outbox_->send(stop, r, kStop);
         } catch (const std::exception&) {
             markLost(r);
         }
@@ -321,6 +326,9 @@ void MpiSession::endWithoutFinalize(int code) {
     std::cout << std::flush;
     std::cerr << std::flush;
     std::fflush(nullptr);
+    // mpirun forwards a rank's output from a pipe; give it a moment to read the last lines
+    // before the process (and its end of the pipe) is gone.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
     ::_exit(code);
 }
 
@@ -334,12 +342,14 @@ int coresThisProcessMayUse() {
 }
 
 void runMpiWorker(MpiSession& session) {
-    (void)session;  // the session must exist: MPI is running
     for (;;) {
         MPI_Status st;
         MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
         const std::string text = receiveText(st);
-        if (st.MPI_TAG == kStop) return;
+        if (st.MPI_TAG == kStop) {
+            if (text == kStopWithoutFinalizeText) session.endWithoutFinalize(0);
+            return;
+        }
         if (st.MPI_TAG != kTask) continue;  // an interrupt that came after its task ended
         const nlohmann::json j = nlohmann::json::parse(text);
         PairTask task;

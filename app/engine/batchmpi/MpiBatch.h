@@ -14,8 +14,11 @@
 // nothing for `workerTimeoutSeconds` is taken for dead: its pair is handed back
 // (PairFinished::workerLost) and run again elsewhere, and the rank gets no more tasks.
 // Rank 0 never waits on a send (MPI_Isend: over TCP a blocking send to a dead rank never
-// returns), and after a lost worker it ends without MPI_Finalize (endWithoutFinalize:
-// over TCP MPI_Finalize waits forever for the undelivered message). Without
+// returns). After a lost worker no rank calls MPI_Finalize (endWithoutFinalize): over TCP
+// it waits forever for an undelivered message to the dead rank, and a rank whose
+// MPI_Finalize starts after rank 0 has ended waits forever too; mpirun --enable-recovery
+// accepts ranks that end without it. Under --enable-recovery mpirun's exit status is 0
+// whatever the ranks' (measured): the manifest and the log say how the batch went. Without
 // --enable-recovery, mpirun still aborts every rank when one dies; the manifest holds the
 // finished pairs and a re-run does the rest.
 //
@@ -72,7 +75,8 @@ private:
 int coresThisProcessMayUse();
 
 /// Ranks 1..N-1: runs the tasks rank 0 sends, one at a time, until it releases them; while a
-/// task runs, a heartbeat to rank 0 every task's "heartbeat" seconds.
+/// task runs, a heartbeat to rank 0 every task's "heartbeat" seconds. Released after a lost
+/// worker, it ends the process (endWithoutFinalize(0)) instead of returning.
 void runMpiWorker(MpiSession& session);
 
 /// Rank 0: the executor over the workers and `localJobs` (>= 0) local children; a busy
