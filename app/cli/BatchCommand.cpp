@@ -63,6 +63,7 @@ Invocation parse(const Args& args) {
     const ArgParser& p = in.p;
     if (!p.has("output") || !p.positionals().empty() || (!p.has("library") && !p.has("pairs"))) throw UsageError("", kUsage);
     if (p.has("top") && p.has("pairs")) throw UsageError("", "give --top (pairs from the ranking) or --pairs FILE, not both");
+    if (p.has("worker-timeout") && !p.has("mpi")) throw UsageError("", "--worker-timeout applies to --mpi (MPI worker ranks)");
     for (const std::string& o : in.designOptions)
         for (const char* own : {"--base", "--animal", "--output", "-o", "--report", "--render", "--base-seg", "--animal-seg",
                                 "--base-annotations", "--animal-annotations"})
@@ -105,8 +106,8 @@ void printProgress(const BatchProgress& x) {
     if (x.last) {
         const PairRecord& r = *x.last;
         if (terminal) std::cerr << "\r\033[K";
-        std::cerr << "[batch] " << r.pair.name() << ": " << toString(r.status) << " in " << static_cast<int>(r.seconds) << " s ("
-                  << r.worker << ")" << (r.error.empty() ? "" : " — " + r.error) << "\n";
+        std::cerr << "[batch] " << r.pair.name() << ": " << toString(r.status) << " in " << static_cast<int>(r.seconds) << " s"
+                  << (r.worker.empty() ? "" : " (" + r.worker + ")") << (r.error.empty() ? "" : " — " + r.error) << "\n";
     }
     static bool first = true;
     if (terminal) std::cerr << "\r\033[K" << progressText(x) << std::flush;
