@@ -21,6 +21,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 
 namespace fs = std::filesystem;
 using namespace zm;
@@ -91,6 +93,41 @@ BatchPair pair(const std::string& base, const std::string& animal, double score 
     p.kernelScore = score;
     return p;
 }
+
+/// An executor that loses its worker — PairFinished::workerLost, as the MPI executor reports a
+/// silent rank — on pairs whose base holds "lost-once" (the first time) or "lost-always" (each
+/// time); after `workers` losses no worker is left (idle() 0). The designs themselves run.
+class LosingExecutor : public PairExecutor {
+public:
+    explicit LosingExecutor(int workers) : local_(1), workers_(workers) {}
+    int idle() const override { return workers_ > 0 ? local_.idle() : 0; }
+    int running() const override { return local_.running(); }
+    void start(const PairTask& t) override {
+        bases_[t.record] = *(std::find(t.argv.begin(), t.argv.end(), "--base") + 1);
+        local_.start(t);
+    }
+    std::optional<PairFinished> wait(int milliseconds) override {
+        std::optional<PairFinished> f = local_.wait(milliseconds);
+        if (!f) return f;
+        const std::string& base = bases_[f->record];
+        const bool lose = base.find("lost-always") != std::string::npos ||
+                          (base.find("lost-once") != std::string::npos && lost_.insert(f->record).second);
+        if (lose) {
+            --workers_;
+            f->workerLost = true;
+            f->worker = "rank 1";
+            f->lostReason = "worker rank 1 sent nothing for 9 s (taken for dead)";
+        }
+        return f;
+    }
+    void interrupt() override { local_.interrupt(); }
+
+private:
+    LocalExecutor local_;
+    int workers_;
+    std::map<int, std::string> bases_;
+    std::set<int> lost_;
+};
 
 }  // namespace
 
@@ -223,6 +260,36 @@ private slots:
         QVERIFY2(m.find("nomesh-base+cat")->error.find("result.ply") != std::string::npos, m.find("nomesh-base+cat")->error.c_str());
         // --threads reached the design; the log is the pair's own.
         QVERIFY(readFileToString((fs::path(o.outDir) / "stool+dog/design.log").string()).find("threads 3") != std::string::npos);
+    }
+
+    // A pair whose worker dies is run again (first of the rest); one whose worker dies twice
+    // fails with the reason; with no worker left the remaining pairs stay pending.
+    void aPairWhoseWorkerIsLostRunsAgain() {
+        const std::string fake = writeFakeZoomorph(at("fake-lost"));
+        LosingExecutor ex(10);
+        const BatchOptions o = options("lost", fake);
+        const BatchSummary s = runBatch({pair("lost-once", "dog"), pair("stool", "dog"), pair("lost-always", "cat")}, ex, o);
+        QCOMPARE(s.workersLost, 3);
+        QCOMPARE(s.done, 2);
+        QCOMPARE(s.failed, 1);
+        QVERIFY(!s.noWorkerLeft);
+        BatchManifest m = readBatchManifest(o.outDir);
+        QVERIFY(m.find("lost-once+dog")->status == PairRecord::Status::Done);
+        QVERIFY2(m.find("lost-once+dog")->error.empty(), m.find("lost-once+dog")->error.c_str());
+        QVERIFY(m.find("stool+dog")->status == PairRecord::Status::Done);
+        const PairRecord* always = m.find("lost-always+cat");
+        QVERIFY(always->status == PairRecord::Status::Failed);
+        QCOMPARE(always->error,
+                 std::string("its worker died twice while designing it (last: worker rank 1 sent nothing for 9 s (taken for dead))"));
+
+        LosingExecutor one(1);
+        const BatchOptions o2 = options("lost2", fake);
+        const BatchSummary s2 = runBatch({pair("lost-once", "dog"), pair("stool", "dog"), pair("mug", "cat")}, one, o2);
+        QVERIFY(s2.noWorkerLeft);
+        QCOMPARE(s2.pending, 3);
+        QCOMPARE(s2.done + s2.failed, 0);
+        QVERIFY2(readBatchManifest(o2.outDir).find("lost-once+dog")->error.find("the pair is run again") != std::string::npos,
+                 readBatchManifest(o2.outDir).find("lost-once+dog")->error.c_str());
     }
 
     void resumeSkipsDonePairsAndRetriesFailedOnes() {
