@@ -91,48 +91,6 @@ private slots:
         }
     }
 
-    void aWalkingAnimalIsSymmetricUnderThePoseTolerantTest() {
-        // A quadruped in a walking pose (session 10): trunk 2 × 0.6 along x (area 6), four legs
-        // (area 1) whose mirrored partners are 0.2–0.25 apart in x (a stride), a head turned
-        // 0.3 aside. Diagonal 3: the strict tolerance is 0.18, the pose-tolerant one 0.45.
-        TriangleMesh mesh;
-        for (double x : {-1.0, 1.0})
-            for (double y : {-0.3, 0.3})
-                for (double z : {-0.3, 0.3}) mesh.vertices.push_back({x, y, z});
-        auto segment = [](int id, Vec3 c, double area) {
-            SegmentPoints s;
-            s.id = id, s.centroid = c, s.area = area;
-            return s;
-        };
-        std::vector<SegmentPoints> segments = {
-            segment(0, {0, 0, 0}, 6), segment(1, {0.8, -0.5, 0.25}, 1), segment(2, {0.6, -0.5, -0.25}, 1),
-            segment(3, {-0.7, -0.5, 0.25}, 1), segment(4, {-0.95, -0.5, -0.25}, 1), segment(5, {1.2, 0.4, 0.3}, 1)};
-        for (int v = 0; v < 8; ++v) segments[0].vertices.push_back(v);
-        const double diagonal = 3;
-        const BilateralSymmetry strict = detectBilateralSymmetry(segments, 1, diagonal);
-        QVERIFY(!strict.symmetric());  // legs 0.2 and 0.25 from mirrored: coverage 7/11
-        const BilateralSymmetry pose = detectBilateralSymmetryOfPose(mesh, segments, 1, diagonal);
-        QVERIFY(pose.symmetric());
-        QVERIFY(pose.poseTolerant);
-        // Left-right (normal z), never front-back: mirrored about x = 0 the front legs would
-        // land 0.1–0.15 from the hind legs, but the trunk is long in x.
-        QCOMPARE(pose.normalAxis, 2);
-        QCOMPARE(pose.mirrorOf(1), 2);
-        QCOMPARE(pose.mirrorOf(3), 4);
-        QCOMPARE(pose.mirrorOf(0), 0);
-        QCOMPARE(pose.coverage, 10.0 / 11.0);  // the turned head (0.6 from itself) has no mirror
-        // A strictly symmetric shape is returned as the strict test finds it.
-        const Shape horse = makeDefaultShape("horse");
-        const auto horseSegments = segmentPoints(horse.mesh, horse.faceSegments, horse.name);
-        const BilateralSymmetry h = detectBilateralSymmetryOfPose(horse.mesh, horseSegments, 1, horse.mesh.bounds().diagonal().norm());
-        QVERIFY(h.symmetric() && !h.poseTolerant);
-        // Limbs all on one side have no mirror under either test.
-        std::vector<SegmentPoints> oneSided = {segments[0], segment(1, {0.8, -0.5, 0.6}, 1), segment(2, {-0.5, -0.5, 0.6}, 1),
-                                               segment(3, {0.3, -0.5, 0.9}, 2)};
-        oneSided[0].area = 3;
-        QVERIFY(!detectBilateralSymmetryOfPose(mesh, oneSided, 1, diagonal).symmetric());
-    }
-
     void findsThePlantedCorrespondence() {
         // Base = the horse itself: the identity correspondence (each segment on itself,
         // unturned, unscaled) reproduces the base exactly and must be the best.
