@@ -96,8 +96,8 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
     up_ = Vec3::Zero();
     up_[upAxis] = problem.base().annotations.up.sign;
     const double diagonal = box.diagonal().norm();
-    animalSymmetry_ = detectBilateralSymmetryOfPose(animal.mesh, animalSegments_, upAxis, diagonal);
-    baseSymmetry_ = detectBilateralSymmetryOfPose(base.mesh, baseSegments_, upAxis, diagonal);
+    animalSymmetry_ = detectBilateralSymmetry(animalSegments_, upAxis, diagonal);
+    baseSymmetry_ = detectBilateralSymmetry(baseSegments_, upAxis, diagonal);
     const bool symmetric = animalSymmetry_.symmetric() && baseSymmetry_.symmetric();
 
     for (int turn = 0; turn < 4; ++turn) {

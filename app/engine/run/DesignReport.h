@@ -41,7 +41,6 @@ struct SymmetryReport {
     bool symmetric = false;
     int normalAxis = -1;
     double coverage = 0;
-    bool poseTolerant = false;  ///< found by the pose-tolerant test (optimize/SegmentSymmetry.h)
 };
 
 /// Summary of the correspondence search (Section 7.1).

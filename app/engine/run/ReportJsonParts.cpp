@@ -30,13 +30,11 @@ json symmetryJson(const SymmetryReport& s) {
     o["symmetric"] = s.symmetric;
     o["normalAxis"] = s.normalAxis;
     o["coverage"] = s.coverage;
-    o["poseTolerant"] = s.poseTolerant;
     return o;
 }
 
 SymmetryReport symmetryFrom(const json& j) {
-    return {j.at("symmetric").get<bool>(), j.at("normalAxis").get<int>(), j.at("coverage").get<double>(),
-            j.value("poseTolerant", false)};  // absent in reports before session 10
+    return {j.at("symmetric").get<bool>(), j.at("normalAxis").get<int>(), j.at("coverage").get<double>()};
 }
 
 json nodeJson(const SearchNodeReport& n) {

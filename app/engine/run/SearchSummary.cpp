@@ -8,7 +8,7 @@
 namespace zm {
 
 namespace {
-SymmetryReport symmetryReport(const BilateralSymmetry& s) { return {s.symmetric(), s.normalAxis, s.coverage, s.poseTolerant}; }
+SymmetryReport symmetryReport(const BilateralSymmetry& s) { return {s.symmetric(), s.normalAxis, s.coverage}; }
 
 SearchNodeReport nodeReport(const CorrespondenceSearchResult& r, int index, const DesignProblem& problem,
                             const EnergyWeights& weights) {
