@@ -78,7 +78,7 @@ private slots:
         QVERIFY2(std::abs(e.term("animal-deformation")) < 1e-9, qPrintable(QString::number(e.term("animal-deformation"))));
         QCOMPARE(e.term("base-deformation"), 0.0);
         QVERIFY(e.term("registration") >= 0 && e.term("registration") <= 2);
-        QVERIFY(e.term("visual-salience") >= -1 && e.term("visual-salience") <= 0);
+        QVERIFY(e.term("visual-salience") >= -2 && e.term("visual-salience") <= 0);  // on E_r's range
         QVERIFY(e.term("visual-salience") < 0);  // the horse's head is salient and visible somewhere
         QVERIFY(e.term("gash") >= 0);
         QVERIFY(e.valid());
@@ -118,12 +118,16 @@ private slots:
         const double diagonal = problem_->base().mesh.bounds().diagonal().norm();
         for (Vec3& h : lifted.animalHandles) h += Vec3(0.3, 0.4, 0.2) * diagonal;  // out from behind the chair
         EnergyEvaluator paper(*problem_, host_, {"visual-salience"}, {{"visual-salience", {{"relative-to-alone", 0}}}});
-        EnergyEvaluator relative(*problem_, host_, {"visual-salience"});
+        EnergyEvaluator relative(*problem_, host_, {"visual-salience"}, {{"visual-salience", {{"range", 1}}}});
+        EnergyEvaluator defaultRange(*problem_, host_, {"visual-salience"});
         std::vector<double> factors;
         for (const Configuration* c : std::initializer_list<const Configuration*>{&rest, &lifted}) {
             const double e6 = paper.evaluate(*c).term("visual-salience"), er = relative.evaluate(*c).term("visual-salience");
             QVERIFY2(e6 < 0 && er <= e6 && er >= -1, qPrintable(QStringLiteral("Eq. 6 %1, relative %2").arg(e6).arg(er)));
             factors.push_back(er / e6);
+            // By default on E_r's range [-2, 0] (session 11): twice the unit-range value.
+            const double byDefault = defaultRange.evaluate(*c).term("visual-salience");
+            QVERIFY2(std::abs(byDefault - 2 * er) < 1e-12, qPrintable(QStringLiteral("%1 vs 2 × %2").arg(byDefault).arg(er)));
         }
         qInfo("1 / alone = %.3f at rest, %.3f lifted", factors[0], factors[1]);
         QVERIFY(factors[0] > 1.5 && factors[0] < 10);

@@ -88,13 +88,18 @@ private slots:
         QCOMPARE(t.evaluate(c, defaults), -0.125);
         // Alone, the animal shows 0.25 of its salient area on average (its rest proxy's area 4):
         // E_vs = -0.125 / 0.25 = -0.5.
+        // On E_r's range by default (range 2): -2 × 0.5 = -1; at range 1 (before session 11) -0.5.
         c.alone.salientArea = 4.0;
         c.alone.visibleAreaPerView.assign(8, 1.0);
-        QCOMPARE(t.evaluate(c, defaults), -0.5);
-        QCOMPARE(t.evaluate(c, paper), -0.125);
-        // Shown better than alone (a raised head): clamped to -1.
-        c.visibility.visibleAreaPerView.assign(8, 1.0);  // 0.5
         QCOMPARE(t.evaluate(c, defaults), -1.0);
+        sdk::ParameterValues unitRange;
+        unitRange.set("range", 1.0);
+        QCOMPARE(t.evaluate(c, unitRange), -0.5);
+        QCOMPARE(t.evaluate(c, paper), -0.125);  // the range scales only the relative value
+        // Shown better than alone (a raised head): the ratio is clamped to 1, E_vs to -range.
+        c.visibility.visibleAreaPerView.assign(8, 1.0);  // 0.5
+        QCOMPARE(t.evaluate(c, defaults), -2.0);
+        QCOMPARE(t.evaluate(c, unitRange), -1.0);
         // Nothing salient visible alone: the ratio is undefined; Eq. (6) is used.
         c.alone.visibleAreaPerView.assign(8, 0.0);
         QCOMPARE(t.evaluate(c, defaults), -0.5);
