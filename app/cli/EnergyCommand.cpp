@@ -79,6 +79,8 @@ int runEnergy(const Args& args) {
             if (t.disabled) tj["disabled"] = true;
             list.push_back(tj);
         }
+        j["baseAdjacencyGap"] = problem.baseModel().adjacencyGap(problem.baseModel().partTransforms(phi.baseScales)) /
+                                problem.base().mesh.bounds().diagonal().norm();
         j["proxyFaces"] = {{"base", problem.baseProxy().mesh.faceCount()}, {"animal", problem.animalProxy().mesh.faceCount()}};
         j["milliseconds"] = ms;
         std::cout << j.dump(2) << "\n";

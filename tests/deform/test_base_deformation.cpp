@@ -64,6 +64,26 @@ private slots:
         QVERIFY(std::abs(out[1].x() - 1.5) < 1e-9);  // vertex (1,0,0) -> x = 2·(1 − 0.5) + 0.5
     }
 
+    // Section 6.2 preserves adjacencies; least squares can only when the scales agree. The
+    // seat ×2 in x about its centre (x = 0.5), the body at rest: the contact point (the
+    // shared edges' mean, x = 0.5) maps to itself under both, so no translation, and each of
+    // the four shared top vertices goes to x = 2(x − 0.5) + 0.5 under the seat and stays
+    // under the body: 0.5 apart. Scaling both parts alike keeps them together.
+    void theAdjacencyGapIsWhereSharedVerticesPartWays() {
+        const Shape s = twoPartCube();
+        BaseDeformationModel model(s);
+        QCOMPARE(model.adjacencyGap(model.partTransforms(model.restParameters())), 0.0);
+        std::vector<double> p = model.restParameters();
+        p[3] = 2.0;  // (part 1 = seat, axis x)
+        QCOMPARE(model.variableName(3), std::string("seat.x"));
+        QVERIFY(std::abs(model.adjacencyGap(model.partTransforms(p)) - 0.5) < 1e-9);
+        const std::vector<Vec3> mismatch = model.adjacencyMismatch(model.partTransforms(p));
+        QVERIFY(!mismatch.empty() && mismatch.size() <= 4);  // the extremes among the 4 shared vertices
+        for (const Vec3& m : mismatch) QVERIFY2(std::abs(m.norm() - 0.5) < 1e-9, qPrintable(QString::number(m.norm())));
+        p[0] = 2.0;  // the body too
+        QVERIFY(model.adjacencyGap(model.partTransforms(p)) < 1e-9);
+    }
+
     void unknownConstraintSegmentIsAnError() {
         Shape s = twoPartCube();
         s.annotations.constraints.sharedTransformGroups = {{0, 7}};

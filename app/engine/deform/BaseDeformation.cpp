@@ -4,7 +4,10 @@
 
 #include <zoomorph/sdk/math/BaseScaleEnergy.h>
 
+#include <array>
+#include <map>
 #include <numeric>
+#include <set>
 
 namespace zm {
 namespace {
@@ -110,6 +113,35 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base) : mesh_(base.mesh)
             if (std::find(list.begin(), list.end(), part) == list.end()) list.push_back(part);
         }
     }
+    // Per pair of parts sharing vertices, the shared vertices lowest and highest along each axis.
+    std::map<std::pair<int, int>, std::array<int, 6>> extremes;
+    for (int v = 0; v < mesh_.vertexCount(); ++v) {
+        const auto& list = vertexParts_[v];
+        for (std::size_t i = 1; i < list.size(); ++i)
+            for (std::size_t k = 0; k < i; ++k) {
+                const std::pair<int, int> key{std::min(list[i], list[k]), std::max(list[i], list[k])};
+                auto [it, fresh] = extremes.try_emplace(key);
+                for (int e = 0; e < 6; ++e) {
+                    const int axis = e / 2;
+                    const bool low = e % 2 == 0;
+                    const double x = mesh_.vertices[v][axis];
+                    if (fresh || (low ? x < mesh_.vertices[it->second[e]][axis] : x > mesh_.vertices[it->second[e]][axis]))
+                        it->second[e] = v;
+                }
+            }
+    }
+    for (const auto& [key, vertices] : extremes) {
+        std::set<int> distinct(vertices.begin(), vertices.end());
+        for (int v : distinct) sharedSamples_.push_back({v, key.first, key.second});
+    }
+}
+
+std::vector<Vec3> BaseDeformationModel::adjacencyMismatch(const std::vector<PartTransform>& t) const {
+    std::vector<Vec3> out;
+    out.reserve(sharedSamples_.size());
+    for (const SharedSample& s : sharedSamples_)
+        out.push_back(t[s.partA].apply(mesh_.vertices[s.vertex]) - t[s.partB].apply(mesh_.vertices[s.vertex]));
+    return out;
 }
 
 BaseDeformationModel::~BaseDeformationModel() = default;
@@ -181,6 +213,17 @@ void BaseDeformationModel::applyTransforms(const std::vector<PartTransform>& t, 
         for (int p : parts) sum += t[p].apply(mesh_.vertices[v]);
         out[v] = sum / static_cast<double>(parts.size());
     }
+}
+
+double BaseDeformationModel::adjacencyGap(const std::vector<PartTransform>& t) const {
+    double gap = 0;
+    for (int v = 0; v < mesh_.vertexCount(); ++v) {
+        const auto& parts = vertexParts_[v];
+        for (std::size_t i = 1; i < parts.size(); ++i)
+            for (std::size_t k = 0; k < i; ++k)
+                gap = std::max(gap, (t[parts[i]].apply(mesh_.vertices[v]) - t[parts[k]].apply(mesh_.vertices[v])).norm());
+    }
+    return gap;
 }
 
 void BaseDeformationModel::deform(const std::vector<PartTransform>& t, std::vector<Vec3>& out) const {

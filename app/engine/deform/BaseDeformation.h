@@ -61,6 +61,18 @@ public:
                                                  const BaseDeformationModel& model, int denseSegment) {
         return parts[model.partOfSegment_[denseSegment]];
     }
+    /// How far the transforms pull adjacent parts apart: the largest distance, over the
+    /// vertices shared by faces of two parts, between where the two parts' transforms take
+    /// the vertex (0 at rest). Section 6.2 constrains the translations to preserve segment
+    /// adjacencies; the least-squares translations do so only when the scales agree (a
+    /// seat narrowed between two armrests that follow the back cannot reach both). The
+    /// mesh stays closed (a shared vertex takes the mean), so a gap shows as faces
+    /// stretched across it: slivers where the part was joined.
+    double adjacencyGap(const std::vector<PartTransform>& transforms) const;
+    /// The same mismatch as vectors, T_P(v) − T_Q(v), at a few shared vertices of every pair
+    /// of adjacent parts (the extremes of their shared vertices along each axis: where a
+    /// seam's ends part first), for fits that keep the parts attached (BaseFit.h).
+    std::vector<Vec3> adjacencyMismatch(const std::vector<PartTransform>& transforms) const;
     /// Deformed vertex positions of the base mesh.
     void deform(const std::vector<double>& params, std::vector<Vec3>& out) const;
     void deform(const std::vector<PartTransform>& transforms, std::vector<Vec3>& out) const;
@@ -81,6 +93,10 @@ private:
     std::vector<int> variableOf_;             // (part*3 + axis) -> variable
     int variableCount_ = 0;
     std::vector<std::vector<int>> vertexParts_;  // parts touching each vertex
+    struct SharedSample {
+        int vertex, partA, partB;
+    };
+    std::vector<SharedSample> sharedSamples_;  // adjacencyMismatch's vertices
     int upAxis_ = 1;
     std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver_;
 };

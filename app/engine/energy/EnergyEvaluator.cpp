@@ -36,7 +36,7 @@ public:
             throw UsageError("", "the configuration has " + std::to_string(phi.animalHandles.size()) +
                                      " animal handles, the " + problem_.deformerId() + " deformer has " +
                                      std::to_string(restHandles_.size()));
-        haveAnimal_ = haveBase_ = haveZones_ = haveNormals_ = haveVisibility_ = haveValid_ = haveScales_ = false;
+        haveAnimal_ = haveBase_ = haveZones_ = haveNormals_ = haveVisibility_ = haveValid_ = haveScales_ = haveGap_ = false;
         if (!(phi.animalScale > 0) || !std::isfinite(phi.animalScale))
             throw UsageError("", "the configuration's animal scale must be a positive number");
         unscaled_ = unplacedHandles(phi, problem_.animalCentre(), problem_.up());
@@ -171,6 +171,15 @@ public:
         return alone_;
     }
 
+    double baseAdjacencyGap() override {
+        if (!haveGap_) {  // on the proxy's model: the proxy keeps the segment borders (ShapeProxy)
+            const BaseDeformationModel& model = problem_.baseModel();
+            gap_ = model.adjacencyGap(model.partTransforms(phi_->baseScales)) /
+                   problem_.base().mesh.bounds().diagonal().norm();
+            haveGap_ = true;
+        }
+        return gap_;
+    }
     sdk::ArrayView<std::int8_t> baseFaceZones() override {
         if (baseFaceZones_.empty()) {  // once per problem: the proxy's labels do not change
             const std::vector<VdrLabel>& labels = zones_.labels();
@@ -239,7 +248,8 @@ private:
     bool haveAlone_ = false;  // not reset by begin(): it does not depend on the configuration
     bool valid_ = true;
     bool haveAnimal_ = false, haveBase_ = false, haveZones_ = false, haveNormals_ = false, haveVisibility_ = false,
-         haveValid_ = false, haveScales_ = false;
+         haveValid_ = false, haveScales_ = false, haveGap_ = false;
+    double gap_ = 0;
 };
 
 EnergyEvaluator::EnergyEvaluator(const DesignProblem& problem, PluginHost& host, std::vector<std::string> termIds,

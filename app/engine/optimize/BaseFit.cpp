@@ -35,7 +35,8 @@ struct Problem {
         const std::vector<double> p = parameters(x);
         const std::vector<PartTransform> parts = model.partTransforms(p);
         const std::vector<Vec3> scales = model.segmentScales(p);
-        Eigen::VectorXd r(6 * pairs.size() + x.size());
+        const std::vector<Vec3> mismatch = model.adjacencyMismatch(parts);
+        Eigen::VectorXd r(6 * pairs.size() + x.size() + 3 * mismatch.size());
         for (std::size_t i = 0; i < pairs.size(); ++i) {
             const BaseFitPair& q = pairs[i];
             const PartTransform& t = BaseDeformationModel::segmentTransform(parts, model, q.denseSegment);
@@ -44,7 +45,9 @@ struct Problem {
             r.segment<3>(6 * i) = q.weight * (centre - q.animal.centre) / diagonal;
             r.segment<3>(6 * i + 3) = q.weight * (spread - q.animal.spread) / diagonal;
         }
-        r.tail(x.size()) = std::sqrt(options.regularisation) * x;
+        r.segment(6 * pairs.size(), x.size()) = std::sqrt(options.regularisation) * x;
+        for (std::size_t k = 0; k < mismatch.size(); ++k)
+            r.segment<3>(6 * pairs.size() + x.size() + 3 * k) = options.adjacencyWeight * mismatch[k] / diagonal;
         return r;
     }
 };

@@ -39,6 +39,10 @@ struct BaseFitOptions {
     double regularisation = 0.05;  ///< pull of each log-scale towards 0, relative to the residuals
     double minScale = 0.5, maxScale = 2.0;
     int iterations = 15;
+    /// Weight of the parts' attachment (Section 6.2): residuals T_P(v) − T_Q(v) at the shared
+    /// vertices of adjacent parts (BaseDeformationModel::adjacencyMismatch), over the
+    /// diagonal, so that the fit narrows a seat only with the back its armrests also hold.
+    double adjacencyWeight = 3.0;
 };
 
 /// The fitted parameters (same layout as BaseDeformationModel::restParameters()), starting

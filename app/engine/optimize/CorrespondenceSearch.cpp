@@ -395,10 +395,25 @@ std::vector<double> CorrespondenceSearch::fitBase(const Pairs& pairs, int turn, 
             fit.push_back(q);
         }
         params = fitBaseToCorrespondence(problem_.baseModel(), fit, diagonal, options_.baseFit, params);
+        params = keepBaseAttached(params);
         const std::vector<PartTransform> parts = problem_.baseModel().partTransforms(params);
         similarity = similarityFor(pairs, turn, &parts);
     }
     return params;
+}
+
+std::vector<double> CorrespondenceSearch::keepBaseAttached(const std::vector<double>& fitted) const {
+    // The largest λ in {1, ¾, ½, ¼} whose blend 1 + λ(s − 1) of the fitted scales s keeps the
+    // parts attached (as fitPose blends the animal's targets); the rest base otherwise.
+    const BaseDeformationModel& model = problem_.baseModel();
+    const double diagonal = problem_.base().mesh.bounds().diagonal().norm();
+    if (options_.baseAdjacencyTolerance >= 1) return fitted;
+    std::vector<double> blended(fitted.size());
+    for (double lambda : {1.0, 0.75, 0.5, 0.25}) {
+        for (std::size_t k = 0; k < fitted.size(); ++k) blended[k] = 1 + lambda * (fitted[k] - 1);
+        if (model.adjacencyGap(model.partTransforms(blended)) <= options_.baseAdjacencyTolerance * diagonal) return blended;
+    }
+    return model.restParameters();
 }
 
 CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configuration>& extraRoots,

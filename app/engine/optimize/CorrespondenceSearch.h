@@ -113,6 +113,11 @@ struct CorrespondenceSearchOptions {
     /// The fractions λ of the way to the targets tried in turn until the fit is valid.
     std::vector<double> targetBlends{1.0, 0.75, 0.5, 0.25};
     BaseFitOptions baseFit;
+    /// The base fit keeps the base's parts attached (Section 6.2): its scales are blended
+    /// towards the rest until the adjacency gap (BaseDeformationModel::adjacencyGap, over
+    /// the base diagonal) is at most this; the base-deformation term's
+    /// adjacency-tolerance (the same default) makes a larger gap infeasible.
+    double baseAdjacencyTolerance = 0.01;
     /// Correspondences a designer asks for (Section 8: directing the design), evaluated
     /// under every root turn as extra nodes and expanded like any other node.
     std::vector<std::vector<std::pair<int, int>>> seedCorrespondences;
@@ -211,6 +216,7 @@ private:
                               const std::map<int, Vec3>& pins, EnergyEvaluator& evaluator) const;
     /// φ_b for a correspondence (BaseFit.h); also returns the similarity on that base.
     std::vector<double> fitBase(const std::vector<std::pair<int, int>>& pairs, int turn, Similarity& similarity) const;
+    std::vector<double> keepBaseAttached(const std::vector<double>& fitted) const;
 };
 
 }  // namespace zm

@@ -88,6 +88,14 @@ public:
     /// is restricted (a seat's sitting side, a mug's inside). The same for every
     /// configuration of a problem. Empty when the host does not provide it.
     virtual ArrayView<std::int8_t> baseFaceZones() { return {}; }
+
+    // --- SDK 1.5 (appended: a plugin built against 1.0–1.4 reads only the functions above).
+    /// How far the configuration's base scales pull adjacent base parts apart (Section 6.2
+    /// constrains the translations to preserve segment adjacencies, which least squares can
+    /// do only when adjacent scales agree): the largest distance, over the vertices two parts
+    /// share, between where the two parts' transforms take the vertex, over the rest base's
+    /// bounding-box diagonal. 0 at rest; 0 when the host does not provide it.
+    virtual double baseAdjacencyGap() { return 0; }
 };
 
 }  // namespace zm::sdk
