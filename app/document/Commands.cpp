@@ -46,6 +46,21 @@ public:
         d->contents_.weights[term] = v;
         emit d->weightChanged(term, v);
     }
+    static void setTermEnabled(ProjectDocument* d, const QString& term, std::optional<bool> on) {
+        if (on) d->contents_.termsEnabled[term] = *on;
+        else d->contents_.termsEnabled.remove(term);
+        emit d->termEnabledChanged(term, d->termEnabled(term));
+    }
+    static void setTermParameter(ProjectDocument* d, const QString& term, const QString& name, std::optional<double> v) {
+        auto& values = d->contents_.termParameters;
+        if (v) {
+            values[term][name] = *v;
+        } else if (auto it = values.find(term); it != values.end()) {
+            it->remove(name);
+            if (it->isEmpty()) values.erase(it);
+        }
+        emit d->termParameterChanged(term, name);
+    }
     static void edited(ProjectDocument* d, const QString& id) { emit d->shapeEdited(id); }
     static void setResult(ProjectDocument* d, std::shared_ptr<const DesignResult> r) {
         d->contents_.result = std::move(r);
@@ -150,6 +165,32 @@ bool SetWeightCommand::mergeWith(const QUndoCommand* other) {
     if (new_ == old_) setObsolete(true);
     return true;
 }
+
+// ---- SetTermEnabledCommand
+
+SetTermEnabledCommand::SetTermEnabledCommand(ProjectDocument* doc, const QString& term, std::optional<bool> old, bool enabled)
+    : doc_(doc), term_(term), old_(old), new_(enabled) {
+    setText(enabled ? tr("Use %1 in the design").arg(termLabel(term)) : tr("Leave %1 out of the design").arg(termLabel(term)));
+}
+
+void SetTermEnabledCommand::redo() { DocumentEditor::setTermEnabled(doc_, term_, new_); }
+void SetTermEnabledCommand::undo() { DocumentEditor::setTermEnabled(doc_, term_, old_); }
+
+// ---- SetTermParameterCommand
+
+SetTermParameterCommand::SetTermParameterCommand(ProjectDocument* doc, const QString& term, const QString& name,
+                                                 std::optional<double> old, double value)
+    : doc_(doc), term_(term), name_(name), old_(old), new_(value) {
+    QString label = name;
+    const QList<DesignTerm> terms = designTerms();
+    if (const DesignTerm* t = findTerm(terms, term))
+        if (const sdk::ParameterSpec* spec = findParameter(*t, name); spec && !spec->label.empty())
+            label = QString::fromStdString(spec->label);
+    setText(tr("Set %1 of %2 to %3").arg(label, termLabel(term)).arg(value, 0, 'g', 6));
+}
+
+void SetTermParameterCommand::redo() { DocumentEditor::setTermParameter(doc_, term_, name_, new_); }
+void SetTermParameterCommand::undo() { DocumentEditor::setTermParameter(doc_, term_, name_, old_); }
 
 // ---- SetSegmentCommand
 

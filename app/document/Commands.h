@@ -69,6 +69,37 @@ private:
     bool mergeable_;
 };
 
+/// Uses an energy term in designs or not. `old` unset: the term was at its default-on
+/// (undo brings the default back, not a copy of it).
+class SetTermEnabledCommand : public QUndoCommand {
+public:
+    SetTermEnabledCommand(ProjectDocument* doc, const QString& term, std::optional<bool> old, bool enabled);
+    void redo() override;
+    void undo() override;
+
+private:
+    ProjectDocument* doc_;
+    QString term_;
+    std::optional<bool> old_;
+    bool new_;
+};
+
+/// Sets one parameter of an energy term. `old` unset: the parameter was at its declared
+/// default, which undo restores exactly (the value is then not handed to a run).
+class SetTermParameterCommand : public QUndoCommand {
+public:
+    SetTermParameterCommand(ProjectDocument* doc, const QString& term, const QString& name, std::optional<double> old,
+                            double value);
+    void redo() override;
+    void undo() override;
+
+private:
+    ProjectDocument* doc_;
+    QString term_, name_;
+    std::optional<double> old_;
+    double new_;
+};
+
 /// Changes one segment's info (name, VDR label, salience).
 class SetSegmentCommand : public QUndoCommand {
 public:

@@ -56,6 +56,18 @@ QStringList defaultTermIds() {
     return ids;
 }
 
+const DesignTerm* findTerm(const QList<DesignTerm>& terms, const QString& id) {
+    for (const DesignTerm& t : terms)
+        if (t.id == id) return &t;
+    return nullptr;
+}
+
+const sdk::ParameterSpec* findParameter(const DesignTerm& term, const QString& name) {
+    for (const sdk::ParameterSpec& p : term.parameters)
+        if (QString::fromStdString(p.name) == name) return &p;
+    return nullptr;
+}
+
 QString termLabel(const QString& id) {
     for (const DesignTerm& t : designTerms())
         if (t.id == id) return t.label;

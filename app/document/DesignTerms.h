@@ -3,6 +3,8 @@
 // from what the loaded plugins say of themselves (their manifests' label, equation,
 // description, default-on and order, and the parameter schema each term declares), so that
 // a third-party term (the example "stability") has its controls like the built-in ones.
+#include "document/TermSettings.h"
+
 #include <zoomorph/sdk/Parameters.h>
 
 #include <QList>
@@ -40,8 +42,9 @@ void setDesignTerms(const QList<DesignTerm>& terms);
 QStringList defaultTermIds();
 /// Label for a term id; the id itself for unknown terms.
 QString termLabel(const QString& id);
-
-inline constexpr double kDefaultWeight = 1.0;
-inline constexpr double kMaxWeight = 10.0;
+/// The term with this id in `terms`, or nullptr.
+const DesignTerm* findTerm(const QList<DesignTerm>& terms, const QString& id);
+/// The declared parameter `name` of `term`, or nullptr.
+const sdk::ParameterSpec* findParameter(const DesignTerm& term, const QString& name);
 
 }  // namespace zm::doc

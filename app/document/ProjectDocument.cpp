@@ -7,7 +7,11 @@
 #include <QSet>
 #include <QUndoStack>
 
+#include "pluginhost/TermParameters.h"
+
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace zm::doc {
 
@@ -62,11 +66,68 @@ QMap<QString, double> ProjectDocument::weights() const {
     return w;
 }
 
+bool ProjectDocument::termEnabled(const QString& term) const {
+    if (auto it = contents_.termsEnabled.find(term); it != contents_.termsEnabled.end()) return *it;
+    const QList<DesignTerm> terms = designTerms();
+    const DesignTerm* t = findTerm(terms, term);
+    return t && t->defaultOn;
+}
+
+TermsEnabled ProjectDocument::termsEnabled() const {
+    TermsEnabled on = contents_.termsEnabled;
+    for (const DesignTerm& t : designTerms())
+        if (!on.contains(t.id)) on.insert(t.id, t.defaultOn);
+    return on;
+}
+
+double ProjectDocument::termParameter(const QString& term, const QString& name) const {
+    if (auto it = contents_.termParameters.find(term); it != contents_.termParameters.end())
+        if (auto p = it->find(name); p != it->end()) return *p;
+    const QList<DesignTerm> terms = designTerms();
+    if (const DesignTerm* t = findTerm(terms, term))
+        if (const sdk::ParameterSpec* spec = findParameter(*t, name)) return spec->defaultValue;
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+QStringList ProjectDocument::termIds() const {
+    QSet<QString> ids;
+    for (auto it = contents_.weights.cbegin(); it != contents_.weights.cend(); ++it) ids.insert(it.key());
+    for (auto it = contents_.termsEnabled.cbegin(); it != contents_.termsEnabled.cend(); ++it) ids.insert(it.key());
+    for (auto it = contents_.termParameters.cbegin(); it != contents_.termParameters.cend(); ++it) ids.insert(it.key());
+    QStringList out(ids.begin(), ids.end());
+    out.sort();
+    return out;
+}
+
+std::vector<std::string> ProjectDocument::enabledTermIds() const {
+    std::vector<std::string> ids;
+    for (const DesignTerm& t : designTerms())
+        if (termEnabled(t.id)) ids.push_back(t.id.toStdString());
+    return ids;
+}
+
+std::map<std::string, std::map<std::string, double>> ProjectDocument::runParameters(const std::vector<std::string>& ids) const {
+    std::map<std::string, std::map<std::string, double>> out;
+    const QList<DesignTerm> terms = designTerms();
+    for (const std::string& id : ids) {
+        const QString term = QString::fromStdString(id);
+        const DesignTerm* t = findTerm(terms, term);
+        const auto values = contents_.termParameters.find(term);
+        if (!t || values == contents_.termParameters.end()) continue;
+        // A name the loaded term does not declare (a newer or older plugin's) stays in the
+        // document and the file, but a run would refuse it.
+        for (auto it = values->cbegin(); it != values->cend(); ++it)
+            if (findParameter(*t, it.key())) out[id][it.key().toStdString()] = it.value();
+    }
+    return out;
+}
+
 ProjectContents ProjectDocument::contents() const {
     ProjectContents c = contents_;
     // Deep copies: the caller may keep them while the document goes on changing.
     for (ProjectShape& s : c.shapes) s.shape = std::make_shared<zm::Shape>(*s.shape);
     c.weights = weights();
+    c.termsEnabled = termsEnabled();  // the file records the enabled set exactly
     return c;
 }
 
@@ -139,10 +200,36 @@ bool ProjectDocument::setAnimal(const QString& id) {
 }
 
 bool ProjectDocument::setWeight(const QString& term, double value, bool mergeWithPrevious) {
-    if (term.isEmpty() || !std::isfinite(value) || value < 0) return false;
+    if (term.isEmpty() || !std::isfinite(value) || value < 0 || value > kMaxWeight) return false;
     const double old = weight(term);
     if (old == value) return false;
     undo_->push(new SetWeightCommand(this, term, old, value, mergeWithPrevious));
+    return true;
+}
+
+bool ProjectDocument::setTermEnabled(const QString& term, bool enabled) {
+    if (term.isEmpty() || termEnabled(term) == enabled) return false;
+    const auto it = contents_.termsEnabled.find(term);
+    const std::optional<bool> old = it != contents_.termsEnabled.end() ? std::optional<bool>(*it) : std::nullopt;
+    undo_->push(new SetTermEnabledCommand(this, term, old, enabled));
+    return true;
+}
+
+bool ProjectDocument::setTermParameter(const QString& term, const QString& name, double value) {
+    const QList<DesignTerm> terms = designTerms();
+    const DesignTerm* t = findTerm(terms, term);
+    const sdk::ParameterSpec* spec = t ? findParameter(*t, name) : nullptr;
+    if (!spec) return false;
+    try {
+        checkParameterValue(*spec, value, (term + QLatin1Char('.') + name).toStdString());
+    } catch (const std::exception&) {
+        return false;
+    }
+    if (termParameter(term, name) == value) return false;
+    std::optional<double> old;
+    if (auto it = contents_.termParameters.find(term); it != contents_.termParameters.end())
+        if (auto p = it->find(name); p != it->end()) old = *p;
+    undo_->push(new SetTermParameterCommand(this, term, name, old, value));
     return true;
 }
 
@@ -284,6 +371,10 @@ void ProjectDocument::setContents(ProjectContents contents, const QString& fileP
     emit resultChanged();
     emit designSetupChanged();
     for (auto it = contents_.weights.cbegin(); it != contents_.weights.cend(); ++it) emit weightChanged(it.key(), it.value());
+    for (auto it = contents_.termsEnabled.cbegin(); it != contents_.termsEnabled.cend(); ++it)
+        emit termEnabledChanged(it.key(), it.value());
+    for (auto it = contents_.termParameters.cbegin(); it != contents_.termParameters.cend(); ++it)
+        for (auto p = it->cbegin(); p != it->cend(); ++p) emit termParameterChanged(it.key(), p.key());
     if (pathChanged) emit filePathChanged(filePath_);
     updateModified();
 }

@@ -2,7 +2,8 @@
 // The project document: the shapes opened (from the default library or mesh files),
 // which one is the base and which the animal, their editable annotations (segment
 // names, VDR labels, salience, up axis, painted segmentation) and the design parameters
-// (energy weights of Eq. 2).
+// (the energy terms a design uses, their weights of Eq. 2 and their parameter values:
+// TermSettings.h; the Design dock only shows and edits these).
 //
 // Every mutation goes through an undoable command on undoStack() (see Commands.h), with
 // a readable text for the Undo History ("Set weight of Registration to 2.5"). Methods
@@ -16,15 +17,19 @@
 #include "document/DesignResult.h"
 #include "document/DesignSetup.h"
 #include "document/ShapeSource.h"
+#include "document/TermSettings.h"
 
 #include "shape/Shape.h"
 
 #include <QMap>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QVector>
 
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 class QUndoStack;
@@ -47,6 +52,8 @@ struct ProjectContents {
     std::vector<ProjectShape> shapes;
     QString baseId, animalId;
     QMap<QString, double> weights;  ///< term id -> weight; missing terms weigh kDefaultWeight
+    TermsEnabled termsEnabled;      ///< missing terms: their default-on
+    TermParameterValues termParameters;  ///< values changed from the declared defaults
     std::shared_ptr<const DesignResult> result;  ///< the last design run, or null
     DesignSetup setup;  ///< further animals and pinned handles (DesignSetup.h)
 };
@@ -78,6 +85,24 @@ public:
     std::shared_ptr<const DesignResult> resultPointer() const { return contents_.result; }
     /// Further animals and pinned handles.
     const DesignSetup& designSetup() const { return contents_.setup; }
+    /// Whether a design uses the term: as the designer set it, else the loaded term's
+    /// default-on (false for a term no loaded plugin provides).
+    bool termEnabled(const QString& term) const;
+    /// termEnabled of every loaded term plus any others set.
+    TermsEnabled termsEnabled() const;
+    /// The value of a term's parameter: the designer's, else the declared default (NaN
+    /// when neither the document nor a loaded term has it).
+    double termParameter(const QString& term, const QString& name) const;
+    /// The values the designer changed (any term, loaded or not).
+    const TermParameterValues& termParameterValues() const { return contents_.termParameters; }
+    /// Every term id the document holds a setting for (weights, on/off, parameters),
+    /// sorted; with the loaded terms this tells which settings belong to no loaded plugin.
+    QStringList termIds() const;
+    /// The loaded terms a design uses, in term-list order (designTerms()).
+    std::vector<std::string> enabledTermIds() const;
+    /// The changed parameter values of `terms` that a loaded term declares (what a run
+    /// is given; the rest stay the declared defaults).
+    std::map<std::string, std::map<std::string, double>> runParameters(const std::vector<std::string>& terms) const;
     /// A copy of the whole state (what a project file stores).
     ProjectContents contents() const;
 
@@ -99,7 +124,13 @@ public:
     bool setAnimal(const QString& id);  ///< "" = none
     /// mergeWithPrevious: fold into the previous weight command of the same term (a
     /// slider drag is one undo step).
+    /// The value must lie in [0, kMaxWeight].
     bool setWeight(const QString& term, double value, bool mergeWithPrevious = false);
+    /// Uses the term in designs or not.
+    bool setTermEnabled(const QString& term, bool enabled);
+    /// Sets a parameter of a loaded term; false when the term or parameter is not loaded or
+    /// the value is not valid for its declaration (range, integer, choice).
+    bool setTermParameter(const QString& term, const QString& name, double value);
     bool setSegmentName(const QString& id, int segment, const QString& name);
     bool setSegmentVdr(const QString& id, int segment, const VdrLabel& label);
     bool setSegmentSalient(const QString& id, int segment, bool salient);
@@ -142,6 +173,8 @@ signals:
     void baseChanged(const QString& id);
     void animalChanged(const QString& id);
     void weightChanged(const QString& term, double value);
+    void termEnabledChanged(const QString& term, bool enabled);
+    void termParameterChanged(const QString& term, const QString& name);
     void filePathChanged(const QString& path);
     void modifiedChanged(bool modified);
     void resultChanged();                          ///< the design result was set, replaced or removed

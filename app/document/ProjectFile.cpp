@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "io/AtomicFile.h"
+#include "document/TermSettings.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -15,6 +16,7 @@
 #include <QtEndian>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace zm::doc {
@@ -161,6 +163,25 @@ QJsonArray animalsToJson(const std::vector<AnimalReport>& animals) {
         a.append(o);
     }
     return a;
+}
+
+/// design.terms: per term id, "enabled" (when set) and the changed "parameters".
+QJsonObject termsToJson(const ProjectContents& c) {
+    QJsonObject terms;
+    for (auto it = c.termsEnabled.cbegin(); it != c.termsEnabled.cend(); ++it) {
+        QJsonObject t;
+        t.insert(QStringLiteral("enabled"), it.value());
+        terms.insert(it.key(), t);
+    }
+    for (auto it = c.termParameters.cbegin(); it != c.termParameters.cend(); ++it) {
+        if (it->isEmpty()) continue;
+        QJsonObject params;
+        for (auto p = it->cbegin(); p != it->cend(); ++p) params.insert(p.key(), p.value());
+        QJsonObject t = terms.value(it.key()).toObject();
+        t.insert(QStringLiteral("parameters"), params);
+        terms.insert(it.key(), t);
+    }
+    return terms;
 }
 
 QJsonObject resultToJson(const DesignResult& r) {
@@ -543,6 +564,61 @@ std::vector<AnimalReport> animalsFromJson(const Reader& r, const QJsonValue& v, 
     return out;
 }
 
+/// The term settings, read leniently (ProjectFile.h): every entry that cannot be read is
+/// reported in `warnings` and left out (its default applies), the rest is read on. Term ids
+/// are not checked here (the plugins are not known): a term's settings are kept whichever
+/// plugins are loaded.
+void termSettingsFromJson(const Reader& r, const QJsonObject& design, ProjectContents& c, QStringList& warnings) {
+    const auto lenient = [&](const std::function<void()>& read) {
+        try {
+            read();
+        } catch (const InputError& e) {
+            warnings << QString::fromUtf8(e.what()) + tr(" (ignored: the default is used)");
+        }
+    };
+    const auto termId = [&](const QString& id, const QString& path) {
+        if (id.isEmpty()) r.fail(path, tr("an energy term id must not be empty"));
+    };
+    if (design.contains(QStringLiteral("weights")))
+        lenient([&] {
+            const QString wp = QStringLiteral("design.weights");
+            const QJsonObject w = r.object(design.value(QStringLiteral("weights")), wp);
+            for (auto it = w.constBegin(); it != w.constEnd(); ++it)
+                lenient([&] {
+                    const QString p = at(wp, it.key());
+                    termId(it.key(), p);
+                    const double v = r.number(it.value(), p);
+                    if (v < 0 || v > kMaxWeight)
+                        r.fail(p, tr("a weight must lie between 0 and %1, not %2").arg(kMaxWeight).arg(v));
+                    c.weights.insert(it.key(), v);
+                });
+        });
+    if (design.contains(QStringLiteral("terms")))
+        lenient([&] {
+            const QString tsp = QStringLiteral("design.terms");
+            const QJsonObject terms = r.object(design.value(QStringLiteral("terms")), tsp);
+            for (auto it = terms.constBegin(); it != terms.constEnd(); ++it)
+                lenient([&] {
+                    const QString id = it.key(), tp = at(tsp, id);
+                    termId(id, tp);
+                    const QJsonObject t = r.object(it.value(), tp);
+                    if (t.contains(QStringLiteral("enabled")))
+                        lenient([&] { c.termsEnabled.insert(id, r.boolean(t.value(QStringLiteral("enabled")), at(tp, QStringLiteral("enabled")))); });
+                    if (t.contains(QStringLiteral("parameters")))
+                        lenient([&] {
+                            const QString pp = at(tp, QStringLiteral("parameters"));
+                            const QJsonObject params = r.object(t.value(QStringLiteral("parameters")), pp);
+                            for (auto p = params.constBegin(); p != params.constEnd(); ++p)
+                                lenient([&] {
+                                    const QString vp = at(pp, p.key());
+                                    if (p.key().isEmpty()) r.fail(vp, tr("a parameter name must not be empty"));
+                                    c.termParameters[id].insert(p.key(), r.number(p.value(), vp));
+                                });
+                        });
+                });
+        });
+}
+
 std::shared_ptr<const DesignResult> resultFromJson(const Reader& r, const QJsonObject& o, const QString& path,
                                                   const QSet<QString>& ids) {
     auto res = std::make_shared<DesignResult>();
@@ -636,6 +712,8 @@ QByteArray serializeProject(const ProjectContents& contents, const QString& proj
     for (auto it = contents.weights.cbegin(); it != contents.weights.cend(); ++it) weights.insert(it.key(), it.value());
     QJsonObject design;
     design.insert(QStringLiteral("weights"), weights);
+    const QJsonObject terms = termsToJson(contents);
+    if (!terms.isEmpty()) design.insert(QStringLiteral("terms"), terms);
     QJsonArray more;  // only shapes the project still has (a closed shape drops out)
     for (const QString& id : contents.setup.moreAnimals)
         for (const ProjectShape& s : contents.shapes)
@@ -658,7 +736,9 @@ QByteArray serializeProject(const ProjectContents& contents, const QString& proj
 }
 
 ProjectContents parseProject(const QByteArray& json, const QString& projectPath, const ShapeResolver& resolver,
-                             RecoveryInfo* recovery) {
+                             RecoveryInfo* recovery, QStringList* warningsOut) {
+    QStringList ignored;
+    QStringList* warnings = warningsOut ? warningsOut : &ignored;
     const QString name = projectPath.isEmpty() ? tr("project") : projectPath;
     Reader r(name);
     QJsonParseError err{};
@@ -699,14 +779,7 @@ ProjectContents parseProject(const QByteArray& json, const QString& projectPath,
     c.animalId = selection("animal");
     if (root.contains(QStringLiteral("design"))) {
         const QJsonObject design = r.object(root.value(QStringLiteral("design")), QStringLiteral("design"));
-        if (design.contains(QStringLiteral("weights"))) {
-            const QJsonObject w = r.object(design.value(QStringLiteral("weights")), QStringLiteral("design.weights"));
-            for (auto it = w.constBegin(); it != w.constEnd(); ++it) {
-                const double v = r.number(it.value(), QStringLiteral("design.weights.") + it.key());
-                if (v < 0) r.fail(QStringLiteral("design.weights.") + it.key(), tr("weights must not be negative"));
-                c.weights.insert(it.key(), v);
-            }
-        }
+        termSettingsFromJson(r, design, c, *warnings);
         if (design.contains(QStringLiteral("moreAnimals"))) {
             const QJsonArray more = r.array(design.value(QStringLiteral("moreAnimals")), QStringLiteral("design.moreAnimals"));
             for (qsizetype i = 0; i < more.size(); ++i) {
@@ -737,12 +810,13 @@ void saveProject(const ProjectContents& contents, const QString& path) {
                         [&](std::ostream& out) { out.write(bytes.constData(), bytes.size()); });
 }
 
-ProjectContents loadProject(const QString& path, const ShapeResolver& resolver, RecoveryInfo* recovery) {
+ProjectContents loadProject(const QString& path, const ShapeResolver& resolver, RecoveryInfo* recovery,
+                            QStringList* warnings) {
     QFile f(path);
     if (!f.exists()) throw IoError(path.toStdString(), tr("no such file").toStdString());
     if (!f.open(QIODevice::ReadOnly)) throw IoError(path.toStdString(), f.errorString().toStdString());
     const QByteArray bytes = f.readAll();
-    return parseProject(bytes, QFileInfo(path).absoluteFilePath(), resolver, recovery);
+    return parseProject(bytes, QFileInfo(path).absoluteFilePath(), resolver, recovery, warnings);
 }
 
 }  // namespace zm::doc

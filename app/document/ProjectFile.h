@@ -8,11 +8,20 @@
 // mesh leaves the caller's document untouched. Errors are zm::InputError (content) or
 // zm::IoError (file system), each one line naming the file and, for content errors, the
 // JSON path ("p.zoomorph: shapes[1].segments[0].distance: expected a number or \"inf\"").
+//
+// One exception to all-or-nothing: the energy-term settings (design.weights, design.terms)
+// are read leniently. A damaged entry there (a wrong type, a weight outside [0, 10]) is
+// left at its default and reported in `warnings`, one line naming the file and the JSON
+// path, and the rest of the project opens: a bad slider value must not cost the shapes,
+// their annotations or the result. What the loaded plugins make of the settings (a term
+// none provides, a parameter value outside its declaration) is checked afterwards by
+// checkTermSettings (TermSettingsCheck.h), which knows the plugins.
 #include "document/ProjectDocument.h"
 
 #include <QByteArray>
 #include <QDateTime>
 #include <QString>
+#include <QStringList>
 
 #include <functional>
 
@@ -40,12 +49,13 @@ QByteArray serializeProject(const ProjectContents& contents, const QString& proj
                             const RecoveryInfo* recovery = nullptr);
 
 /// Parses and resolves a project. `projectPath` names the file in messages and anchors
-/// relative mesh paths. Throws InputError / IoError.
+/// relative mesh paths. Throws InputError / IoError. Problems of the term settings that
+/// were ignored are appended to `warnings` (when given).
 ProjectContents parseProject(const QByteArray& json, const QString& projectPath, const ShapeResolver& resolver,
-                             RecoveryInfo* recovery = nullptr);
+                             RecoveryInfo* recovery = nullptr, QStringList* warnings = nullptr);
 
 void saveProject(const ProjectContents& contents, const QString& path);
 ProjectContents loadProject(const QString& path, const ShapeResolver& resolver = defaultShapeResolver(),
-                            RecoveryInfo* recovery = nullptr);
+                            RecoveryInfo* recovery = nullptr, QStringList* warnings = nullptr);
 
 }  // namespace zm::doc

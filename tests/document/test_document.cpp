@@ -11,12 +11,15 @@
 #include "document/ProjectFile.h"
 #include "document/RecentFiles.h"
 #include "document/ShapeCatalog.h"
+#include "document/TermSettingsCheck.h"
 
 #include "core/Error.h"
 #include "library/DefaultLibrary.h"
 #include "shape/ShapeIO.h"
 
 #include <QCoreApplication>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -49,6 +52,24 @@ void writeFile(const QString& path, const QByteArray& bytes) {
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
     f.write(bytes);
+}
+
+QJsonObject readJson(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+/// design.terms.TERM of a saved project.
+QJsonObject savedTerm(const QString& path, const QString& term) {
+    return readJson(path).value(QStringLiteral("design")).toObject().value(QStringLiteral("terms")).toObject().value(term).toObject();
+}
+
+/// Whether the built-in term plugins are loaded (coincidence declares "reach").
+bool haveTermPlugins() {
+    const QList<DesignTerm> terms = designTerms();
+    const DesignTerm* c = findTerm(terms, QStringLiteral("coincidence"));
+    return c && findParameter(*c, QStringLiteral("reach")) && findTerm(terms, QStringLiteral("gash"));
 }
 
 /// First segment of a shape that is currently free with distance ∞.
@@ -170,6 +191,240 @@ private slots:
                                                 "gash", "attachment", "coincidence", "standing"}));
         QCOMPARE(designTerms().first().equation, QStringLiteral("E_df^a, Eq. 3"));
         QVERIFY(designTerms().at(1).baseRegulariser);
+    }
+
+    // ---- the energy-term settings (enabled terms, weights, parameters): session 11
+
+    void termToggleUndoRedo() {
+        if (!haveTermPlugins()) QSKIP("the energy-term plugins are not built");
+        ProjectDocument doc;
+        const QString gash = QStringLiteral("gash");
+        QVERIFY(doc.termEnabled(gash));  // default-on
+        QVERIFY(!doc.termEnabled(QStringLiteral("unicorn")));
+        QSignalSpy changed(&doc, &ProjectDocument::termEnabledChanged);
+        QVERIFY(doc.setTermEnabled(gash, false));
+        QVERIFY(!doc.setTermEnabled(gash, false));  // no change, no command
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Leave Gash out of the design"));
+        QVERIFY(!doc.termEnabled(gash));
+        const auto ids = doc.enabledTermIds();
+        QVERIFY(std::find(ids.begin(), ids.end(), "gash") == ids.end());
+        QCOMPARE(ids.size(), std::size_t(designTerms().size() - 1));
+        QCOMPARE(doc.contents().termsEnabled.value(gash, true), false);
+        doc.undoStack()->undo();
+        QVERIFY(doc.termEnabled(gash));
+        QCOMPARE(doc.enabledTermIds().size(), std::size_t(designTerms().size()));
+        QVERIFY(!doc.isModified());
+        doc.undoStack()->redo();
+        QVERIFY(!doc.termEnabled(gash));
+        QCOMPARE(changed.count(), 3);
+        QCOMPARE(changed.at(1).at(0).toString(), gash);
+        QCOMPARE(changed.at(1).at(1).toBool(), true);  // the undo
+        QCOMPARE(changed.at(2).at(1).toBool(), false);
+    }
+
+    void termParameterUndoRedo() {
+        if (!haveTermPlugins()) QSKIP("the energy-term plugins are not built");
+        ProjectDocument doc;
+        const QString term = QStringLiteral("coincidence"), reach = QStringLiteral("reach");
+        const double declared = doc.termParameter(term, reach);
+        QCOMPARE(declared, 0.03);
+        QVERIFY(std::isnan(doc.termParameter(term, QStringLiteral("nonsense"))));
+        QVERIFY(!doc.setTermParameter(term, reach, 0.9));                          // above the declared 0.5
+        QVERIFY(!doc.setTermParameter(term, QStringLiteral("nonsense"), 0.1));     // not declared
+        QVERIFY(!doc.setTermParameter(QStringLiteral("unicorn"), reach, 0.1));     // no such term
+        QVERIFY(!doc.setTermParameter(term, reach, declared));                     // no change
+        QCOMPARE(doc.undoStack()->count(), 0);
+        QSignalSpy changed(&doc, &ProjectDocument::termParameterChanged);
+        QVERIFY(doc.setTermParameter(term, reach, 0.125));
+        QCOMPARE(doc.termParameter(term, reach), 0.125);
+        QVERIFY(doc.undoStack()->text(0).startsWith(QStringLiteral("Set Reach of ")));
+        QVERIFY(doc.undoStack()->text(0).endsWith(QStringLiteral(" to 0.125")));
+        QVERIFY(doc.setTermParameter(term, reach, 1.0 / 3.0));
+        QCOMPARE(doc.runParameters({"coincidence", "gash"}),
+                 (std::map<std::string, std::map<std::string, double>>{{"coincidence", {{"reach", 1.0 / 3.0}}}}));
+        QVERIFY(doc.runParameters({"gash"}).empty());  // only the run's terms
+        doc.undoStack()->undo();
+        QCOMPARE(doc.termParameter(term, reach), 0.125);
+        doc.undoStack()->undo();
+        // Back to the declared default itself, not a copy of it: nothing is handed to a run.
+        QCOMPARE(doc.termParameter(term, reach), declared);
+        QVERIFY(doc.termParameterValues().isEmpty());
+        QVERIFY(doc.runParameters({"coincidence"}).empty());
+        doc.undoStack()->redo();
+        doc.undoStack()->redo();
+        QCOMPARE(doc.termParameter(term, reach), 1.0 / 3.0);
+        QCOMPARE(changed.count(), 6);
+        QCOMPARE(changed.last().at(1).toString(), reach);
+        // Weights keep to the sliders' range.
+        QVERIFY(!doc.setWeight(QStringLiteral("gash"), kMaxWeight + 0.5));
+        QVERIFY(doc.setWeight(QStringLiteral("gash"), kMaxWeight));
+    }
+
+    void termSettingsRoundTrip() {
+        if (!haveTermPlugins()) QSKIP("the energy-term plugins are not built");
+        ProjectDocument doc;
+        openPair(doc);
+        QVERIFY(doc.setTermEnabled(QStringLiteral("gash"), false));
+        QVERIFY(doc.setTermEnabled(QStringLiteral("registration"), false));
+        QVERIFY(doc.setWeight(QStringLiteral("coincidence"), 2.75));
+        QVERIFY(doc.setTermParameter(QStringLiteral("coincidence"), QStringLiteral("reach"), 0.0625));
+        QVERIFY(doc.setTermParameter(QStringLiteral("coincidence"), QStringLiteral("reach"), 0.1 + 0.2));  // exact round trip
+        const QString path = tmp_.filePath(QStringLiteral("terms.zoomorph"));
+        saveProject(doc.contents(), path);
+        // In the file: every loaded term's on/off, the changed parameter.
+        QCOMPARE(savedTerm(path, QStringLiteral("gash")).value(QStringLiteral("enabled")), QJsonValue(false));
+        QCOMPARE(savedTerm(path, QStringLiteral("attachment")).value(QStringLiteral("enabled")), QJsonValue(true));
+        QCOMPARE(savedTerm(path, QStringLiteral("coincidence")).value(QStringLiteral("parameters")).toObject().value(QStringLiteral("reach")).toDouble(),
+                 0.1 + 0.2);
+        QStringList warnings;
+        ProjectContents c = loadProject(path, cachedResolver(), nullptr, &warnings);
+        QVERIFY2(warnings.isEmpty(), qPrintable(warnings.join('\n')));
+        warnings = checkTermSettings(c, designTerms(), path);
+        QVERIFY2(warnings.isEmpty(), qPrintable(warnings.join('\n')));
+        ProjectDocument again;
+        again.setContents(std::move(c), path);
+        QVERIFY(!again.termEnabled(QStringLiteral("gash")));
+        QVERIFY(!again.termEnabled(QStringLiteral("registration")));
+        QVERIFY(again.termEnabled(QStringLiteral("coincidence")));
+        QCOMPARE(again.enabledTermIds(), doc.enabledTermIds());
+        QCOMPARE(again.termsEnabled(), doc.termsEnabled());
+        QCOMPARE(again.weight(QStringLiteral("coincidence")), 2.75);
+        QCOMPARE(again.termParameter(QStringLiteral("coincidence"), QStringLiteral("reach")), 0.1 + 0.2);
+        QCOMPARE(again.termParameterValues(), doc.termParameterValues());
+        QCOMPARE(serializeProject(again.contents(), path), serializeProject(doc.contents(), path));
+    }
+
+    void oldProjectOpensWithDefaultTerms() {
+        if (!haveTermPlugins()) QSKIP("the energy-term plugins are not built");
+        // A file from before session 11: weights only, no design.terms; and one without design.
+        const QString path = tmp_.filePath(QStringLiteral("old.zoomorph"));
+        for (const QByteArray& design : {QByteArray(R"(, "design": {"weights": {"gash": 2.5}})"), QByteArray()}) {
+            writeFile(path, R"({"format": "zoomorph-project", "version": 1, "generator": "Zoomorph 0.1.0",
+                "shapes": [{"id": "s1", "source": {"library": "mug"}, "name": "mug", "role": "base", "up": "+y"}],
+                "base": "s1", "animal": null)" + design + "}");
+            QStringList warnings;
+            ProjectContents c = loadProject(path, cachedResolver(), nullptr, &warnings);
+            warnings += checkTermSettings(c, designTerms(), path);
+            QVERIFY2(warnings.isEmpty(), qPrintable(warnings.join('\n')));
+            ProjectDocument doc;
+            doc.setTermEnabled(QStringLiteral("gash"), false);  // replaced by the opened project
+            doc.setContents(std::move(c), path);
+            QCOMPARE(doc.base()->name, std::string("mug"));
+            for (const DesignTerm& t : designTerms()) QCOMPARE(doc.termEnabled(t.id), t.defaultOn);
+            QCOMPARE(doc.enabledTermIds().size(), std::size_t(defaultTermIds().size()));
+            QVERIFY(doc.termParameterValues().isEmpty());
+            QCOMPARE(doc.termParameter(QStringLiteral("coincidence"), QStringLiteral("reach")), 0.03);
+            QCOMPARE(doc.weight(QStringLiteral("gash")), design.isEmpty() ? kDefaultWeight : 2.5);
+        }
+    }
+
+    void termSettingsAreLenient() {
+        if (!haveTermPlugins()) QSKIP("the energy-term plugins are not built");
+        // Damaged term settings beside good ones: each problem is one line naming the file and
+        // the JSON path; the bad entries take their defaults; everything else opens.
+        const QString path = tmp_.filePath(QStringLiteral("damaged.zoomorph"));
+        const QString absolute = QFileInfo(path).absoluteFilePath();
+        writeFile(path, R"({"format": "zoomorph-project", "version": 1,
+            "shapes": [{"id": "s1", "source": {"library": "chair"}, "name": "my chair", "role": "base", "up": "+y"},
+                       {"id": "s2", "source": {"library": "horse"}, "name": "horse", "role": "animal", "up": "+y"}],
+            "base": "s1", "animal": "s2",
+            "design": {"weights": {"gash": -2, "registration": 2.5, "visual-salience": "heavy", "attachment": 11},
+                       "terms": {"coincidence": {"enabled": "yes", "parameters": {"reach": 7}},
+                                 "standing": 5,
+                                 "gash": {"enabled": false, "parameters": {"nonsense": 1, "width": [1]}},
+                                 "attachment": {"enabled": false}},
+                       "moreAnimals": ["s2"]}})");
+        QStringList warnings;
+        ProjectContents c = loadProject(path, cachedResolver(), nullptr, &warnings);
+        warnings += checkTermSettings(c, designTerms(), absolute);
+        const QString all = warnings.join('\n');
+        const QStringList expected{
+            "design.weights.gash: a weight must lie between 0 and 10, not -2 (ignored",
+            "design.weights.visual-salience: expected a number (ignored",
+            "design.weights.attachment: a weight must lie between 0 and 10, not 11 (ignored",
+            "design.terms.coincidence.enabled: expected true or false (ignored",
+            "design.terms.standing: expected an object (ignored",
+            "design.terms.gash.parameters.width: expected a number (ignored",
+            "design.terms.coincidence.parameters.reach: 7 is out of range [0.0001, 0.5] (ignored: the default 0.03 is used)",
+            "design.terms.gash.parameters.nonsense: the energy term \"gash\" has no parameter \"nonsense\"",
+        };
+        QCOMPARE(warnings.size(), expected.size());
+        for (const QString& e : expected) QVERIFY2(all.contains(e), qPrintable(e + QStringLiteral("\nnot in:\n") + all));
+        for (const QString& w : warnings) QVERIFY2(w.startsWith(absolute + QStringLiteral(": design.")), qPrintable(w));
+        ProjectDocument doc;
+        doc.setContents(std::move(c), path);
+        // The rest is intact...
+        QCOMPARE(static_cast<int>(doc.shapes().size()), 2);
+        QCOMPARE(doc.base()->name, std::string("my chair"));
+        QCOMPARE(doc.animal()->name, std::string("horse"));
+        QCOMPARE(doc.designSetup().moreAnimals, QStringList{QStringLiteral("s2")});
+        QCOMPARE(doc.weight(QStringLiteral("registration")), 2.5);
+        QVERIFY(!doc.termEnabled(QStringLiteral("gash")));
+        QVERIFY(!doc.termEnabled(QStringLiteral("attachment")));
+        // ...and the damaged entries are at their defaults.
+        QCOMPARE(doc.weight(QStringLiteral("gash")), kDefaultWeight);
+        QCOMPARE(doc.weight(QStringLiteral("visual-salience")), kDefaultWeight);
+        QCOMPARE(doc.weight(QStringLiteral("attachment")), kDefaultWeight);
+        QVERIFY(doc.termEnabled(QStringLiteral("coincidence")));
+        QVERIFY(doc.termEnabled(QStringLiteral("standing")));
+        QCOMPARE(doc.termParameter(QStringLiteral("coincidence"), QStringLiteral("reach")), 0.03);
+        // The undeclared parameter is kept (a newer plugin may know it) but not handed to a run.
+        QCOMPARE(doc.termParameterValues().value(QStringLiteral("gash")).value(QStringLiteral("nonsense")), 1.0);
+        QVERIFY(doc.runParameters({"gash", "coincidence"}).empty());
+
+        // A design section whose term settings are no objects at all: the rest still opens.
+        writeFile(path, R"({"format": "zoomorph-project", "version": 1,
+            "shapes": [{"id": "s1", "source": {"library": "mug"}}], "base": "s1",
+            "design": {"weights": [1, 2], "terms": "all of them"}})");
+        warnings.clear();
+        c = loadProject(path, cachedResolver(), nullptr, &warnings);
+        QCOMPARE(warnings.size(), 2);
+        QVERIFY2(warnings.at(0).contains(QStringLiteral("design.weights: expected an object")), qPrintable(warnings.at(0)));
+        QVERIFY2(warnings.at(1).contains(QStringLiteral("design.terms: expected an object")), qPrintable(warnings.at(1)));
+        QCOMPARE(c.baseId, QStringLiteral("s1"));
+        QVERIFY(c.weights.isEmpty() && c.termsEnabled.isEmpty() && c.termParameters.isEmpty());
+    }
+
+    void unknownTermSurvivesOpenAndSave() {
+        if (!haveTermPlugins()) QSKIP("the energy-term plugins are not built");
+        // Saved where a "unicorn" plugin was loaded, opened where it is not.
+        const QString path = tmp_.filePath(QStringLiteral("unicorn.zoomorph"));
+        const QString absolute = QFileInfo(path).absoluteFilePath();
+        writeFile(path, R"({"format": "zoomorph-project", "version": 1,
+            "shapes": [{"id": "s1", "source": {"library": "mug"}}], "base": "s1",
+            "design": {"weights": {"unicorn": 3.5, "gash": 2},
+                       "terms": {"unicorn": {"enabled": true, "parameters": {"horn-length": 0.5}}}}})");
+        QStringList warnings;
+        ProjectContents c = loadProject(path, cachedResolver(), nullptr, &warnings);
+        QVERIFY(warnings.isEmpty());
+        warnings = checkTermSettings(c, designTerms(), absolute);
+        QCOMPARE(warnings.size(), 1);
+        QVERIFY2(warnings.at(0).startsWith(absolute + QStringLiteral(": design.terms.unicorn: no loaded plugin provides the "
+                                                                      "energy term \"unicorn\"")),
+                 qPrintable(warnings.at(0)));
+        ProjectDocument doc;
+        doc.setContents(std::move(c), path);
+        QVERIFY(doc.termIds().contains(QStringLiteral("unicorn")));
+        QVERIFY(doc.termEnabled(QStringLiteral("unicorn")));  // as saved, but...
+        const auto ids = doc.enabledTermIds();                 // ...not used
+        QVERIFY(std::find(ids.begin(), ids.end(), "unicorn") == ids.end());
+        QCOMPARE(ids.size(), std::size_t(defaultTermIds().size()));
+        QVERIFY(doc.runParameters({"unicorn"}).empty());
+        // An edit elsewhere, then saved again: the unicorn's settings are all still there.
+        QVERIFY(doc.setWeight(QStringLiteral("gash"), 4));
+        const QString again = tmp_.filePath(QStringLiteral("unicorn-again.zoomorph"));
+        saveProject(doc.contents(), again);
+        const QJsonObject unicorn = savedTerm(again, QStringLiteral("unicorn"));
+        QCOMPARE(unicorn.value(QStringLiteral("enabled")), QJsonValue(true));
+        QCOMPARE(unicorn.value(QStringLiteral("parameters")).toObject().value(QStringLiteral("horn-length")).toDouble(), 0.5);
+        const QJsonObject weights = readJson(again).value(QStringLiteral("design")).toObject().value(QStringLiteral("weights")).toObject();
+        QCOMPARE(weights.value(QStringLiteral("unicorn")).toDouble(), 3.5);
+        QCOMPARE(weights.value(QStringLiteral("gash")).toDouble(), 4.0);
+        ProjectContents reread = loadProject(again, cachedResolver());
+        QCOMPARE(reread.termsEnabled.value(QStringLiteral("unicorn")), true);
+        QCOMPARE(reread.termParameters.value(QStringLiteral("unicorn")).value(QStringLiteral("horn-length")), 0.5);
+        QCOMPARE(reread.weights.value(QStringLiteral("unicorn")), 3.5);
     }
 
     void segmentLabelEditsUndo() {
@@ -414,9 +669,7 @@ private slots:
         QTest::newRow("dangling base")
             << QByteArray(R"({"format": "zoomorph-project", "version": 1, "shapes": [], "base": "s9"})")
             << "base: refers to shape \"s9\"";
-        QTest::newRow("negative weight")
-            << QByteArray(R"({"format": "zoomorph-project", "version": 1, "shapes": [], "design": {"weights": {"gash": -2}}})")
-            << "design.weights.gash: weights must not be negative";
+        // (A bad weight or term setting no longer refuses the project: termSettingsAreLenient.)
         const QByteArray result = R"({"format": "zoomorph-project", "version": 1, "shapes": [{"id": "s1", "source": {"library": "mug"}}],
             "result": {"base": "s1", "animal": "s1", "baseName": "mug", "animalName": "mug", "seed": "1", "generations": 0,
                        "evaluations": 0, "energy": {"afterSearch": 1, "afterRefinement": 1}, "history": [], "voxelSize": 0.1,
