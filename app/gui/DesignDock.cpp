@@ -70,7 +70,6 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     for (const doc::DesignTerm& t : terms) {
         auto* use = new QCheckBox(weights);
         use->setObjectName(QStringLiteral("termEnabled_") + t.id);
-        use->setChecked(t.defaultOn);
         use->setToolTip(t.defaultOn ? tr("Use %1 in the design (on by default)").arg(t.label)
                                     : tr("Use %1 in the design (off by default)").arg(t.label));
         enabled_.insert(t.id, use);
@@ -106,11 +105,22 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
             doc_->setWeight(id, value / double(kSliderSteps), merge);
         });
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this, id](double value) { doc_->setWeight(id, value); });
+        // The check box shows the document's state; a click is an undoable document step.
+        connect(use, &QCheckBox::toggled, this, [this, id](bool on) {
+            if (!doc_->setTermEnabled(id, on)) onTermEnabledChanged(id, doc_->termEnabled(id));
+        });
     }
+    // Settings the project holds for terms no loaded plugin provides: kept and saved again,
+    // not used; said here so that the designer knows why a term is missing.
+    unavailable_ = new QLabel(weights);
+    unavailable_->setObjectName(QStringLiteral("unavailableTerms"));
+    unavailable_->setWordWrap(true);
+    unavailable_->setVisible(false);
+    grid->addWidget(unavailable_, row, 0, 1, 4);
     v->addWidget(weights);
 
     // ---- the terms' parameters, generated from the schemas they declare (hidden until asked for)
-    termParameters_ = new TermParameterPanel(terms, w);
+    termParameters_ = new TermParameterPanel(doc_, terms, w);
     if (!termParameters_->isEmpty()) {
         auto* box = new QGroupBox(tr("Term parameters"), w);
         box->setObjectName(QStringLiteral("termParametersBox"));
@@ -363,17 +373,23 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
         if (id == doc_->baseId()) updateRemovalList();
     });
     connect(doc_, &doc::ProjectDocument::weightChanged, this, &DesignDock::onWeightChanged);
+    connect(doc_, &doc::ProjectDocument::termEnabledChanged, this, &DesignDock::onTermEnabledChanged);
+    connect(doc_, &doc::ProjectDocument::termParameterChanged, this, &DesignDock::updateUnavailableTerms);
     connect(doc_, &doc::ProjectDocument::baseChanged, this, &DesignDock::updateAvailability);
     connect(doc_, &doc::ProjectDocument::animalChanged, this, &DesignDock::updateAvailability);
     connect(doc_, &doc::ProjectDocument::contentsReset, this, [this] {
         last_.reset();
         results_->setRowCount(0);
         for (auto it = sliders_.cbegin(); it != sliders_.cend(); ++it) onWeightChanged(it.key(), doc_->weight(it.key()));
+        for (const QString& id : termOrder_) onTermEnabledChanged(id, doc_->termEnabled(id));
+        updateUnavailableTerms();
         updateRemovalList();
         resetControl();
         updateReselection();
     });
     for (auto it = sliders_.cbegin(); it != sliders_.cend(); ++it) onWeightChanged(it.key(), doc_->weight(it.key()));
+    for (const QString& id : termOrder_) onTermEnabledChanged(id, doc_->termEnabled(id));
+    updateUnavailableTerms();
     updateAvailability();
     updateRemovalList();
     resetControl();
@@ -391,6 +407,27 @@ void DesignDock::onWeightChanged(const QString& term, double value) {
     }
     if (last_) showResult();  // re-weight the cached term values at once
     updateReselection();      // and re-select from the cached search
+    if (!sliders_.contains(term)) updateUnavailableTerms();
+}
+
+void DesignDock::onTermEnabledChanged(const QString& term, bool enabled) {
+    if (QCheckBox* c = enabled_.value(term)) {
+        const QSignalBlocker b(c);
+        c->setChecked(enabled);
+    } else {
+        updateUnavailableTerms();
+    }
+}
+
+void DesignDock::updateUnavailableTerms() {
+    QStringList missing;
+    for (const QString& id : doc_->termIds())
+        if (!termOrder_.contains(id)) missing << id;
+    unavailable_->setVisible(!missing.isEmpty());
+    unavailable_->setText(missing.isEmpty() ? QString()
+                                            : tr("Not available: %1 — no loaded plugin provides it; its settings are "
+                                                 "kept in the project but not used.")
+                                                  .arg(missing.join(QStringLiteral(", "))));
 }
 
 doc::DesignSession* DesignDock::session() const {
@@ -401,15 +438,11 @@ doc::DesignSession* DesignDock::session() const {
 std::vector<std::string> DesignDock::selectedTerms() const {
     std::vector<std::string> ids;
     for (const QString& id : termOrder_)
-        if (enabled_.value(id)->isChecked()) ids.push_back(id.toStdString());
+        if (doc_->termEnabled(id)) ids.push_back(id.toStdString());
     return ids;
 }
 
-TermParameters DesignDock::selectedTermParameters() const {
-    QStringList ids;
-    for (const std::string& id : selectedTerms()) ids << QString::fromStdString(id);
-    return termParameters_->values(ids);
-}
+TermParameters DesignDock::selectedTermParameters() const { return doc_->runParameters(selectedTerms()); }
 
 EnergyWeights DesignDock::currentWeights() const {
     EnergyWeights out;
@@ -690,23 +723,28 @@ bool DesignDock::runDesign() {
         designStatus_->setText(tr("Check at least one energy term."));
         return false;
     }
+    doc::DesignJobRequest request = designRequest();
+    const int more = static_cast<int>(doc_->designSetup().moreAnimals.size());
+    QString what = tr("Designing %1 + %2…").arg(QString::fromStdString(doc_->base()->name), QString::fromStdString(doc_->animal()->name));
+    if (more > 0) what += QLatin1Char(' ') + tr("(and %n further animal(s))", nullptr, more);
+    return startJob(std::move(request), what);
+}
+
+doc::DesignJobRequest DesignDock::designRequest() const {
     doc::DesignJobRequest request;
-    request.base = *doc_->base();
-    request.animal = *doc_->animal();
+    if (doc_->base()) request.base = *doc_->base();
+    if (doc_->animal()) request.animal = *doc_->animal();
     request.baseId = doc_->baseId();
     request.animalId = doc_->animalId();
-    const QMap<QString, double> w = doc_->weights();
-    for (auto it = w.cbegin(); it != w.cend(); ++it) request.weights[it.key().toStdString()] = it.value();
+    // The energy-term settings are the document's (what the project file stores).
+    request.weights = currentWeights();
     request.terms = selectedTerms();
     request.termParameters = selectedTermParameters();
     request.proxyFaces = proxyFaces_->value();
     request.generations = generations_->value();
     request.seed = static_cast<std::uint64_t>(seed_->value());
     request.placementsCompete = placementsCompete_->isChecked();
-    const int more = static_cast<int>(doc_->designSetup().moreAnimals.size());
-    QString what = tr("Designing %1 + %2…").arg(QString::fromStdString(doc_->base()->name), QString::fromStdString(doc_->animal()->name));
-    if (more > 0) what += QLatin1Char(' ') + tr("(and %n further animal(s))", nullptr, more);
-    return startJob(std::move(request), what);
+    return request;
 }
 
 void DesignDock::cancelDesign() { designJob_->cancel(); }

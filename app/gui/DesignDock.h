@@ -1,6 +1,9 @@
 #pragma once
-// The Design dock: the energy weights of Eq. (2) as sliders (undoable, a drag is one
-// step), "Evaluate energy" for the current base and animal on a worker thread with
+// The Design dock: the energy terms a design uses (check boxes), their weights of Eq. (2)
+// as sliders (a drag is one undo step) and their parameters (TermParameterPanel) — all of
+// them the project document's term settings, edited through undoable document commands and
+// saved in the project file; settings of terms no loaded plugin provides are named as not
+// available —, "Evaluate energy" for the current base and animal on a worker thread with
 // progress and cancel, and the per-term result. When only the weights change after an
 // evaluation, the weighted total is recomputed at once from the cached term values.
 // "Run design" runs the whole pipeline (search, refinement, full deformation, merge) on a
@@ -65,10 +68,17 @@ public:
     QCheckBox* termCheck(const QString& term) const { return enabled_.value(term); }
     /// The controls generated from the terms' parameter schemas.
     TermParameterPanel* termParameters() const { return termParameters_; }
-    /// The checked terms in term-list order, and the parameter values changed for them:
-    /// what the next evaluation or design uses.
+    /// The enabled terms in term-list order, and the parameter values changed for them:
+    /// what the next evaluation or design uses. Both are the document's (the check boxes
+    /// and parameter controls only show and edit ProjectDocument's term settings).
     std::vector<std::string> selectedTerms() const;
     TermParameters selectedTermParameters() const;
+    /// Term settings the project holds for terms no loaded plugin provides ("Not available: …").
+    QLabel* unavailableTermsLabel() const { return unavailable_; }
+    /// The request Run design starts: the document's base, animal and term settings (enabled
+    /// terms, weights, parameters) and the dock's run options; runDesign adds the pins, the
+    /// further animals and the removal choices.
+    doc::DesignJobRequest designRequest() const;
     QPushButton* evaluateButton() const { return evaluate_; }
     QPushButton* cancelButton() const { return cancel_; }
     QTableWidget* resultsTable() const { return results_; }
@@ -146,6 +156,8 @@ signals:
 
 private:
     void onWeightChanged(const QString& term, double value);
+    void onTermEnabledChanged(const QString& term, bool enabled);
+    void updateUnavailableTerms();
     void onFinished(const doc::EnergyResult& result);
     void onDesignFinished(const doc::DesignJobResult& result);
     void showDesignResult();
@@ -168,6 +180,7 @@ private:
     QStringList termOrder_;     ///< term ids in term-list order
     QString baseRegulariser_;   ///< the term base-shape control weighs (EnergyTerm::isBaseRegulariser)
     TermParameterPanel* termParameters_ = nullptr;
+    QLabel* unavailable_ = nullptr;
     QMap<QString, QSlider*> sliders_;
     QMap<QString, QDoubleSpinBox*> spins_;
     QMap<QString, bool> dragging_;

@@ -21,6 +21,7 @@
 #include "document/RecentFiles.h"
 #include "document/ShapeCatalog.h"
 #include "document/ShapeImport.h"
+#include "document/TermSettingsCheck.h"
 #include "io/MeshIO.h"
 #include "library/DefaultLibrary.h"
 #include "render/OpenGL.h"
@@ -480,6 +481,13 @@ void MainWindow::showError(const QString& title, const QString& text) {
     box->open();
 }
 
+void MainWindow::reportTermSettings(const QStringList& problems) {
+    if (problems.isEmpty()) return;
+    // One box (and Log entry) for all of them: the rest of the project opened as saved.
+    showError(tr("Open project"), tr("The project was opened; some of its energy-term settings could not be used:\n%1")
+                                      .arg(problems.join(QLatin1Char('\n'))));
+}
+
 bool MainWindow::maybeSave() {
     if (!doc_->isModified()) return true;
     if (!options_.interactive) return true;
@@ -510,13 +518,17 @@ bool MainWindow::openProject(const QString& path) {
     if (!maybeSave()) return false;
     QApplication::setOverrideCursor(Qt::WaitCursor);
     try {
-        doc::ProjectContents c = doc::loadProject(path, catalog_->resolver());
+        QStringList warnings;
+        const QString absolute = QFileInfo(path).absoluteFilePath();
+        doc::ProjectContents c = doc::loadProject(path, catalog_->resolver(), nullptr, &warnings);
+        warnings += doc::checkTermSettings(c, doc::designTermsOf(plugins_->host()), absolute);
         QApplication::restoreOverrideCursor();
-        doc_->setContents(std::move(c), QFileInfo(path).absoluteFilePath());
+        doc_->setContents(std::move(c), absolute);
         recent_->add(path);
         autosave_->discard();
         doc::Log::info(tr("Opened project %1.").arg(path));
         statusBar()->showMessage(tr("Opened %1").arg(path), 4000);
+        reportTermSettings(warnings);
         return true;
     } catch (const std::exception& e) {
         QApplication::restoreOverrideCursor();
@@ -731,8 +743,10 @@ bool MainWindow::offerRecovery() {
     const QString newest = files.first();  // sorted by time, newest first
     doc::RecoveryInfo info;
     doc::ProjectContents contents;
+    QStringList termWarnings;
     try {
-        contents = doc::loadProject(newest, catalog_->resolver(), &info);
+        contents = doc::loadProject(newest, catalog_->resolver(), &info, &termWarnings);
+        termWarnings += doc::checkTermSettings(contents, doc::designTermsOf(plugins_->host()), newest);
     } catch (const std::exception& e) {
         doc::Log::warning(tr("An autosaved project could not be read and was removed: %1").arg(QString::fromUtf8(e.what())));
         for (const QString& f : files) doc::Autosave::removeRecoveryFile(f);
@@ -756,6 +770,7 @@ bool MainWindow::offerRecovery() {
     for (const QString& f : files) doc::Autosave::removeRecoveryFile(f);
     autosave_->saveNow(true);
     doc::Log::info(tr("Recovered autosaved work (%1).").arg(QLocale().toString(info.savedAt, QLocale::ShortFormat)));
+    reportTermSettings(termWarnings);
     return true;
 }
 

@@ -137,6 +137,9 @@ private:
     void updateRecentMenu();
     void updateSelectionStatus();
     void showError(const QString& title, const QString& text);
+    /// The term-setting problems of an opened project (ProjectFile.h, TermSettingsCheck.h):
+    /// one message (box and Log).
+    void reportTermSettings(const QStringList& problems);
     bool maybeSave();
     void finishImport(const doc::ImportResult& result);
     /// Runs the automatic annotation of a just-imported shape and shows it in the Labels dock.

@@ -1,10 +1,13 @@
 #include "gui/TermParameterPanel.h"
 
+#include "document/ProjectDocument.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -13,7 +16,12 @@
 
 namespace zm::gui {
 
-TermParameterPanel::TermParameterPanel(const QList<doc::DesignTerm>& terms, QWidget* parent) : QWidget(parent) {
+namespace {
+int clampInt(double x) { return static_cast<int>(std::max<double>(INT_MIN, std::min<double>(INT_MAX, std::round(x)))); }
+}  // namespace
+
+TermParameterPanel::TermParameterPanel(doc::ProjectDocument* document, const QList<doc::DesignTerm>& terms, QWidget* parent)
+    : QWidget(parent), doc_(document) {
     auto* v = new QVBoxLayout(this);
     v->setContentsMargins(0, 0, 0, 0);
     for (const doc::DesignTerm& t : terms) {
@@ -24,7 +32,7 @@ TermParameterPanel::TermParameterPanel(const QList<doc::DesignTerm>& terms, QWid
         auto* form = new QFormLayout(group);
         for (const sdk::ParameterSpec& spec : t.parameters) {
             const QString key = t.id + QLatin1Char('.') + QString::fromStdString(spec.name);
-            QWidget* editor = makeEditor(key, spec, group);
+            QWidget* editor = makeEditor(t.id, spec, group);
             editor->setObjectName(QStringLiteral("termParameter_") + key);
             editor->setToolTip(QString::fromStdString(spec.help));
             form->addRow(QString::fromStdString(spec.label.empty() ? spec.name : spec.label) + QLatin1Char(':'), editor);
@@ -32,35 +40,36 @@ TermParameterPanel::TermParameterPanel(const QList<doc::DesignTerm>& terms, QWid
         }
         v->addWidget(group);
     }
+    connect(doc_, &doc::ProjectDocument::termParameterChanged, this, &TermParameterPanel::show);
+    connect(doc_, &doc::ProjectDocument::contentsReset, this, &TermParameterPanel::showAll);
+    showAll();
 }
 
-QWidget* TermParameterPanel::makeEditor(const QString& key, const sdk::ParameterSpec& spec, QWidget* parent) {
+QWidget* TermParameterPanel::makeEditor(const QString& term, const sdk::ParameterSpec& spec, QWidget* parent) {
     using Type = sdk::ParameterSpec::Type;
-    const std::string term = key.section(QLatin1Char('.'), 0, 0).toStdString();
-    const std::string name = spec.name;
+    const QString name = QString::fromStdString(spec.name);
+    // A designer's change goes to the document (one undoable step); the editor then shows
+    // what the document holds (a refused value snaps back).
     auto set = [this, term, name](double value) {
-        edited_[term][name] = value;
-        emit changed();
+        if (!doc_->setTermParameter(term, name, value)) show(term, name);
     };
     switch (spec.type) {
         case Type::Boolean: {
             auto* box = new QCheckBox(parent);
-            box->setChecked(spec.defaultValue != 0);
             connect(box, &QCheckBox::toggled, this, [set](bool on) { set(on ? 1 : 0); });
             return box;
         }
         case Type::Choice: {
             auto* combo = new QComboBox(parent);
             for (const std::string& c : spec.choices) combo->addItem(QString::fromStdString(c));
-            combo->setCurrentIndex(static_cast<int>(std::lround(spec.defaultValue)));
-            connect(combo, &QComboBox::currentIndexChanged, this, [set](int i) { set(i); });
+            connect(combo, &QComboBox::currentIndexChanged, this, [set](int i) {
+                if (i >= 0) set(i);
+            });
             return combo;
         }
         case Type::Integer: {
             auto* spin = new QSpinBox(parent);
-            auto clampInt = [](double x) { return static_cast<int>(std::max<double>(INT_MIN, std::min<double>(INT_MAX, x))); };
             spin->setRange(clampInt(spec.minimum), clampInt(spec.maximum));
-            spin->setValue(clampInt(spec.defaultValue));
             spin->setKeyboardTracking(false);
             connect(spin, &QSpinBox::valueChanged, this, [set](int x) { set(x); });
             return spin;
@@ -73,17 +82,26 @@ QWidget* TermParameterPanel::makeEditor(const QString& key, const sdk::Parameter
     // A step of about a hundredth of the range (a power of ten), so that arrows move usefully.
     const double span = spec.maximum - spec.minimum;
     spin->setSingleStep(span > 0 ? std::pow(10.0, std::floor(std::log10(span)) - 2) : 0.01);
-    spin->setValue(spec.defaultValue);
     spin->setKeyboardTracking(false);
     connect(spin, &QDoubleSpinBox::valueChanged, this, [set](double x) { set(x); });
     return spin;
 }
 
-TermParameters TermParameterPanel::values(const QStringList& terms) const {
-    TermParameters out;
-    for (const QString& t : terms)
-        if (auto it = edited_.find(t.toStdString()); it != edited_.end()) out[it->first] = it->second;
-    return out;
+void TermParameterPanel::show(const QString& term, const QString& name) {
+    QWidget* editor = this->editor(term, name);
+    if (!editor) return;  // a parameter the loaded term does not declare: kept, not shown
+    const double value = doc_->termParameter(term, name);
+    if (std::isnan(value)) return;
+    const QSignalBlocker block(editor);
+    if (auto* box = qobject_cast<QCheckBox*>(editor)) box->setChecked(value != 0);
+    else if (auto* combo = qobject_cast<QComboBox*>(editor)) combo->setCurrentIndex(clampInt(value));
+    else if (auto* spin = qobject_cast<QSpinBox*>(editor)) spin->setValue(clampInt(value));
+    else if (auto* dspin = qobject_cast<QDoubleSpinBox*>(editor)) dspin->setValue(value);
+}
+
+void TermParameterPanel::showAll() {
+    for (auto it = editors_.cbegin(); it != editors_.cend(); ++it)
+        show(it.key().section(QLatin1Char('.'), 0, 0), it.key().section(QLatin1Char('.'), 1, -1));
 }
 
 }  // namespace zm::gui

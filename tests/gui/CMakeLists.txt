@@ -48,6 +48,14 @@ if(TARGET zm_studio)
                     StabilityTerm.cpp Plugin.cpp)
   add_dependencies(test_studio zmtest_example_stability)
   target_compile_definitions(test_studio PRIVATE ZM_EXAMPLE_PLUGIN_DIR="${_exdir}")
+  # The Design dock's term settings as document state (session 11): undo, save/open, unknown
+  # and damaged settings; the example term gives a Real and a Choice parameter.
+  zm_add_qtest(test_studio_terms SOURCES test_studio_terms.cpp LIBS zm_studio LABELS gui GUI TIMEOUT 600)
+  add_dependencies(test_studio_terms zmtest_example_stability)
+  if(TARGET zm_plugins)
+    add_dependencies(test_studio_terms zm_plugins)
+  endif()
+  target_compile_definitions(test_studio_terms PRIVATE ZM_EXAMPLE_PLUGIN_DIR="${_exdir}")
   # Deliberately broken plugins from the plugin-host tests: the window must survive them.
   # (tests/pluginhost is configured after this folder: test for it by its source.)
   if(EXISTS ${CMAKE_SOURCE_DIR}/tests/pluginhost/CMakeLists.txt)
