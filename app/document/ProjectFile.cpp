@@ -612,7 +612,8 @@ void termSettingsFromJson(const Reader& r, const QJsonObject& design, ProjectCon
                                 lenient([&] {
                                     const QString vp = at(pp, p.key());
                                     if (p.key().isEmpty()) r.fail(vp, tr("a parameter name must not be empty"));
-                                    c.termParameters[id].insert(p.key(), r.number(p.value(), vp));
+                                    const double v = r.number(p.value(), vp);  // before the entry is made
+                                    c.termParameters[id].insert(p.key(), v);
                                 });
                         });
                 });

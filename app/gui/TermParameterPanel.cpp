@@ -40,9 +40,9 @@ TermParameterPanel::TermParameterPanel(doc::ProjectDocument* document, const QLi
         }
         v->addWidget(group);
     }
-    connect(doc_, &doc::ProjectDocument::termParameterChanged, this, &TermParameterPanel::show);
-    connect(doc_, &doc::ProjectDocument::contentsReset, this, &TermParameterPanel::showAll);
-    showAll();
+    connect(doc_, &doc::ProjectDocument::termParameterChanged, this, &TermParameterPanel::showValue);
+    connect(doc_, &doc::ProjectDocument::contentsReset, this, &TermParameterPanel::showValues);
+    showValues();
 }
 
 QWidget* TermParameterPanel::makeEditor(const QString& term, const sdk::ParameterSpec& spec, QWidget* parent) {
@@ -51,7 +51,7 @@ QWidget* TermParameterPanel::makeEditor(const QString& term, const sdk::Paramete
     // A designer's change goes to the document (one undoable step); the editor then shows
     // what the document holds (a refused value snaps back).
     auto set = [this, term, name](double value) {
-        if (!doc_->setTermParameter(term, name, value)) show(term, name);
+        if (!doc_->setTermParameter(term, name, value)) showValue(term, name);
     };
     switch (spec.type) {
         case Type::Boolean: {
@@ -87,7 +87,7 @@ QWidget* TermParameterPanel::makeEditor(const QString& term, const sdk::Paramete
     return spin;
 }
 
-void TermParameterPanel::show(const QString& term, const QString& name) {
+void TermParameterPanel::showValue(const QString& term, const QString& name) {
     QWidget* editor = this->editor(term, name);
     if (!editor) return;  // a parameter the loaded term does not declare: kept, not shown
     const double value = doc_->termParameter(term, name);
@@ -99,9 +99,9 @@ void TermParameterPanel::show(const QString& term, const QString& name) {
     else if (auto* dspin = qobject_cast<QDoubleSpinBox*>(editor)) dspin->setValue(value);
 }
 
-void TermParameterPanel::showAll() {
+void TermParameterPanel::showValues() {
     for (auto it = editors_.cbegin(); it != editors_.cend(); ++it)
-        show(it.key().section(QLatin1Char('.'), 0, 0), it.key().section(QLatin1Char('.'), 1, -1));
+        showValue(it.key().section(QLatin1Char('.'), 0, 0), it.key().section(QLatin1Char('.'), 1, -1));
 }
 
 }  // namespace zm::gui

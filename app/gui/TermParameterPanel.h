@@ -34,8 +34,8 @@ public:
 private:
     QWidget* makeEditor(const QString& term, const sdk::ParameterSpec& spec, QWidget* parent);
     /// Shows the document's value of TERM.NAME in its editor (without echoing it back).
-    void show(const QString& term, const QString& name);
-    void showAll();
+    void showValue(const QString& term, const QString& name);
+    void showValues();
 
     doc::ProjectDocument* doc_;
     QMap<QString, QWidget*> editors_;  ///< by "TERM.NAME"
