@@ -12,12 +12,12 @@ sdk::ParameterSchema BaseDeformationTerm::parameters() const {
         {"adjacency-tolerance", "Adjacency tolerance",
          "How far adjacent base parts may come apart (a fraction of the base's diagonal) before the "
          "configuration is infeasible (Section 6.2: scales that keep the parts attached). 1: no constraint.",
-         Type::Real, 0.01, 0.0, 1.0, {}},
+         Type::Real, 0.02, 0.0, 1.0, {}},
     };
 }
 
 double BaseDeformationTerm::evaluate(sdk::EvaluationContext& context, const sdk::ParameterValues& params) {
-    const double tolerance = params.get("adjacency-tolerance", 0.01);
+    const double tolerance = params.get("adjacency-tolerance", 0.02);
     if (tolerance < 1 && context.baseAdjacencyGap() > tolerance) return std::numeric_limits<double>::infinity();
     return sdk::math::baseScaleEnergy(context.baseSegmentScales());
 }

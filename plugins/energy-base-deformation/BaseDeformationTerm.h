@@ -9,8 +9,11 @@
 // scales agree: the search's base fit narrowed an armchair's seat to a horse's width
 // while its armrests followed the back, and the result kept them by slivers of stretched
 // faces (gap 0.10–0.12 of the diagonal on all five default armchair pairs; the armchair +
-// horse result came out in two pieces). The default 0.01 is about 2.5 voxels of the merge
-// (1/256 of the scene's diagonal): a smaller gap closes in the volumetric union.
+// horse result came out in two pieces). The default 0.02 is about 5 voxels of the merge
+// (1/256 of the scene's diagonal). Chosen by eye on the quality suite (session 11): at
+// 0.02 the armchairs' parts stay visibly attached; 0.01 kept them so too but cost the
+// bases' fit to the animals (median coincidence 0.23 against 0.20 on the 14 pairs the
+// constraint changed most).
 #include <zoomorph/sdk/EnergyTerm.h>
 
 namespace zm::plugins {

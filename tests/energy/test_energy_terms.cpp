@@ -48,7 +48,7 @@ private slots:
         QVERIFY(t.deformationOnly());
     }
 
-    // Section 6.2's adjacency constraint (plugin 1.1.0): beyond the tolerance (0.01 of the
+    // Section 6.2's adjacency constraint (plugin 1.1.0): beyond the tolerance (0.02 of the
     // base diagonal by default) the base comes apart and E_df^b is infinite, like E_df^a
     // outside C(φ_a); at 1 the constraint is off.
     void baseDeformationIsInfiniteWhenThePartsComeApart() {
@@ -56,9 +56,9 @@ private slots:
         plugins::BaseDeformationTerm t;
         const sdk::ParameterValues defaults = sdk::defaultsOf(t.parameters());
         c.scales = {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(2, 2, 2)};
-        c.adjacencyGap = 0.01;  // at the tolerance: allowed
+        c.adjacencyGap = 0.02;  // at the tolerance: allowed
         QCOMPARE(t.evaluate(c, defaults), 1.0);
-        c.adjacencyGap = 0.0101;
+        c.adjacencyGap = 0.0201;
         QVERIFY(std::isinf(t.evaluate(c, defaults)));
         sdk::ParameterValues loose;
         loose.set("adjacency-tolerance", 0.05);

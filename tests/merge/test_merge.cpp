@@ -184,14 +184,16 @@ private slots:
         // Ending 0.01 above the floor (inside the band) the animal reaches it: removed.
         MergeInputs reaching = columnBase();
         addAnimal(reaching, Vec3(-0.3, 0.01, -0.3), Vec3(0.3, 1.4, 0.3), true);
-        const RemovalDecision* e = decisionFor(mergeVolumetric(reaching, coarse()), kLeg);
+        const MergeResult reached = mergeVolumetric(reaching, coarse());  // decisionFor points into it
+        const RemovalDecision* e = decisionFor(reached, kLeg);
         QVERIFY(e);
         QVERIFY(!e->removesSupport);
         QVERIFY(e->removed);
         // A leg along the y axis pointing down (up = -y): the "floor" is the top, y = 2,
         // which the leg does not touch, so nothing is taken away.
         in.up = UpAxis{1, -1};
-        const RemovalDecision* f = decisionFor(mergeVolumetric(in, coarse()), kLeg);
+        const MergeResult pointingDown = mergeVolumetric(in, coarse());
+        const RemovalDecision* f = decisionFor(pointingDown, kLeg);
         QVERIFY(f);
         QVERIFY(!f->removesSupport);
     }
@@ -238,6 +240,31 @@ private slots:
         QVERIFY(d->exposedCutArea > 0.4 * sides);  // about the mid-plane (0.5 x 0.5) less the animal (0.2 x 0.2)
         QVERIFY(!d->removed);
         QVERIFY(r.stats.removedBaseSegments.empty());
+    }
+
+    void keepsALegWhoseRemovalWouldLeaveAnAnimalPartFloating() {  // the result stays one piece
+        // The animal's leg part covers the front half of the base leg from below the floor
+        // into the seat, so conditions 1-4 hold and the leg would go. A second animal part
+        // holds on to the back of the base leg only (7 voxels from the first): without the
+        // leg it would float, as a horse's head did above a rocking chair's removed back.
+        MergeInputs alone = columnBase();
+        addAnimal(alone, Vec3(-0.3, -0.3, -0.3), Vec3(0.3, 1.4, 0.0), true);
+        const MergeResult withoutTheOtherPart = mergeVolumetric(alone, coarse());
+        const RemovalDecision* control = decisionFor(withoutTheOtherPart, kLeg);
+        QVERIFY(control);
+        QVERIFY(control->removed);
+        QVERIFY(!control->disconnects);
+
+        MergeInputs in = alone;
+        addAnimal(in, Vec3(-0.1, 0.3, 0.15), Vec3(0.1, 0.6, 0.6), false);
+        const MergeResult r = mergeVolumetric(in, coarse());
+        const RemovalDecision* d = decisionFor(r, kLeg);
+        QVERIFY(d);
+        QVERIFY(!d->revealsGash && d->adjacentNotOverlapped.empty() && !d->removesSupport && !d->revealsBaseCut);
+        QVERIFY(d->disconnects);
+        QVERIFY(!d->removed);
+        QVERIFY(r.stats.removedBaseSegments.empty());
+        QCOMPARE(printabilityReport(r.mesh).topology.components, 1);
     }
 
     void manualRemovalsNeedNoConditions() {

@@ -328,7 +328,7 @@ private slots:
         // well, so unless the back narrows with it they come apart (the fit without the
         // attachment residuals left gaps of 0.10–0.12 of the diagonal, and the merge kept
         // the armrests by slivers). The fitted φ(c) keeps every gap within the tolerance the
-        // base-deformation term allows (0.01), so the node is feasible.
+        // base-deformation term allows (0.02), so the node is feasible.
         const ProblemOptions po = smallProxies();
         const Shape armchair = makeDefaultShape("armchair"), horse = makeDefaultShape("horse");
         DesignProblem problem(armchair, horse, po);
@@ -353,7 +353,7 @@ private slots:
         qInfo("adjacency gap %.4f (attached fit) vs %.4f (without); base scales moved by up to %.0f %%", gap, gapBefore,
               100 * (std::exp(moved) - 1));
         QVERIFY(gapBefore > 0.03);  // the case the constraint is for
-        QVERIFY(gap <= 0.01 + 1e-12);
+        QVERIFY(gap <= 0.02 + 1e-12);
         QVERIFY(moved > std::log(1.1));  // the base still meets the horse
         const EnergyBreakdown ea = pool[0].evaluate(a), eb = pool[0].evaluate(b);
         QVERIFY(ea.valid());

@@ -13,6 +13,7 @@
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/LevelSetFilter.h>
 #include <openvdb/tools/LevelSetRebuild.h>
+#include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/VolumeToMesh.h>
@@ -292,6 +293,49 @@ std::vector<RemovalDecision> decideRemovals(const MergeInputs& in, const FloatGr
 }
 
 /// The dual mesher's polygons, winding reversed to face outward (OpenVDB's faces inward).
+/// Connected pieces of the base without the segments in `removed`, united with the
+/// (carved) animals: what the result would be made of. Voxel-scale debris (a piece with
+/// under 0.5 % of the narrow band, the share below which the design removes loose
+/// fragments: DesignRequest::looseFragmentFraction) does not count.
+std::size_t piecesOf(const FloatGrid& base, const Int32Grid& closest, const std::vector<int>& faceSegments,
+                     const std::set<int>& removed, const std::vector<FloatGrid::Ptr>& animals,
+                     const std::atomic<bool>* cancel) {
+    FloatGrid::Ptr merged = base.deepCopy();
+    if (!removed.empty())
+        carve(merged, [&](const Vec3&, const openvdb::Coord& ijk) { return removed.count(segmentAt(closest, faceSegments, ijk)) > 0; },
+              cancel);
+    for (const FloatGrid::Ptr& animal : animals) openvdb::tools::csgUnion(*merged, *animal->deepCopy());
+    std::vector<FloatGrid::Ptr> pieces;
+    openvdb::tools::segmentSDF(*merged, pieces);
+    openvdb::Index64 total = 0;
+    for (const FloatGrid::Ptr& p : pieces) total += p->activeVoxelCount();
+    return static_cast<std::size_t>(std::count_if(pieces.begin(), pieces.end(), [&](const FloatGrid::Ptr& p) {
+        return static_cast<double>(p->activeVoxelCount()) >= 0.005 * static_cast<double>(total);
+    }));
+}
+
+/// Section 7.3 expects a contiguous result: an automatic removal that would cut it into
+/// more pieces than the base kept whole gives is not made (RemovalDecision::disconnects).
+/// The decisions are taken in order, each with the removals kept before it.
+void keepTheResultInOnePiece(std::vector<RemovalDecision>& decisions, const std::set<int>& requested, const FloatGrid& base,
+                             const Int32Grid& closest, const std::vector<int>& faceSegments,
+                             const std::vector<FloatGrid::Ptr>& animals, const std::atomic<bool>* cancel) {
+    if (std::none_of(decisions.begin(), decisions.end(), [](const RemovalDecision& d) { return d.removed; })) return;
+    std::set<int> kept = requested;
+    const std::size_t whole = piecesOf(base, closest, faceSegments, kept, animals, cancel);
+    for (RemovalDecision& d : decisions) {
+        if (!d.removed) continue;
+        std::set<int> trial = kept;
+        trial.insert(d.baseSegment);
+        if (piecesOf(base, closest, faceSegments, trial, animals, cancel) > whole) {
+            d.removed = false;
+            d.disconnects = true;
+        } else {
+            kept = std::move(trial);
+        }
+    }
+}
+
 QuadMesh toQuadMesh(const FloatGrid& grid) {
     std::vector<openvdb::Vec3s> points;
     std::vector<openvdb::Vec3I> tris;
@@ -419,6 +463,7 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
     if (in.automaticRemovals) {
         report(0.5, "removal decisions");
         result.stats.removals = decideRemovals(in, *base, *closest, animals, animalClosest, cuts, zones);
+        keepTheResultInOnePiece(result.stats.removals, removedSegments, *base, *closest, in.baseFaceSegments, animals, cancel);
         for (const RemovalDecision& d : result.stats.removals)
             if (d.removed) removedSegments.insert(d.baseSegment);
     }

@@ -92,6 +92,11 @@ struct RemovalDecision {
     /// b touches the floor (the design's lowest point, within max(voxel, 1 % of the base's
     /// height)) and no kept vertex of a does: removing b would take away a support.
     bool removesSupport = false;
+    /// Removing b (after the removals decided before it) would cut the result into more
+    /// pieces: the part of the animal b held would float (a horse's head above a rocking
+    /// chair's removed back, its neck carved by the seat's sitting space). Section 7.3
+    /// expects a contiguous result, so b stays.
+    bool disconnects = false;
     bool removed = false;
 };
 

@@ -117,7 +117,7 @@ struct CorrespondenceSearchOptions {
     /// towards the rest until the adjacency gap (BaseDeformationModel::adjacencyGap, over
     /// the base diagonal) is at most this; the base-deformation term's
     /// adjacency-tolerance (the same default) makes a larger gap infeasible.
-    double baseAdjacencyTolerance = 0.01;
+    double baseAdjacencyTolerance = 0.02;
     /// Correspondences a designer asks for (Section 8: directing the design), evaluated
     /// under every root turn as extra nodes and expanded like any other node.
     std::vector<std::vector<std::pair<int, int>>> seedCorrespondences;

@@ -90,6 +90,7 @@ json removalJson(const RemovalReport& r) {
     j["adjacentNotOverlappedNames"] = r.adjacentNotOverlappedNames;
     j["revealsBaseCut"] = d.revealsBaseCut;
     j["removesSupport"] = d.removesSupport;
+    j["disconnects"] = d.disconnects;
     j["exposedCutArea"] = d.exposedCutArea;
     return j;
 }
@@ -108,6 +109,7 @@ RemovalReport removalFrom(const json& j) {
     d.animal = j.at("animal").get<int>();
     d.revealsBaseCut = j.at("revealsBaseCut").get<bool>();
     d.removesSupport = j.value("removesSupport", false);  // absent in reports before session 7
+    d.disconnects = j.value("disconnects", false);        // absent in reports before session 11
     d.exposedCutArea = j.at("exposedCutArea").get<double>();
     r.baseName = j.at("baseName").get<std::string>();
     r.animalName = j.at("animalName").get<std::string>();
