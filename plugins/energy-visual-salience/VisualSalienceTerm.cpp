@@ -39,7 +39,7 @@ double VisualSalienceTerm::evaluate(sdk::EvaluationContext& context, const sdk::
     if (!(alone > 0)) return -shown;  // no salient part the views can see, or a host before SDK 1.2
     // On E_r's range [-2, 0] by default (header): at 1, the coincidence term (on [0, 2]) outbid
     // a head on show and the search buried it (5 of the 12 suite pairs with salient kept < 0.5
-    // had E_vs = 0 in their chosen configuration; issue 14, session 11).
+    // had E_vs between −0.012 and 0 in their chosen configuration; issue 14, session 11).
     return -params.get("range", 2.0) * std::min(1.0, shown / alone);
 }
 

@@ -18,7 +18,7 @@
 // On E_r's range (parameter range, 2 by default; issue 14, session 11): that ratio is then
 // multiplied by 2, so that E_vs runs over [−2, 0] like E_r and the coincidence term E_c
 // (both on [0, 2]). On [−1, 0] a head on show was worth half of a base fully covered, and
-// the suite's search chose configurations that buried the head (E_vs = 0) for a little more
+// the suite's search chose configurations that buried the head (E_vs ≈ 0) for a little more
 // coincidence: 5 of the 12 pairs whose result kept less than half of the salient area.
 #include <zoomorph/sdk/EnergyTerm.h>
 
