@@ -79,8 +79,7 @@ int runEnergy(const Args& args) {
             if (t.disabled) tj["disabled"] = true;
             list.push_back(tj);
         }
-        j["baseAdjacencyGap"] = problem.baseModel().adjacencyGap(problem.baseModel().partTransforms(phi.baseScales)) /
-                                problem.base().mesh.bounds().diagonal().norm();
+        j["baseAdjacencyGap"] = problem.baseAdjacencyGap(problem.baseModel().partTransforms(phi.baseScales));
         j["proxyFaces"] = {{"base", problem.baseProxy().mesh.faceCount()}, {"animal", problem.animalProxy().mesh.faceCount()}};
         j["milliseconds"] = ms;
         std::cout << j.dump(2) << "\n";

@@ -335,7 +335,7 @@ private slots:
         EvaluatorPool pool(problem, host_, 1);
         CorrespondenceSearchOptions attached, loose;
         loose.baseFit.adjacencyWeight = 0;
-        loose.baseAdjacencyTolerance = 1;  // the session-10 fit
+        loose.keepBaseAttached = false;  // the session-10 fit
         CorrespondenceSearch search(problem, pool, attached), before(problem, pool, loose);
         std::vector<std::pair<int, int>> legs;
         for (const char* name : {"leg-front-left", "leg-front-right", "leg-back-left", "leg-back-right"})

@@ -130,6 +130,8 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base) : mesh_(base.mesh)
                 }
             }
     }
+    for (int v = 0; v < mesh_.vertexCount(); ++v)
+        if (vertexParts_[v].size() > 1) sharedVertices_.push_back(v);
     for (const auto& [key, vertices] : extremes) {
         std::set<int> distinct(vertices.begin(), vertices.end());
         for (int v : distinct) sharedSamples_.push_back({v, key.first, key.second});
@@ -217,7 +219,7 @@ void BaseDeformationModel::applyTransforms(const std::vector<PartTransform>& t, 
 
 double BaseDeformationModel::adjacencyGap(const std::vector<PartTransform>& t) const {
     double gap = 0;
-    for (int v = 0; v < mesh_.vertexCount(); ++v) {
+    for (int v : sharedVertices_) {
         const auto& parts = vertexParts_[v];
         for (std::size_t i = 1; i < parts.size(); ++i)
             for (std::size_t k = 0; k < i; ++k)

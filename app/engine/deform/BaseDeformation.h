@@ -97,6 +97,7 @@ private:
         int vertex, partA, partB;
     };
     std::vector<SharedSample> sharedSamples_;  // adjacencyMismatch's vertices
+    std::vector<int> sharedVertices_;          // vertices of two or more parts (adjacencyGap's)
     int upAxis_ = 1;
     std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver_;
 };

@@ -50,6 +50,11 @@ public:
     const Shape& animalProxy() const { return *animalProxy_; }
     const BaseDeformationModel& baseModel() const { return *baseModel_; }
     const BaseDeformationModel& fullBaseModel() const { return *fullBaseModel_; }
+    /// BaseDeformationModel::adjacencyGap of the proxy's parts under these transforms, over
+    /// the base's diagonal (EvaluationContext::baseAdjacencyGap, SDK 1.5).
+    double baseAdjacencyGap(const std::vector<PartTransform>& parts) const {
+        return baseModel_->adjacencyGap(parts) / base_.mesh.bounds().diagonal().norm();
+    }
     const std::vector<VdrLabel>& baseProxyLabels() const { return baseLabels_; }
 
     /// The animal deformer id ("lbs", "ffd" or a plugin's, ShapeAnnotations::deformerId()) and

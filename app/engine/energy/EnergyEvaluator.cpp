@@ -36,7 +36,7 @@ public:
             throw UsageError("", "the configuration has " + std::to_string(phi.animalHandles.size()) +
                                      " animal handles, the " + problem_.deformerId() + " deformer has " +
                                      std::to_string(restHandles_.size()));
-        haveAnimal_ = haveBase_ = haveZones_ = haveNormals_ = haveVisibility_ = haveValid_ = haveScales_ = haveGap_ = false;
+        haveAnimal_ = haveBase_ = haveZones_ = haveNormals_ = haveVisibility_ = haveValid_ = haveScales_ = haveGap_ = haveParts_ = false;
         if (!(phi.animalScale > 0) || !std::isfinite(phi.animalScale))
             throw UsageError("", "the configuration's animal scale must be a positive number");
         unscaled_ = unplacedHandles(phi, problem_.animalCentre(), problem_.up());
@@ -173,9 +173,7 @@ public:
 
     double baseAdjacencyGap() override {
         if (!haveGap_) {  // on the proxy's model: the proxy keeps the segment borders (ShapeProxy)
-            const BaseDeformationModel& model = problem_.baseModel();
-            gap_ = model.adjacencyGap(model.partTransforms(phi_->baseScales)) /
-                   problem_.base().mesh.bounds().diagonal().norm();
+            gap_ = problem_.baseAdjacencyGap(baseParts());
             haveGap_ = true;
         }
         return gap_;
@@ -209,9 +207,18 @@ private:
         applyAnimalPlacement(animalDeformed_, *phi_, problem_.animalCentre(), problem_.up());
         haveAnimal_ = true;
     }
+    /// The base parts' transforms (a sparse solve per axis): once per configuration, for
+    /// the deformed base and the adjacency gap alike.
+    const std::vector<PartTransform>& baseParts() {
+        if (!haveParts_) {
+            baseParts_ = problem_.baseModel().partTransforms(phi_->baseScales);
+            haveParts_ = true;
+        }
+        return baseParts_;
+    }
     void ensureBase() {
         if (haveBase_) return;
-        problem_.baseModel().deform(phi_->baseScales, baseDeformed_);
+        problem_.baseModel().deform(baseParts(), baseDeformed_);
         haveBase_ = true;
     }
     void ensureZones() {
@@ -248,8 +255,9 @@ private:
     bool haveAlone_ = false;  // not reset by begin(): it does not depend on the configuration
     bool valid_ = true;
     bool haveAnimal_ = false, haveBase_ = false, haveZones_ = false, haveNormals_ = false, haveVisibility_ = false,
-         haveValid_ = false, haveScales_ = false, haveGap_ = false;
+         haveValid_ = false, haveScales_ = false, haveGap_ = false, haveParts_ = false;
     double gap_ = 0;
+    std::vector<PartTransform> baseParts_;
 };
 
 EnergyEvaluator::EnergyEvaluator(const DesignProblem& problem, PluginHost& host, std::vector<std::string> termIds,
@@ -299,6 +307,12 @@ std::vector<std::string> EnergyEvaluator::termIds() const {
     std::vector<std::string> ids;
     for (const auto& t : terms_) ids.push_back(t->id());
     return ids;
+}
+
+bool EnergyEvaluator::baseFeasible(const Configuration& phi) {
+    EnergyWeights only;  // weight 0: a term is not evaluated at all (run)
+    for (const auto& t : terms_) only[t->id()] = t->isBaseRegulariser() ? 1.0 : 0.0;
+    return run(phi, only, true).valid();
 }
 
 std::vector<std::string> EnergyEvaluator::baseRegulariserIds() const {

@@ -67,6 +67,9 @@ public:
     /// The terms that declare themselves the base regulariser (EnergyTerm::isBaseRegulariser,
     /// E_df^b of Eq. 4): the weights base-shape control sets (Section 8).
     std::vector<std::string> baseRegulariserIds() const;
+    /// Whether φ's base is inside the base regularisers' domain (finite E_df^b: e.g. the
+    /// base-deformation term's adjacency constraint, Section 6.2). Evaluates only those terms.
+    bool baseFeasible(const Configuration& phi);
 
     /// The deformed animal proxy of the last evaluation (for drawing and tests).
     const std::vector<Vec3>& deformedAnimal() const;

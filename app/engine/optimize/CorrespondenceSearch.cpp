@@ -232,7 +232,7 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     std::vector<PartTransform> baseParts;
     std::vector<Vec3> baseVertices = problem_.baseProxy().mesh.vertices;
     if (options_.fitBase && problem_.baseModel().parameterCount() > 0) {
-        out.baseScales = fitBase(pairs, turn, similarity);
+        out.baseScales = fitBase(pairs, turn, similarity, evaluator);
         baseParts = problem_.baseModel().partTransforms(out.baseScales);
         problem_.baseModel().deform(out.baseScales, baseVertices);
     }
@@ -372,7 +372,8 @@ int CorrespondenceSearch::denseBaseSegment(int b) const {
     return static_cast<int>(it - ids.begin());
 }
 
-std::vector<double> CorrespondenceSearch::fitBase(const Pairs& pairs, int turn, Similarity& similarity) const {
+std::vector<double> CorrespondenceSearch::fitBase(const Pairs& pairs, int turn, Similarity& similarity,
+                                                  EnergyEvaluator& evaluator) const {
     // Two rounds of (fit φ_b to the animal placed by the similarity; re-fit the similarity
     // onto the deformed base): the first round moves the base most, the second settles σ.
     const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
@@ -395,25 +396,26 @@ std::vector<double> CorrespondenceSearch::fitBase(const Pairs& pairs, int turn, 
             fit.push_back(q);
         }
         params = fitBaseToCorrespondence(problem_.baseModel(), fit, diagonal, options_.baseFit, params);
-        params = keepBaseAttached(params);
+        params = keepBaseAttached(params, evaluator);
         const std::vector<PartTransform> parts = problem_.baseModel().partTransforms(params);
         similarity = similarityFor(pairs, turn, &parts);
     }
     return params;
 }
 
-std::vector<double> CorrespondenceSearch::keepBaseAttached(const std::vector<double>& fitted) const {
-    // The largest λ in {1, ¾, ½, ¼} whose blend 1 + λ(s − 1) of the fitted scales s keeps the
-    // parts attached (as fitPose blends the animal's targets); the rest base otherwise.
-    const BaseDeformationModel& model = problem_.baseModel();
-    const double diagonal = problem_.base().mesh.bounds().diagonal().norm();
-    if (options_.baseAdjacencyTolerance >= 1) return fitted;
-    std::vector<double> blended(fitted.size());
+std::vector<double> CorrespondenceSearch::keepBaseAttached(const std::vector<double>& fitted,
+                                                           EnergyEvaluator& evaluator) const {
+    // The largest λ in {1, ¾, ½, ¼} whose blend 1 + λ(s − 1) of the fitted scales s the base
+    // regularisers accept (the parts attached; as fitPose blends the animal's targets); the
+    // rest base otherwise.
+    if (!options_.keepBaseAttached) return fitted;
+    Configuration probe = rest_;
     for (double lambda : {1.0, 0.75, 0.5, 0.25}) {
-        for (std::size_t k = 0; k < fitted.size(); ++k) blended[k] = 1 + lambda * (fitted[k] - 1);
-        if (model.adjacencyGap(model.partTransforms(blended)) <= options_.baseAdjacencyTolerance * diagonal) return blended;
+        probe.baseScales.resize(fitted.size());
+        for (std::size_t k = 0; k < fitted.size(); ++k) probe.baseScales[k] = 1 + lambda * (fitted[k] - 1);
+        if (evaluator.baseFeasible(probe)) return probe.baseScales;
     }
-    return model.restParameters();
+    return problem_.baseModel().restParameters();
 }
 
 CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configuration>& extraRoots,

@@ -113,11 +113,10 @@ struct CorrespondenceSearchOptions {
     /// The fractions λ of the way to the targets tried in turn until the fit is valid.
     std::vector<double> targetBlends{1.0, 0.75, 0.5, 0.25};
     BaseFitOptions baseFit;
-    /// The base fit keeps the base's parts attached (Section 6.2): its scales are blended
-    /// towards the rest until the adjacency gap (BaseDeformationModel::adjacencyGap, over
-    /// the base diagonal) is at most this; the base-deformation term's
-    /// adjacency-tolerance (the same default) makes a larger gap infeasible.
-    double baseAdjacencyTolerance = 0.02;
+    /// The base fit stays inside the base regularisers' domain (Section 6.2: the parts stay
+    /// attached, as far as the base-deformation term's adjacency-tolerance allows): the
+    /// fitted scales are blended towards the rest until EnergyEvaluator::baseFeasible.
+    bool keepBaseAttached = true;
     /// Correspondences a designer asks for (Section 8: directing the design), evaluated
     /// under every root turn as extra nodes and expanded like any other node.
     std::vector<std::vector<std::pair<int, int>>> seedCorrespondences;
@@ -215,8 +214,9 @@ private:
     std::vector<Vec3> fitPose(const std::vector<int>& ids, const std::vector<Vec3>& sources, const std::vector<Vec3>& targets,
                               const std::map<int, Vec3>& pins, EnergyEvaluator& evaluator) const;
     /// φ_b for a correspondence (BaseFit.h); also returns the similarity on that base.
-    std::vector<double> fitBase(const std::vector<std::pair<int, int>>& pairs, int turn, Similarity& similarity) const;
-    std::vector<double> keepBaseAttached(const std::vector<double>& fitted) const;
+    std::vector<double> fitBase(const std::vector<std::pair<int, int>>& pairs, int turn, Similarity& similarity,
+                                EnergyEvaluator& evaluator) const;
+    std::vector<double> keepBaseAttached(const std::vector<double>& fitted, EnergyEvaluator& evaluator) const;
 };
 
 }  // namespace zm

@@ -78,8 +78,6 @@ CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::func
     o.excludedBaseSegments = options_.excludedBaseSegments;
     o.pinnedHandles = options_.pinnedHandles;
     o.seedCorrespondences = options_.seedCorrespondences;
-    if (auto t = options_.termParameters.find("base-deformation"); t != options_.termParameters.end())
-        if (auto v = t->second.find("adjacency-tolerance"); v != t->second.end()) o.baseAdjacencyTolerance = v->second;
     o.minGlobalScale = options_.minAnimalScale;
     o.maxGlobalScale = options_.maxAnimalScale;
     CorrespondenceSearch search(problem_, pool_, o);
