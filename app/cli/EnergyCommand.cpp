@@ -10,6 +10,7 @@
 
 #include "core/Error.h"
 #include "energy/EnergyEvaluator.h"
+#include "run/DesignRequest.h"
 
 #include <nlohmann/json.hpp>
 
@@ -30,7 +31,7 @@ int runEnergy(const Args& args) {
     const LoadedShape base = resolveShapeArgument(p.value("base"), {p.value("base-seg"), ""});
     const LoadedShape animal = resolveShapeArgument(p.value("animal"), {p.value("animal-seg"), ""});
     ProblemOptions options;
-    const int proxy = static_cast<int>(p.number("proxy-faces", 4000, 0, 1e7));
+    const int proxy = static_cast<int>(p.number("proxy-faces", DesignDefaults::kProxyFaces, 0, 1e7));
     options.baseProxyFaces = options.animalProxyFaces = proxy;
     // Each proxy on its own (0: full resolution), to see which one an energy figure depends on.
     options.baseProxyFaces = static_cast<int>(p.number("base-proxy-faces", proxy, 0, 1e7));
@@ -45,6 +46,9 @@ int runEnergy(const Args& args) {
     DesignProblem problem(base.shape, animal.shape, options);
     EnergyEvaluator evaluator(problem, host, terms, parameters);
     Configuration phi = p.has("config") ? readConfiguration(p.value("config")) : evaluator.restConfiguration();
+    // E_df^a divides by the D_m of the search that produced the configuration (Eq. 3), as
+    // `refine` and `design --start` evaluate it; without one (the rest pose) it stays raw.
+    if (phi.deformationNormalizer > 0) evaluator.setDeformationNormalizer(phi.deformationNormalizer);
     const EnergyBreakdown e = evaluator.evaluate(phi, weights);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     reportDisabledPlugins(host);
@@ -79,6 +83,7 @@ int runEnergy(const Args& args) {
             if (t.disabled) tj["disabled"] = true;
             list.push_back(tj);
         }
+        j["deformationNormalizer"] = evaluator.deformationNormalizer();
         j["baseAdjacencyGap"] = problem.baseAdjacencyGap(problem.baseModel().partTransforms(phi.baseScales));
         j["proxyFaces"] = {{"base", problem.baseProxy().mesh.faceCount()}, {"animal", problem.animalProxy().mesh.faceCount()}};
         j["milliseconds"] = ms;

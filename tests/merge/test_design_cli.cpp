@@ -20,13 +20,15 @@ namespace {
 struct Run {
     int code = -1;
     QString err;
+    QString out;
 };
 
 Run zoomorph(const QStringList& args) {
     QProcess p;
     p.start(QStringLiteral(ZM_ZOOMORPH), args);
     p.waitForFinished(600000);
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, QString::fromUtf8(p.readAllStandardError())};
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, QString::fromUtf8(p.readAllStandardError()),
+            QString::fromUtf8(p.readAllStandardOutput())};
 }
 
 QJsonObject readJson(const QString& path) {
@@ -84,6 +86,15 @@ private slots:
         const QJsonObject search = readJson(at("search.json"))["search"].toObject();
         QVERIFY(search["nodes"].toInt() <= 80);
         QVERIFY(!search["best"].toArray().isEmpty());
+        // `energy --config` evaluates the searched configuration as the search did: with the
+        // search's D_m (Eq. 3), so its total is the best node's.
+        r = zoomorph({"energy", "--base", "stool", "--animal", "dog", "--config", at("phi.json"), "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject energy = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(energy["deformationNormalizer"].toDouble(), search["deformationNormalizer"].toDouble());
+        const double bestTotal = search["best"].toArray()[0].toObject()["total"].toDouble();
+        QVERIFY2(std::abs(energy["total"].toDouble() - bestTotal) <= 1e-6 * std::max(1.0, std::abs(bestTotal)),
+                 qPrintable(QString("energy %1, search %2").arg(energy["total"].toDouble()).arg(bestTotal)));
         r = zoomorph({"refine", "--base", "stool", "--animal", "dog", "--configuration", at("phi.json"), "-o",
                       at("refined.json"), "--report", at("refine.json"), "--generations", "10"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
