@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <unordered_map>
 #include <vector>
 
@@ -103,6 +104,11 @@ sdk::ParameterSchema CoincidenceTerm::parameters() const {
          "Distance (fraction of the scene diagonal) at which animal geometry still half-covers a point of the "
          "base: exp(−1) at this distance.",
          Type::Real, 0.03, 1e-4, 0.5, {}},
+        {"parts", "Parts weighting",
+         "How the base's parts share the reward: 0 weights every point by its area (a chair's back panel outweighs "
+         "its four legs together), 1 counts each free part (segment) equally by its covered fraction; between, "
+         "each part weighs its free area to the power 1 − parts.",
+         Type::Real, 0.0, 0.0, 1.0, {}},
     };
 }
 
@@ -121,19 +127,54 @@ double CoincidenceTerm::evaluate(sdk::EvaluationContext& context, const sdk::Par
     // Only free faces count (SDK 1.4; all faces from an older host): see the header.
     const auto faceZones = context.baseFaceZones();
     const bool freeOnly = faceZones.size == base.faces.size;
-    std::vector<double> area(base.vertices.size, 0.0);
+    // Coverage g_i = exp(−d_i²/τ²) of each base vertex on a free face; a face counts a third
+    // of its area for each of its vertices, in its part (segment).
+    std::vector<double> coverage(base.vertices.size, -1.0);
+    auto coverageOf = [&](int v) {
+        if (coverage[v] < 0) {
+            const double d2 = grid.nearestSquared(base.vertices[v], 3);
+            coverage[v] = std::isfinite(d2) ? std::exp(-d2 / (tau * tau)) : 0.0;
+        }
+        return coverage[v];
+    };
+    const double partsWeighting = std::clamp(params.get("parts", 0.0), 0.0, 1.0);
+    const auto faceSegments = context.baseFaceSegments();  // SDK 1.6
+    // At parts 0 the whole free surface is one part: the plain area fraction, summed in the
+    // order of plugin 1.1 so that its designs are reproduced to the last bit.
+    const bool byPart = partsWeighting > 0 && faceSegments.size == base.faces.size;
+    if (!byPart) {
+        std::vector<double> area(base.vertices.size, 0.0);
+        for (std::size_t f = 0; f < base.faces.size; ++f) {
+            if (freeOnly && faceZones[f] < 0) continue;
+            const auto& t = base.faces[f];
+            const double a = 0.5 * (base.vertices[t[1]] - base.vertices[t[0]]).cross(base.vertices[t[2]] - base.vertices[t[0]]).norm();
+            for (int k = 0; k < 3; ++k) area[t[k]] += a / 3.0;
+        }
+        double covered = 0, total = 0;
+        for (std::size_t i = 0; i < base.vertices.size; ++i) {
+            if (area[i] <= 0) continue;
+            total += area[i];
+            covered += area[i] * coverageOf(static_cast<int>(i));
+        }
+        return total > 0 ? 2.0 * (1.0 - covered / total) : 0.0;  // on E_r's range [0, 2]: see the header
+    }
+    std::map<int, std::pair<double, double>> parts;  // segment → (covered area, free area)
     for (std::size_t f = 0; f < base.faces.size; ++f) {
         if (freeOnly && faceZones[f] < 0) continue;
         const auto& t = base.faces[f];
         const double a = 0.5 * (base.vertices[t[1]] - base.vertices[t[0]]).cross(base.vertices[t[2]] - base.vertices[t[0]]).norm();
-        for (int k = 0; k < 3; ++k) area[t[k]] += a / 3.0;
+        auto& [covered, total] = parts[faceSegments[f]];
+        for (int k = 0; k < 3; ++k) covered += a / 3.0 * coverageOf(t[k]);
+        total += a;
     }
+    // Each part weighs A_s^(1 − parts): its area at 0 (the plain area fraction), 1 at 1.
+    const double exponent = 1.0 - partsWeighting;
     double covered = 0, total = 0;
-    for (std::size_t i = 0; i < base.vertices.size; ++i) {
-        if (area[i] <= 0) continue;
-        total += area[i];
-        const double d2 = grid.nearestSquared(base.vertices[i], 3);
-        if (std::isfinite(d2)) covered += area[i] * std::exp(-d2 / (tau * tau));
+    for (const auto& [segment, sums] : parts) {
+        if (!(sums.second > 0)) continue;
+        const double w = std::pow(sums.second, exponent);
+        covered += w * sums.first / sums.second;
+        total += w;
     }
     return total > 0 ? 2.0 * (1.0 - covered / total) : 0.0;  // on E_r's range [0, 2]: see the header
 }

@@ -15,6 +15,7 @@ public:
     std::vector<Eigen::Vector3i> baseFaces;
     std::vector<std::int8_t> baseZones;  ///< per base face, +1 free / -1 restricted (empty: not provided)
     double adjacencyGap = 0;             ///< SDK 1.5: how far the base's parts come apart, over its diagonal
+    std::vector<int> baseSegments;       ///< SDK 1.6: per base face, its segment id (empty: not provided)
     std::vector<int> offsets{0}, neighbours, samples;
     std::vector<std::uint8_t> salient, inside;
     std::vector<std::int8_t> zones;
@@ -56,6 +57,7 @@ public:
     zm::sdk::MeshView baseDeformed() override { return {v(baseVertices), v(baseFaces)}; }
     zm::sdk::ArrayView<std::int8_t> baseFaceZones() override { return v(baseZones); }
     double baseAdjacencyGap() override { return adjacencyGap; }
+    zm::sdk::ArrayView<int> baseFaceSegments() override { return v(baseSegments); }
     zm::sdk::ArrayView<Eigen::Vector3d> baseSegmentScales() override { return v(scales); }
     zm::sdk::ArrayView<std::int8_t> animalVertexZones() override { return v(zones); }
     zm::sdk::ArrayView<std::uint8_t> animalVertexInsideBase() override { return v(inside); }

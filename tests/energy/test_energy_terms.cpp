@@ -232,6 +232,41 @@ private slots:
         QCOMPARE(t.evaluate(c, p), 0.0);
     }
 
+    void coincidencePartsWeighting() {
+        // Two base parts: the unit square (segment 0, area 1) and a square of side 0.1 far
+        // away (segment 7, area 0.01), whose four corners carry free animal vertices; τ is
+        // tiny, so part 7 is covered completely and part 0 not at all. By area (parts 0):
+        // E_co = 2 (1 − 0.01/1.01); each part counted equally (parts 1): 2 (1 − 1/2) = 1;
+        // parts ½ weighs each part by √area: 2 (1 − 0.1/1.1).
+        MockContext c;
+        plugins::CoincidenceTerm t;
+        c.baseVertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {10, 0, 0}, {10.1, 0, 0}, {10.1, 0.1, 0}, {10, 0.1, 0}};
+        c.baseFaces = {{0, 1, 3}, {1, 2, 3}, {4, 5, 7}, {5, 6, 7}};
+        c.deformedVertices = {{10, 0, 0}, {10.1, 0, 0}, {10.1, 0.1, 0}, {10, 0.1, 0}};
+        c.zones = {1, 1, 1, 1};
+        c.baseSegments = {0, 0, 7, 7};
+        sdk::ParameterValues p;
+        p.set("reach", 1e-3 / c.sceneDiagonal());
+        const double byArea = 2 * (1.0 - 0.01 / 1.01);
+        QVERIFY(std::abs(t.evaluate(c, p) - byArea) < 1e-9);  // the default: parts 0
+        p.set("parts", 1.0);
+        QVERIFY(std::abs(t.evaluate(c, p) - 1.0) < 1e-9);
+        p.set("parts", 0.5);
+        QVERIFY(std::abs(t.evaluate(c, p) - 2 * (1.0 - 0.1 / 1.1)) < 1e-9);
+        // Restricted faces leave their part's free area: part 0 half restricted changes
+        // nothing at parts 1 (it is still uncovered), and part 7 wholly restricted leaves
+        // part 0 alone, uncovered: 2.
+        p.set("parts", 1.0);
+        c.baseZones = {1, -1, 1, 1};
+        QVERIFY(std::abs(t.evaluate(c, p) - 1.0) < 1e-9);
+        c.baseZones = {1, 1, -1, -1};
+        QVERIFY(std::abs(t.evaluate(c, p) - 2.0) < 1e-9);
+        // A host without segments (SDK ≤ 1.5): the area fraction whatever the weighting.
+        c.baseZones = {};
+        c.baseSegments = {};
+        QVERIFY(std::abs(t.evaluate(c, p) - byArea) < 1e-9);
+    }
+
     void coincidenceGridAgreesWithBruteForce() {
         // The term finds each base vertex's nearest free animal vertex in a grid of cell τ
         // (dense over the points' cells, hashed when those would be more than 4 M). Against

@@ -186,6 +186,11 @@ public:
         }
         return {baseFaceZones_.data(), baseFaceZones_.size()};
     }
+    sdk::ArrayView<int> baseFaceSegments() override {
+        const std::vector<int>& segments = problem_.baseProxy().faceSegments;  // the proxy keeps the segmentation
+        if (segments.size() != baseFaces_.size()) return {};
+        return {segments.data(), segments.size()};
+    }
 
     const std::vector<Vec3>& deformedAnimal() { return animalDeformed_; }
     const std::vector<Vec3>& deformedBase() { return baseDeformed_; }

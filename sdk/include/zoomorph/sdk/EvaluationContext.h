@@ -96,6 +96,13 @@ public:
     /// share, between where the two parts' transforms take the vertex, over the rest base's
     /// bounding-box diagonal. 0 at rest; 0 when the host does not provide it.
     virtual double baseAdjacencyGap() { return 0; }
+
+    // --- SDK 1.6 (appended: a plugin built against 1.0–1.5 reads only the functions above).
+    /// The segment id of each face of the base proxy (baseDeformed().faces, same order), as
+    /// in the base's segmentation: which of the base's parts (a seat, a leg, a mug's handle)
+    /// the face belongs to. The same for every configuration of a problem. Empty when the
+    /// host does not provide it.
+    virtual ArrayView<int> baseFaceSegments() { return {}; }
 };
 
 }  // namespace zm::sdk
