@@ -4,8 +4,11 @@
 
 #include "core/Error.h"
 #include "deform/BaseDeformation.h"
+#include "library/DefaultLibrary.h"
 
 #include <QtTest>
+
+#include <set>
 
 using namespace zm;
 
@@ -82,6 +85,58 @@ private slots:
         for (const Vec3& m : mismatch) QVERIFY2(std::abs(m.norm() - 0.5) < 1e-9, qPrintable(QString::number(m.norm())));
         p[0] = 2.0;  // the body too
         QVERIFY(model.adjacencyGap(model.partTransforms(p)) < 1e-9);
+    }
+
+    void aLegLiftedOffTheGroundIsAGap() {
+        // The floor counts as a part the grounded parts are attached to. The default table
+        // without its equal-scale constraints (as a benchmark table annotated without them):
+        // its four legs stand on the ground; one leg ×0.8 in y about its centre keeps its top
+        // at the apron and lifts its foot by a fifth of its height. All four ×0.8: the table
+        // is lower and stands on all four.
+        Shape table = makeDefaultShape("table");
+        table.annotations.constraints.equalScales.clear();
+        BaseDeformationModel model(table);
+        std::set<std::string> grounded;
+        for (int part : model.groundedParts()) {
+            const std::string name = model.variableName(3 * part);  // variable k = 3·part + axis without ties
+            grounded.insert(name.substr(0, name.find('.')));
+        }
+        QCOMPARE(grounded, (std::set<std::string>{"leg-front-left", "leg-front-right", "leg-back-left", "leg-back-right"}));
+        QVERIFY(model.groundGap(model.partTransforms(model.restParameters())) < 1e-9);
+        int legY = -1;
+        std::vector<int> allLegsY;
+        for (int k = 0; k < model.parameterCount(); ++k) {
+            const std::string name = model.variableName(k);
+            if (name == "leg-front-left.y") legY = k;
+            if (name.rfind("leg-", 0) == 0 && name.size() > 2 && name.substr(name.size() - 2) == ".y") allLegsY.push_back(k);
+        }
+        QVERIFY(legY >= 0);
+        QCOMPARE(static_cast<int>(allLegsY.size()), 4);
+        double legHeight = 0;  // from the rest mesh: the leg segment's extent in y
+        {
+            double lo = 1e300, hi = -1e300;
+            int id = -1;
+            for (const auto& [sid, info] : table.annotations.segments)
+                if (info.name == "leg-front-left") id = sid;
+            for (int f = 0; f < table.mesh.faceCount(); ++f)
+                if (table.faceSegments[f] == id)
+                    for (int c = 0; c < 3; ++c) {
+                        lo = std::min(lo, table.mesh.vertices[table.mesh.faces[f][c]].y());
+                        hi = std::max(hi, table.mesh.vertices[table.mesh.faces[f][c]].y());
+                    }
+            legHeight = hi - lo;
+        }
+        std::vector<double> p = model.restParameters();
+        p[legY] = 0.8;
+        const std::vector<PartTransform> oneLeg = model.partTransforms(p);
+        const double lift = model.groundGap(oneLeg);
+        QVERIFY2(std::abs(lift - 0.2 * legHeight) < 0.1 * 0.2 * legHeight,
+                 qPrintable(QString("lift %1, a fifth of the leg %2").arg(lift).arg(0.2 * legHeight)));
+        QVERIFY(model.adjacencyGap(oneLeg) >= lift);
+        QCOMPARE(static_cast<int>(model.adjacencyMismatch(oneLeg).size()),
+                 static_cast<int>(model.adjacencyMismatch(model.partTransforms(model.restParameters())).size()));
+        for (int k : allLegsY) p[k] = 0.8;
+        QVERIFY(model.groundGap(model.partTransforms(p)) < 1e-9);
     }
 
     void unknownConstraintSegmentIsAnError() {

@@ -5,6 +5,7 @@
 #include <zoomorph/sdk/math/BaseScaleEnergy.h>
 
 #include <array>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -136,6 +137,45 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base) : mesh_(base.mesh)
         std::set<int> distinct(vertices.begin(), vertices.end());
         for (int v : distinct) sharedSamples_.push_back({v, key.first, key.second});
     }
+    // The parts on the ground: a positive scale keeps each part's lowest vertex its lowest.
+    lowestVertex_.assign(parts_.size(), -1);
+    for (int f = 0; f < mesh_.faceCount(); ++f) {
+        const int part = partOfSegment_[segmentation_.faceSegment[f]];
+        for (int c = 0; c < 3; ++c) {
+            const int v = mesh_.faces[f][c];
+            if (lowestVertex_[part] < 0 || mesh_.vertices[v][upAxis_] < mesh_.vertices[lowestVertex_[part]][upAxis_])
+                lowestVertex_[part] = v;
+        }
+    }
+    const Eigen::AlignedBox3d box = mesh_.bounds();
+    const double reach = box.min()[upAxis_] + 0.01 * box.diagonal().norm();
+    for (std::size_t p = 0; p < parts_.size(); ++p)
+        if (lowestVertex_[p] >= 0 && mesh_.vertices[lowestVertex_[p]][upAxis_] <= reach) grounded_.push_back(static_cast<int>(p));
+    if (grounded_.size() < 2) grounded_.clear();  // one part on the ground: the shift keeps it there
+    // Measured from where they stood: legs whose feet differ by a tessellation step at rest
+    // are not lifted.
+    restLifts_.clear();
+    restLifts_ = groundLifts(std::vector<PartTransform>(parts_.size()));
+}
+
+std::vector<int> BaseDeformationModel::groundedParts() const { return grounded_; }
+
+std::vector<double> BaseDeformationModel::groundLifts(const std::vector<PartTransform>& t) const {
+    if (grounded_.empty()) return {};
+    auto lowest = [&](std::size_t p) { return t[p].apply(mesh_.vertices[lowestVertex_[p]])[upAxis_]; };
+    double ground = std::numeric_limits<double>::infinity();
+    for (std::size_t p = 0; p < parts_.size(); ++p)
+        if (lowestVertex_[p] >= 0) ground = std::min(ground, lowest(p));
+    std::vector<double> lifts;
+    for (std::size_t k = 0; k < grounded_.size(); ++k)
+        lifts.push_back(lowest(grounded_[k]) - ground - (k < restLifts_.size() ? restLifts_[k] : 0.0));
+    return lifts;
+}
+
+double BaseDeformationModel::groundGap(const std::vector<PartTransform>& t) const {
+    double gap = 0;
+    for (double lift : groundLifts(t)) gap = std::max(gap, lift);
+    return gap;
 }
 
 std::vector<Vec3> BaseDeformationModel::adjacencyMismatch(const std::vector<PartTransform>& t) const {
@@ -143,6 +183,11 @@ std::vector<Vec3> BaseDeformationModel::adjacencyMismatch(const std::vector<Part
     out.reserve(sharedSamples_.size());
     for (const SharedSample& s : sharedSamples_)
         out.push_back(t[s.partA].apply(mesh_.vertices[s.vertex]) - t[s.partB].apply(mesh_.vertices[s.vertex]));
+    for (double lift : groundLifts(t)) {
+        Vec3 v = Vec3::Zero();
+        v[upAxis_] = lift;
+        out.push_back(v);
+    }
     return out;
 }
 
@@ -225,7 +270,7 @@ double BaseDeformationModel::adjacencyGap(const std::vector<PartTransform>& t) c
             for (std::size_t k = 0; k < i; ++k)
                 gap = std::max(gap, (t[parts[i]].apply(mesh_.vertices[v]) - t[parts[k]].apply(mesh_.vertices[v])).norm());
     }
-    return gap;
+    return std::max(gap, groundGap(t));
 }
 
 void BaseDeformationModel::deform(const std::vector<PartTransform>& t, std::vector<Vec3>& out) const {

@@ -15,6 +15,12 @@
 //    centre where it was, so a chair whose legs grow stands taller instead of sinking.
 //  - A vertex shared by faces of several parts is moved by the mean of their transforms,
 //    so the mesh stays closed.
+//  - The floor counts as one more part: a part that stands on the ground at rest (its
+//    lowest point within 1 % of the diagonal of the lowest point of the base: a chair's
+//    legs, a lamp's foot, a tricycle's wheels) is attached to it, and adjacencyGap /
+//    adjacencyMismatch include how far the scales lift it off the ground — a table whose
+//    one leg the fit shortened stands on three and tips (the shift above grounds the
+//    lowest point only).
 #include "deform/SegmentAdjacency.h"
 #include "shape/Shape.h"
 
@@ -69,9 +75,17 @@ public:
     /// mesh stays closed (a shared vertex takes the mean), so a gap shows as faces
     /// stretched across it: slivers where the part was joined.
     double adjacencyGap(const std::vector<PartTransform>& transforms) const;
+    /// How far the transforms lift the parts that stood on the ground off it: the largest
+    /// height, over those parts, of a part's lowest point above the lowest point of all
+    /// parts (0 at rest, and when fewer than two parts stand on the ground). Included in
+    /// adjacencyGap.
+    double groundGap(const std::vector<PartTransform>& transforms) const;
+    /// The parts that stand on the ground at rest.
+    std::vector<int> groundedParts() const;
     /// The same mismatch as vectors, T_P(v) − T_Q(v), at a few shared vertices of every pair
     /// of adjacent parts (the extremes of their shared vertices along each axis: where a
-    /// seam's ends part first), for fits that keep the parts attached (BaseFit.h).
+    /// seam's ends part first), for fits that keep the parts attached (BaseFit.h); then, for
+    /// each grounded part, its lift off the ground (groundGap) as a vector along up.
     std::vector<Vec3> adjacencyMismatch(const std::vector<PartTransform>& transforms) const;
     /// Deformed vertex positions of the base mesh.
     void deform(const std::vector<double>& params, std::vector<Vec3>& out) const;
@@ -84,6 +98,8 @@ private:
         std::string name;
     };
     void applyTransforms(const std::vector<PartTransform>& transforms, std::vector<Vec3>& out) const;
+    /// Per grounded part, the height of its lowest point above the lowest point of all parts.
+    std::vector<double> groundLifts(const std::vector<PartTransform>& transforms) const;
 
     const TriangleMesh& mesh_;
     DenseSegmentation segmentation_;
@@ -98,6 +114,9 @@ private:
     };
     std::vector<SharedSample> sharedSamples_;  // adjacencyMismatch's vertices
     std::vector<int> sharedVertices_;          // vertices of two or more parts (adjacencyGap's)
+    std::vector<int> lowestVertex_;            // per part, its lowest vertex along up (kept by its own transform)
+    std::vector<int> grounded_;                // parts standing on the ground at rest (two or more, or none)
+    std::vector<double> restLifts_;            // their groundLifts at rest (subtracted)
     int upAxis_ = 1;
     std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver_;
 };
