@@ -22,6 +22,14 @@
 // diluted the term by the base's restricted share of its area — a mug (half its surface
 // is its inside) got half a chair's reward for the same covering (session 10). 0 with no
 // free face at all.
+//
+// Parameter `parts` (plugin 1.2.0, SDK 1.6 baseFaceSegments): how the base's parts share
+// the sum. Each free part (segment) s weighs A_s^(1 − parts) and contributes its covered
+// fraction: 0 (the default) is the plain area fraction above; 1 counts every part alike, so
+// that four covered chair legs outweigh a covered back panel. Tried as the default on the
+// design-quality suite (session 12) it lowered the median coincidence from 0.18 to 0.15
+// (chair + horse 0.45 → 0.29: the seat and back became worth as much as a leg each, and the
+// horse shrank under the seat), so it stays a designer's choice.
 #include <zoomorph/sdk/EnergyTerm.h>
 
 namespace zm::plugins {
