@@ -94,7 +94,10 @@ public:
     /// constrains the translations to preserve segment adjacencies, which least squares can
     /// do only when adjacent scales agree): the largest distance, over the vertices two parts
     /// share, between where the two parts' transforms take the vertex, over the rest base's
-    /// bounding-box diagonal. 0 at rest; 0 when the host does not provide it.
+    /// bounding-box diagonal. 0 at rest; 0 when the host does not provide it. Since SDK 1.6
+    /// the floor counts as a part: a part that stood on the ground at rest and is lifted off
+    /// it (a table leg the scales shortened, which leaves the table on three legs) is a gap
+    /// of its lift.
     virtual double baseAdjacencyGap() { return 0; }
 
     // --- SDK 1.6 (appended: a plugin built against 1.0–1.5 reads only the functions above).
