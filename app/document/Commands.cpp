@@ -61,6 +61,10 @@ public:
         }
         emit d->termParameterChanged(term, name);
     }
+    static void setRunSettings(ProjectDocument* d, RunSetting which, const RunSettings& r) {
+        d->contents_.run = r;
+        emit d->runSettingChanged(which);
+    }
     static void edited(ProjectDocument* d, const QString& id) { emit d->shapeEdited(id); }
     static void setResult(ProjectDocument* d, std::shared_ptr<const DesignResult> r) {
         d->contents_.result = std::move(r);
@@ -179,18 +183,77 @@ void SetTermEnabledCommand::undo() { DocumentEditor::setTermEnabled(doc_, term_,
 // ---- SetTermParameterCommand
 
 SetTermParameterCommand::SetTermParameterCommand(ProjectDocument* doc, const QString& term, const QString& name,
-                                                 std::optional<double> old, double value)
-    : doc_(doc), term_(term), name_(name), old_(old), new_(value) {
-    QString label = name;
+                                                 std::optional<double> old, double value, bool mergeable)
+    : doc_(doc), term_(term), name_(name), old_(old), new_(value), mergeable_(mergeable) {
+    updateText();
+}
+
+void SetTermParameterCommand::updateText() {
+    QString label = name_;
     const QList<DesignTerm> terms = designTerms();
-    if (const DesignTerm* t = findTerm(terms, term))
-        if (const sdk::ParameterSpec* spec = findParameter(*t, name); spec && !spec->label.empty())
+    if (const DesignTerm* t = findTerm(terms, term_))
+        if (const sdk::ParameterSpec* spec = findParameter(*t, name_); spec && !spec->label.empty())
             label = QString::fromStdString(spec->label);
-    setText(tr("Set %1 of %2 to %3").arg(label, termLabel(term)).arg(value, 0, 'g', 6));
+    setText(tr("Set %1 of %2 to %3").arg(label, termLabel(term_)).arg(new_, 0, 'g', 6));
 }
 
 void SetTermParameterCommand::redo() { DocumentEditor::setTermParameter(doc_, term_, name_, new_); }
 void SetTermParameterCommand::undo() { DocumentEditor::setTermParameter(doc_, term_, name_, old_); }
+
+bool SetTermParameterCommand::mergeWith(const QUndoCommand* other) {
+    const auto* o = dynamic_cast<const SetTermParameterCommand*>(other);
+    if (!o || !o->mergeable_ || o->term_ != term_ || o->name_ != name_) return false;
+    new_ = o->new_;
+    updateText();
+    if (old_ && *old_ == new_) setObsolete(true);  // back where the edit started
+    return true;
+}
+
+// ---- SetRunSettingCommand
+
+SetRunSettingCommand::SetRunSettingCommand(ProjectDocument* doc, RunSetting which, const RunSettings& old,
+                                           const RunSettings& next, bool mergeable)
+    : doc_(doc), which_(which), old_(old), new_(next), mergeable_(mergeable) {
+    if (which == RunSetting::RemoveBaseSegments) {
+        const QList<int>& a = old.removeBaseSegments;
+        const QList<int>& b = next.removeBaseSegments;
+        for (int s : a.size() > b.size() ? a : b)
+            if (!(a.size() > b.size() ? b : a).contains(s)) segment_ = s;
+    }
+    updateText();
+}
+
+void SetRunSettingCommand::updateText() {
+    const RunSettings& r = new_;
+    switch (which_) {
+        case RunSetting::ProxyFaces: setText(tr("Set proxy faces to %1").arg(r.proxyFaces)); break;
+        case RunSetting::Generations: setText(tr("Set generations to %1").arg(r.generations)); break;
+        case RunSetting::Seed: setText(tr("Set seed to %1").arg(r.seed)); break;
+        case RunSetting::PlacementsCompete:
+            setText(r.placementsCompete ? tr("Let placements compete") : tr("Use placements only as the fallback"));
+            break;
+        case RunSetting::AutomaticRemovals:
+            setText(r.automaticRemovals ? tr("Remove covered base segments automatically")
+                                        : tr("Keep covered base segments"));
+            break;
+        case RunSetting::RemoveBaseSegments:
+            setText(r.removeBaseSegments.contains(segment_) ? tr("Remove base segment %1").arg(segment_)
+                                                            : tr("Keep base segment %1").arg(segment_));
+            break;
+    }
+}
+
+void SetRunSettingCommand::redo() { DocumentEditor::setRunSettings(doc_, which_, new_); }
+void SetRunSettingCommand::undo() { DocumentEditor::setRunSettings(doc_, which_, old_); }
+
+bool SetRunSettingCommand::mergeWith(const QUndoCommand* other) {
+    const auto* o = dynamic_cast<const SetRunSettingCommand*>(other);
+    if (!o || !o->mergeable_ || o->which_ != which_) return false;
+    new_ = o->new_;
+    updateText();
+    if (new_ == old_) setObsolete(true);  // back where the edit started
+    return true;
+}
 
 // ---- SetSegmentCommand
 

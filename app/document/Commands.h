@@ -86,18 +86,45 @@ private:
 
 /// Sets one parameter of an energy term. `old` unset: the parameter was at its declared
 /// default, which undo restores exactly (the value is then not handed to a run).
+/// `mergeable`: folds into the previous command of the same parameter (a spin-box edit).
 class SetTermParameterCommand : public QUndoCommand {
 public:
+    static constexpr int kId = 0x5a02;
     SetTermParameterCommand(ProjectDocument* doc, const QString& term, const QString& name, std::optional<double> old,
-                            double value);
+                            double value, bool mergeable = false);
     void redo() override;
     void undo() override;
+    int id() const override { return kId; }
+    bool mergeWith(const QUndoCommand* other) override;
 
 private:
+    void updateText();
     ProjectDocument* doc_;
     QString term_, name_;
     std::optional<double> old_;
     double new_;
+    bool mergeable_;
+};
+
+/// Changes one run setting (RunSettings.h): `old` and `next` differ in `which` only.
+/// `mergeable`: folds into the previous command of the same setting (a spin-box edit).
+class SetRunSettingCommand : public QUndoCommand {
+public:
+    static constexpr int kId = 0x5a03;
+    SetRunSettingCommand(ProjectDocument* doc, RunSetting which, const RunSettings& old, const RunSettings& next,
+                         bool mergeable = false);
+    void redo() override;
+    void undo() override;
+    int id() const override { return kId; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+private:
+    void updateText();
+    ProjectDocument* doc_;
+    RunSetting which_;
+    RunSettings old_, new_;
+    bool mergeable_;
+    int segment_ = -1;  ///< RemoveBaseSegments: the segment added or taken out (for the text)
 };
 
 /// Changes one segment's info (name, VDR label, salience).

@@ -9,6 +9,7 @@
 
 #include "pluginhost/TermParameters.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -215,7 +216,7 @@ bool ProjectDocument::setTermEnabled(const QString& term, bool enabled) {
     return true;
 }
 
-bool ProjectDocument::setTermParameter(const QString& term, const QString& name, double value) {
+bool ProjectDocument::setTermParameter(const QString& term, const QString& name, double value, bool mergeWithPrevious) {
     const QList<DesignTerm> terms = designTerms();
     const DesignTerm* t = findTerm(terms, term);
     const sdk::ParameterSpec* spec = t ? findParameter(*t, name) : nullptr;
@@ -229,8 +230,69 @@ bool ProjectDocument::setTermParameter(const QString& term, const QString& name,
     std::optional<double> old;
     if (auto it = contents_.termParameters.find(term); it != contents_.termParameters.end())
         if (auto p = it->find(name); p != it->end()) old = *p;
-    undo_->push(new SetTermParameterCommand(this, term, name, old, value));
+    undo_->push(new SetTermParameterCommand(this, term, name, old, value, mergeWithPrevious));
     return true;
+}
+
+std::vector<int> ProjectDocument::baseSegmentRemovals(const QString& baseId) const {
+    const zm::Shape* base = shape(baseId);
+    const std::vector<int> ids = base ? base->segmentIds() : std::vector<int>{};
+    std::vector<int> out;
+    for (int s : contents_.run.removeBaseSegments)
+        if (!base || std::find(ids.begin(), ids.end(), s) != ids.end()) out.push_back(s);
+    return out;
+}
+
+bool ProjectDocument::pushRunSettings(RunSetting which, const RunSettings& next, bool mergeWithPrevious) {
+    if (next == contents_.run) return false;
+    undo_->push(new SetRunSettingCommand(this, which, contents_.run, next, mergeWithPrevious));
+    return true;
+}
+
+bool ProjectDocument::setProxyFaces(int faces, bool mergeWithPrevious) {
+    if (faces < RunSettings::kMinProxyFaces || faces > RunSettings::kMaxProxyFaces) return false;
+    RunSettings r = contents_.run;
+    r.proxyFaces = faces;
+    return pushRunSettings(RunSetting::ProxyFaces, r, mergeWithPrevious);
+}
+
+bool ProjectDocument::setGenerations(int generations, bool mergeWithPrevious) {
+    if (generations < 0 || generations > RunSettings::kMaxGenerations) return false;
+    RunSettings r = contents_.run;
+    r.generations = generations;
+    return pushRunSettings(RunSetting::Generations, r, mergeWithPrevious);
+}
+
+bool ProjectDocument::setSeed(int seed, bool mergeWithPrevious) {
+    if (seed < 0 || seed > RunSettings::kMaxSeed) return false;
+    RunSettings r = contents_.run;
+    r.seed = seed;
+    return pushRunSettings(RunSetting::Seed, r, mergeWithPrevious);
+}
+
+bool ProjectDocument::setPlacementsCompete(bool compete) {
+    RunSettings r = contents_.run;
+    r.placementsCompete = compete;
+    return pushRunSettings(RunSetting::PlacementsCompete, r, false);
+}
+
+bool ProjectDocument::setAutomaticRemovals(bool on) {
+    RunSettings r = contents_.run;
+    r.automaticRemovals = on;
+    return pushRunSettings(RunSetting::AutomaticRemovals, r, false);
+}
+
+bool ProjectDocument::setBaseSegmentRemoved(int segment, bool removed) {
+    RunSettings r = contents_.run;
+    QList<int>& list = r.removeBaseSegments;
+    if (removed == list.contains(segment)) return false;
+    if (removed) {
+        list.append(segment);
+        std::sort(list.begin(), list.end());
+    } else {
+        list.removeAll(segment);
+    }
+    return pushRunSettings(RunSetting::RemoveBaseSegments, r, false);
 }
 
 bool ProjectDocument::setSegmentName(const QString& id, int segment, const QString& name) {
@@ -375,6 +437,9 @@ void ProjectDocument::setContents(ProjectContents contents, const QString& fileP
         emit termEnabledChanged(it.key(), it.value());
     for (auto it = contents_.termParameters.cbegin(); it != contents_.termParameters.cend(); ++it)
         for (auto p = it->cbegin(); p != it->cend(); ++p) emit termParameterChanged(it.key(), p.key());
+    for (RunSetting r : {RunSetting::ProxyFaces, RunSetting::Generations, RunSetting::Seed, RunSetting::PlacementsCompete,
+                         RunSetting::AutomaticRemovals, RunSetting::RemoveBaseSegments})
+        emit runSettingChanged(r);
     if (pathChanged) emit filePathChanged(filePath_);
     updateModified();
 }

@@ -3,7 +3,8 @@
 // which one is the base and which the animal, their editable annotations (segment
 // names, VDR labels, salience, up axis, painted segmentation) and the design parameters
 // (the energy terms a design uses, their weights of Eq. 2 and their parameter values:
-// TermSettings.h; the Design dock only shows and edits these).
+// TermSettings.h; the run settings — proxy faces, generations, seed, placements compete,
+// removals: RunSettings.h; the Design dock only shows and edits these).
 //
 // Every mutation goes through an undoable command on undoStack() (see Commands.h), with
 // a readable text for the Undo History ("Set weight of Registration to 2.5"). Methods
@@ -16,6 +17,7 @@
 #include "document/AnnotationSuggestion.h"
 #include "document/DesignResult.h"
 #include "document/DesignSetup.h"
+#include "document/RunSettings.h"
 #include "document/ShapeSource.h"
 #include "document/TermSettings.h"
 
@@ -54,6 +56,7 @@ struct ProjectContents {
     QMap<QString, double> weights;  ///< term id -> weight; missing terms weigh kDefaultWeight
     TermsEnabled termsEnabled;      ///< missing terms: their default-on
     TermParameterValues termParameters;  ///< values changed from the declared defaults
+    RunSettings run;                ///< proxy faces, generations, seed, removals (RunSettings.h)
     std::shared_ptr<const DesignResult> result;  ///< the last design run, or null
     DesignSetup setup;  ///< further animals and pinned handles (DesignSetup.h)
 };
@@ -103,6 +106,12 @@ public:
     /// The changed parameter values of `terms` that a loaded term declares (what a run
     /// is given; the rest stay the declared defaults).
     std::map<std::string, std::map<std::string, double>> runParameters(const std::vector<std::string>& terms) const;
+    /// Proxy faces, generations, seed, placements compete, removals: what the next
+    /// evaluation or design uses.
+    const RunSettings& runSettings() const { return contents_.run; }
+    /// The removals a run on shape `baseId` uses: the segments to remove that it has (all
+    /// of them when no such shape is open), sorted.
+    std::vector<int> baseSegmentRemovals(const QString& baseId) const;
     /// A copy of the whole state (what a project file stores).
     ProjectContents contents() const;
 
@@ -130,7 +139,19 @@ public:
     bool setTermEnabled(const QString& term, bool enabled);
     /// Sets a parameter of a loaded term; false when the term or parameter is not loaded or
     /// the value is not valid for its declaration (range, integer, choice).
-    bool setTermParameter(const QString& term, const QString& name, double value);
+    /// mergeWithPrevious: fold into the previous command of the same parameter (one spin-box
+    /// edit is one undo step).
+    bool setTermParameter(const QString& term, const QString& name, double value, bool mergeWithPrevious = false);
+    /// The run settings (RunSettings.h), one undoable command per change; false when the
+    /// value is out of range or changes nothing. mergeWithPrevious: fold into the previous
+    /// command of the same setting (a spin-box edit is one undo step).
+    bool setProxyFaces(int faces, bool mergeWithPrevious = false);     ///< [kMinProxyFaces, kMaxProxyFaces]
+    bool setGenerations(int generations, bool mergeWithPrevious = false);  ///< [0, kMaxGenerations]
+    bool setSeed(int seed, bool mergeWithPrevious = false);            ///< [0, kMaxSeed]
+    bool setPlacementsCompete(bool compete);
+    bool setAutomaticRemovals(bool on);
+    /// Adds the base segment to the segments the next merge removes, or takes it out.
+    bool setBaseSegmentRemoved(int segment, bool removed);
     bool setSegmentName(const QString& id, int segment, const QString& name);
     bool setSegmentVdr(const QString& id, int segment, const VdrLabel& label);
     bool setSegmentSalient(const QString& id, int segment, bool salient);
@@ -175,6 +196,7 @@ signals:
     void weightChanged(const QString& term, double value);
     void termEnabledChanged(const QString& term, bool enabled);
     void termParameterChanged(const QString& term, const QString& name);
+    void runSettingChanged(zm::doc::RunSetting setting);
     void filePathChanged(const QString& path);
     void modifiedChanged(bool modified);
     void resultChanged();                          ///< the design result was set, replaced or removed
@@ -187,6 +209,7 @@ private:
     ProjectShape* findMutable(const QString& id);
     QString nextId();
     void updateModified();
+    bool pushRunSettings(RunSetting which, const RunSettings& next, bool mergeWithPrevious);
 
     QUndoStack* undo_ = nullptr;
     ProjectContents contents_;
@@ -198,3 +221,5 @@ private:
 };
 
 }  // namespace zm::doc
+
+Q_DECLARE_METATYPE(zm::doc::RunSetting)

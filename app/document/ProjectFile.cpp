@@ -15,6 +15,7 @@
 #include <QSet>
 #include <QtEndian>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -620,6 +621,59 @@ void termSettingsFromJson(const Reader& r, const QJsonObject& design, ProjectCon
         });
 }
 
+/// The run settings in design (RunSettings.h), read leniently like the term settings: a
+/// missing key keeps its default; a value of the wrong type or out of range is reported in
+/// `warnings` (file and JSON path) and keeps its default; the other settings are read on.
+void runSettingsFromJson(const Reader& r, const QJsonObject& design, RunSettings& run, QStringList& warnings) {
+    const auto lenient = [&](RunSetting which, const std::function<void(const QJsonValue&, const QString&)>& read) {
+        const QString key = runSettingKey(which);
+        if (!design.contains(key)) return;
+        try {
+            read(design.value(key), at(QStringLiteral("design"), key));
+        } catch (const InputError& e) {
+            warnings << QString::fromUtf8(e.what()) + tr(" (ignored: the default is used)");
+        }
+    };
+    const auto integer = [&](const QJsonValue& v, const QString& path, int lo, int hi) {
+        const int x = r.integer(v, path);
+        if (x < lo || x > hi) r.fail(path, tr("must lie between %1 and %2, not %3").arg(lo).arg(hi).arg(x));
+        return x;
+    };
+    lenient(RunSetting::ProxyFaces, [&](const QJsonValue& v, const QString& p) {
+        run.proxyFaces = integer(v, p, RunSettings::kMinProxyFaces, RunSettings::kMaxProxyFaces);
+    });
+    lenient(RunSetting::Generations, [&](const QJsonValue& v, const QString& p) {
+        run.generations = integer(v, p, 0, RunSettings::kMaxGenerations);
+    });
+    lenient(RunSetting::Seed, [&](const QJsonValue& v, const QString& p) { run.seed = integer(v, p, 0, RunSettings::kMaxSeed); });
+    lenient(RunSetting::PlacementsCompete,
+            [&](const QJsonValue& v, const QString& p) { run.placementsCompete = r.boolean(v, p); });
+    lenient(RunSetting::AutomaticRemovals,
+            [&](const QJsonValue& v, const QString& p) { run.automaticRemovals = r.boolean(v, p); });
+    lenient(RunSetting::RemoveBaseSegments, [&](const QJsonValue& v, const QString& p) {
+        const QJsonArray a = r.array(v, p);
+        QList<int> ids;  // all or nothing: a half-read list would remove other segments than saved
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            const int id = r.integer(a.at(i), at(p, i));
+            if (!ids.contains(id)) ids << id;
+        }
+        std::sort(ids.begin(), ids.end());
+        run.removeBaseSegments = ids;
+    });
+}
+
+QJsonObject runSettingsToJson(const RunSettings& run, QJsonObject design) {
+    design.insert(runSettingKey(RunSetting::ProxyFaces), run.proxyFaces);
+    design.insert(runSettingKey(RunSetting::Generations), run.generations);
+    design.insert(runSettingKey(RunSetting::Seed), run.seed);
+    design.insert(runSettingKey(RunSetting::PlacementsCompete), run.placementsCompete);
+    design.insert(runSettingKey(RunSetting::AutomaticRemovals), run.automaticRemovals);
+    QJsonArray remove;
+    for (int id : run.removeBaseSegments) remove.append(id);
+    design.insert(runSettingKey(RunSetting::RemoveBaseSegments), remove);
+    return design;
+}
+
 std::shared_ptr<const DesignResult> resultFromJson(const Reader& r, const QJsonObject& o, const QString& path,
                                                   const QSet<QString>& ids) {
     auto res = std::make_shared<DesignResult>();
@@ -715,6 +769,7 @@ QByteArray serializeProject(const ProjectContents& contents, const QString& proj
     design.insert(QStringLiteral("weights"), weights);
     const QJsonObject terms = termsToJson(contents);
     if (!terms.isEmpty()) design.insert(QStringLiteral("terms"), terms);
+    design = runSettingsToJson(contents.run, design);
     QJsonArray more;  // only shapes the project still has (a closed shape drops out)
     for (const QString& id : contents.setup.moreAnimals)
         for (const ProjectShape& s : contents.shapes)
@@ -781,6 +836,7 @@ ProjectContents parseProject(const QByteArray& json, const QString& projectPath,
     if (root.contains(QStringLiteral("design"))) {
         const QJsonObject design = r.object(root.value(QStringLiteral("design")), QStringLiteral("design"));
         termSettingsFromJson(r, design, c, *warnings);
+        runSettingsFromJson(r, design, c.run, *warnings);
         if (design.contains(QStringLiteral("moreAnimals"))) {
             const QJsonArray more = r.array(design.value(QStringLiteral("moreAnimals")), QStringLiteral("design.moreAnimals"));
             for (qsizetype i = 0; i < more.size(); ++i) {

@@ -10,10 +10,12 @@
 // JSON path ("p.zoomorph: shapes[1].segments[0].distance: expected a number or \"inf\"").
 //
 // One exception to all-or-nothing: the energy-term settings (design.weights, design.terms)
-// are read leniently. A damaged entry there (a wrong type, a weight outside [0, 10]) is
-// left at its default and reported in `warnings`, one line naming the file and the JSON
-// path, and the rest of the project opens: a bad slider value must not cost the shapes,
-// their annotations or the result. What the loaded plugins make of the settings (a term
+// and the run settings (design.proxyFaces, generations, seed, placementsCompete,
+// automaticRemovals, removeBaseSegments: RunSettings.h) are read leniently. A missing key
+// keeps its default; a damaged entry (a wrong type, a weight outside [0, 10], a seed
+// that is no integer) is left at its default and reported in `warnings`, one line naming
+// the file and the JSON path, and the rest of the project opens: a bad slider value must
+// not cost the shapes, their annotations or the result. What the loaded plugins make of the settings (a term
 // none provides, a parameter value outside its declaration) is checked afterwards by
 // checkTermSettings (TermSettingsCheck.h), which knows the plugins.
 #include "document/ProjectDocument.h"

@@ -15,9 +15,12 @@
 
 #include "core/Error.h"
 #include "library/DefaultLibrary.h"
+#include "optimize/DesignOptimizer.h"
+#include "run/DesignRequest.h"
 #include "shape/ShapeIO.h"
 
 #include <QCoreApplication>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSettings>
@@ -28,6 +31,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 using namespace zm;
@@ -384,6 +388,231 @@ private slots:
         QVERIFY2(warnings.at(1).contains(QStringLiteral("design.terms: expected an object")), qPrintable(warnings.at(1)));
         QCOMPARE(c.baseId, QStringLiteral("s1"));
         QVERIFY(c.weights.isEmpty() && c.termsEnabled.isEmpty() && c.termParameters.isEmpty());
+    }
+
+    // ---- the run settings (proxy faces, generations, seed, placements, removals): session 12
+
+    void runSettingsDefaultsAreTheEngines() {
+        // The document's defaults are the engine's, as `zoomorph design` uses them.
+        const RunSettings d;
+        const OptimizerOptions engine;
+        QCOMPARE(d.proxyFaces, DesignDefaults::kProxyFaces);
+        QCOMPARE(d.automaticRemovals, DesignDefaults::kAutomaticRemovals);
+        QCOMPARE(d.generations, engine.maxGenerations);
+        QCOMPARE(static_cast<std::uint64_t>(d.seed), engine.seed);
+        QCOMPARE(d.placementsCompete, engine.placementsCompete);
+        QVERIFY(d.removeBaseSegments.isEmpty());
+        const DesignJobRequest job;
+        QCOMPARE(job.proxyFaces, d.proxyFaces);
+        QCOMPARE(job.generations, d.generations);
+        QCOMPARE(job.seed, static_cast<std::uint64_t>(d.seed));
+        QCOMPARE(job.placementsCompete, d.placementsCompete);
+        QCOMPARE(job.automaticRemovals, d.automaticRemovals);
+        ProjectDocument doc;
+        QCOMPARE(doc.runSettings(), d);
+    }
+
+    void runSettingsUndoRedoAndRoundTrip() {
+        ProjectDocument doc;
+        openPair(doc);
+        const std::vector<int> segments = doc.base()->segmentIds();
+        QVERIFY(segments.size() >= 3);
+        const int a = segments.at(0), b = segments.at(2);
+        QUndoStack* stack = doc.undoStack();
+        QSignalSpy changed(&doc, &ProjectDocument::runSettingChanged);
+        const RunSettings defaults;
+        // Each setting: set (one command, its text, its signal), undo (the default), redo.
+        struct Step {
+            RunSetting which;
+            std::function<bool()> set;
+            QString text;
+        };
+        const std::vector<Step> steps{
+            {RunSetting::ProxyFaces, [&] { return doc.setProxyFaces(1800); }, QStringLiteral("Set proxy faces to 1800")},
+            {RunSetting::Generations, [&] { return doc.setGenerations(42); }, QStringLiteral("Set generations to 42")},
+            {RunSetting::Seed, [&] { return doc.setSeed(12345); }, QStringLiteral("Set seed to 12345")},
+            {RunSetting::PlacementsCompete, [&] { return doc.setPlacementsCompete(true); }, QStringLiteral("Let placements compete")},
+            {RunSetting::AutomaticRemovals, [&] { return doc.setAutomaticRemovals(false); }, QStringLiteral("Keep covered base segments")},
+            {RunSetting::RemoveBaseSegments, [&] { return doc.setBaseSegmentRemoved(b, true); },
+             QStringLiteral("Remove base segment %1").arg(b)},
+            {RunSetting::RemoveBaseSegments, [&] { return doc.setBaseSegmentRemoved(a, true); },
+             QStringLiteral("Remove base segment %1").arg(a)},
+        };
+        for (const Step& s : steps) {
+            const RunSettings before = doc.runSettings();
+            const int index = stack->index();
+            changed.clear();
+            QVERIFY(s.set());
+            QCOMPARE(stack->index(), index + 1);
+            QCOMPARE(stack->undoText(), s.text);
+            QCOMPARE(changed.count(), 1);
+            QCOMPARE(changed.at(0).at(0).value<RunSetting>(), s.which);
+            const RunSettings after = doc.runSettings();
+            QVERIFY(after != before);
+            QVERIFY(!s.set());  // no change, no command
+            QCOMPARE(stack->index(), index + 1);
+            stack->undo();
+            QCOMPARE(doc.runSettings(), before);
+            stack->redo();
+            QCOMPARE(doc.runSettings(), after);
+        }
+        const RunSettings set = doc.runSettings();
+        QCOMPARE(set.proxyFaces, 1800);
+        QCOMPARE(set.generations, 42);
+        QCOMPARE(set.seed, 12345);
+        QVERIFY(set.placementsCompete);
+        QVERIFY(!set.automaticRemovals);
+        QCOMPARE(set.removeBaseSegments, (QList<int>{a, b}));  // sorted
+        QCOMPARE(doc.baseSegmentRemovals(doc.baseId()), (std::vector<int>{a, b}));
+        // Out of range: refused, nothing pushed.
+        const int count = stack->count();
+        QVERIFY(!doc.setProxyFaces(RunSettings::kMinProxyFaces - 1));
+        QVERIFY(!doc.setProxyFaces(RunSettings::kMaxProxyFaces + 1));
+        QVERIFY(!doc.setGenerations(-1));
+        QVERIFY(!doc.setGenerations(RunSettings::kMaxGenerations + 1));
+        QVERIFY(!doc.setSeed(-5));
+        QVERIFY(!doc.setBaseSegmentRemoved(12345, false));
+        QCOMPARE(stack->count(), count);
+        // Undo everything: the defaults; redo everything: the values.
+        while (stack->canUndo()) stack->undo();
+        QCOMPARE(doc.runSettings().proxyFaces, defaults.proxyFaces);
+        QCOMPARE(doc.runSettings(), defaults);
+        while (stack->canRedo()) stack->redo();
+        QCOMPARE(doc.runSettings(), set);
+
+        // Save and open: the same values, the file names them under design.
+        const QString path = tmp_.filePath(QStringLiteral("run.zoomorph"));
+        saveProject(doc.contents(), path);
+        const QJsonObject design = readJson(path).value(QStringLiteral("design")).toObject();
+        QCOMPARE(design.value(QStringLiteral("proxyFaces")).toInt(), 1800);
+        QCOMPARE(design.value(QStringLiteral("generations")).toInt(), 42);
+        QCOMPARE(design.value(QStringLiteral("seed")).toInt(), 12345);
+        QCOMPARE(design.value(QStringLiteral("placementsCompete")), QJsonValue(true));
+        QCOMPARE(design.value(QStringLiteral("automaticRemovals")), QJsonValue(false));
+        QCOMPARE(design.value(QStringLiteral("removeBaseSegments")).toArray(), (QJsonArray{a, b}));
+        QStringList warnings;
+        ProjectContents c = loadProject(path, cachedResolver(), nullptr, &warnings);
+        QVERIFY2(warnings.isEmpty(), qPrintable(warnings.join('\n')));
+        ProjectDocument again;
+        changed.clear();
+        QSignalSpy reopened(&again, &ProjectDocument::runSettingChanged);
+        again.setContents(std::move(c), path);
+        QCOMPARE(again.runSettings(), set);
+        QCOMPARE(reopened.count(), 6);  // every setting announced once
+        QCOMPARE(again.undoStack()->count(), 0);
+        QCOMPARE(serializeProject(again.contents(), path), serializeProject(doc.contents(), path));
+        // A run on another shape uses only the segments it has.
+        const QString horse = doc.animalId();
+        std::vector<int> horseIds = doc.animal()->segmentIds();
+        const std::vector<int> expected = [&] {
+            std::vector<int> v;
+            for (int s : {a, b})
+                if (std::find(horseIds.begin(), horseIds.end(), s) != horseIds.end()) v.push_back(s);
+            return v;
+        }();
+        QCOMPARE(doc.baseSegmentRemovals(horse), expected);
+        QCOMPARE(doc.baseSegmentRemovals(QStringLiteral("no-such-shape")), (std::vector<int>{a, b}));
+    }
+
+    void spinEditsMergeIntoOneStep() {
+        ProjectDocument doc;
+        QUndoStack* stack = doc.undoStack();
+        // Three changes of one spin box (the first a new step, the rest continuing it): one step.
+        QVERIFY(doc.setSeed(5));
+        QVERIFY(doc.setSeed(6, true));
+        QVERIFY(doc.setSeed(7, true));
+        QCOMPARE(stack->count(), 1);
+        QCOMPARE(stack->undoText(), QStringLiteral("Set seed to 7"));
+        // Another setting is a new step, even when asked to merge.
+        QVERIFY(doc.setGenerations(30, true));
+        QCOMPARE(stack->count(), 2);
+        QVERIFY(doc.setGenerations(31, true));
+        QCOMPARE(stack->count(), 2);
+        // ... and so is the first setting again after it.
+        QVERIFY(doc.setSeed(8, true));
+        QCOMPARE(stack->count(), 3);
+        stack->undo();
+        QCOMPARE(doc.runSettings().seed, 7);
+        stack->undo();
+        QCOMPARE(doc.runSettings().generations, RunSettings{}.generations);
+        stack->undo();
+        QCOMPARE(doc.runSettings().seed, 1);
+        stack->redo();
+        QCOMPARE(doc.runSettings().seed, 7);
+        // An edit that returns to where it started leaves no step behind.
+        while (stack->canRedo()) stack->redo();
+        const int count = stack->count();
+        QVERIFY(doc.setProxyFaces(2500));
+        QVERIFY(doc.setProxyFaces(3000, true));
+        QCOMPARE(stack->count(), count);
+        QCOMPARE(doc.runSettings().proxyFaces, 3000);
+        // Term parameters merge the same way (per parameter).
+        if (!haveTermPlugins()) return;
+        const QString term = QStringLiteral("coincidence"), reach = QStringLiteral("reach");
+        const int before = stack->count();
+        QVERIFY(doc.setTermParameter(term, reach, 0.05));
+        QVERIFY(doc.setTermParameter(term, reach, 0.06, true));
+        QVERIFY(doc.setTermParameter(term, reach, 0.07, true));
+        QCOMPARE(stack->count(), before + 1);
+        QVERIFY(stack->undoText().endsWith(QStringLiteral(" to 0.07")));
+        QVERIFY(doc.setWeight(term, 2.0, true));  // another control: a new step
+        QCOMPARE(stack->count(), before + 2);
+        stack->undo();
+        stack->undo();
+        QCOMPARE(doc.termParameter(term, reach), 0.03);
+        QVERIFY(doc.termParameterValues().isEmpty());
+    }
+
+    void runSettingsAreLenient() {
+        // Damaged run settings: one line each naming the file and the key; their defaults
+        // apply; the good ones and the rest of the project load.
+        const QString path = tmp_.filePath(QStringLiteral("damaged-run.zoomorph"));
+        const QString absolute = QFileInfo(path).absoluteFilePath();
+        writeFile(path, R"({"format": "zoomorph-project", "version": 1,
+            "shapes": [{"id": "s1", "source": {"library": "chair"}, "name": "my chair", "role": "base", "up": "+y"}],
+            "base": "s1",
+            "design": {"weights": {"registration": 2.5}, "proxyFaces": "many", "generations": 12, "seed": 2.5,
+                       "placementsCompete": 1, "automaticRemovals": false, "removeBaseSegments": [1, "x"]}})");
+        QStringList warnings;
+        ProjectContents c = loadProject(path, cachedResolver(), nullptr, &warnings);
+        const QString all = warnings.join('\n');
+        const QStringList expected{
+            absolute + ": design.proxyFaces: expected a number (ignored: the default is used)",
+            absolute + ": design.seed: expected an integer (ignored: the default is used)",
+            absolute + ": design.placementsCompete: expected true or false (ignored: the default is used)",
+            absolute + ": design.removeBaseSegments[1]: expected a number (ignored: the default is used)",
+        };
+        QCOMPARE(warnings.size(), expected.size());
+        for (const QString& e : expected) QVERIFY2(all.contains(e), qPrintable(e + QStringLiteral("\nnot in:\n") + all));
+        ProjectDocument doc;
+        doc.setContents(std::move(c), path);
+        QCOMPARE(doc.base()->name, std::string("my chair"));
+        QCOMPARE(doc.weight(QStringLiteral("registration")), 2.5);
+        const RunSettings defaults;
+        QCOMPARE(doc.runSettings().generations, 12);
+        QCOMPARE(doc.runSettings().automaticRemovals, false);
+        QCOMPARE(doc.runSettings().proxyFaces, defaults.proxyFaces);
+        QCOMPARE(doc.runSettings().seed, defaults.seed);
+        QCOMPARE(doc.runSettings().placementsCompete, defaults.placementsCompete);
+        QVERIFY(doc.runSettings().removeBaseSegments.isEmpty());
+        // Out of range is damaged too; missing keys are the defaults (a project from before session 12).
+        writeFile(path, R"({"format": "zoomorph-project", "version": 1, "shapes": [],
+            "design": {"proxyFaces": 10, "generations": -3, "seed": 7}})");
+        warnings.clear();
+        c = loadProject(path, cachedResolver(), nullptr, &warnings);
+        QCOMPARE(warnings.size(), 2);
+        QVERIFY2(warnings.at(0).contains(QStringLiteral("design.proxyFaces: must lie between 200 and 50000, not 10")),
+                 qPrintable(warnings.at(0)));
+        QVERIFY2(warnings.at(1).contains(QStringLiteral("design.generations: must lie between 0 and 100000, not -3")),
+                 qPrintable(warnings.at(1)));
+        RunSettings seven;
+        seven.seed = 7;
+        QCOMPARE(c.run, seven);
+        writeFile(path, R"({"format": "zoomorph-project", "version": 1, "shapes": []})");
+        warnings.clear();
+        c = loadProject(path, cachedResolver(), nullptr, &warnings);
+        QVERIFY(warnings.isEmpty());
+        QCOMPARE(c.run, defaults);
     }
 
     void unknownTermSurvivesOpenAndSave() {
