@@ -52,7 +52,8 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
       doc_(document),
       job_(new doc::EnergyJob(plugins, this)),
       designJob_(new doc::DesignJob(plugins, this)),
-      plugins_(plugins) {
+      plugins_(plugins),
+      edits_(document->undoStack()) {
     setObjectName(QStringLiteral("designDock"));
     auto* scroll = new QScrollArea(this);
     scroll->setWidgetResizable(true);
@@ -104,7 +105,12 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
             if (dragging_.contains(id)) dragging_[id] = true;
             doc_->setWeight(id, value / double(kSliderSteps), merge);
         });
-        connect(spin, &QDoubleSpinBox::valueChanged, this, [this, id](double value) { doc_->setWeight(id, value); });
+        edits_.track(spin);
+        connect(spin, &QDoubleSpinBox::valueChanged, this, [this, id, spin](double value) {
+            const bool merge = edits_.continues(spin);  // arrows held, wheel: one undo step
+            doc_->setWeight(id, value, merge);
+            edits_.changed(spin);
+        });
         // The check box shows the document's state; a click is an undoable document step.
         connect(use, &QCheckBox::toggled, this, [this, id](bool on) {
             if (!doc_->setTermEnabled(id, on)) onTermEnabledChanged(id, doc_->termEnabled(id));
@@ -140,9 +146,9 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     auto* form = new QFormLayout;
     proxyFaces_ = new QSpinBox(eval);
     proxyFaces_->setObjectName(QStringLiteral("proxyFaces"));
-    proxyFaces_->setRange(200, 50000);
+    proxyFaces_->setRange(doc::RunSettings::kMinProxyFaces, doc::RunSettings::kMaxProxyFaces);
     proxyFaces_->setSingleStep(500);
-    proxyFaces_->setValue(zm::DesignDefaults::kProxyFaces);  // the design's one default, as `zoomorph design`
+    proxyFaces_->setKeyboardTracking(false);
     proxyFaces_->setToolTip(tr("Faces of the decimated proxies the energy is computed on (both shapes)"));
     form->addRow(tr("Proxy faces:"), proxyFaces_);
     ev->addLayout(form);
@@ -183,20 +189,19 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     auto* runForm = new QFormLayout;
     generations_ = new QSpinBox(run);
     generations_->setObjectName(QStringLiteral("designGenerations"));
-    generations_->setRange(0, 5000);
-    generations_->setValue(150);
+    generations_->setRange(0, doc::RunSettings::kMaxGenerations);
+    generations_->setKeyboardTracking(false);
     generations_->setToolTip(tr("CMA-ES refinement generations at most (it also stops when the energy stalls)"));
     runForm->addRow(tr("Generations:"), generations_);
     seed_ = new QSpinBox(run);
     seed_->setObjectName(QStringLiteral("designSeed"));
-    seed_->setRange(0, 1000000);
-    seed_->setValue(1);
+    seed_->setRange(0, doc::RunSettings::kMaxSeed);
+    seed_->setKeyboardTracking(false);
     seed_->setToolTip(tr("Random seed of the refinement: the same seed gives the same design"));
     runForm->addRow(tr("Seed:"), seed_);
     rv->addLayout(runForm);
     placementsCompete_ = new QCheckBox(tr("Let placements without a correspondence compete"), run);
     placementsCompete_->setObjectName(QStringLiteral("placementsCompete"));
-    placementsCompete_->setChecked(false);  // as `zoomorph design` without --placements-compete
     placementsCompete_->setToolTip(tr("Off: the search picks the best correspondence and uses the rest poses and rigid "
                                       "placements only when no correspondence is feasible (Sec. 7.1). On: they compete on "
                                       "energy alone, which often leaves the animal beside or inside the base"));
@@ -278,7 +283,6 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     auto* rmv = new QVBoxLayout(removals);
     automaticRemovals_ = new QCheckBox(tr("Remove covered base segments automatically"), removals);
     automaticRemovals_->setObjectName(QStringLiteral("automaticRemovals"));
-    automaticRemovals_->setChecked(zm::DesignDefaults::kAutomaticRemovals);  // on, as in `zoomorph design`
     automaticRemovals_->setToolTip(tr("Remove a base segment when the animal segment on it covers it, no gash is revealed and "
                                       "its neighbours are overlapped; every decision is written to the Log"));
     rmv->addWidget(automaticRemovals_);
@@ -372,6 +376,25 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     connect(doc_, &doc::ProjectDocument::segmentationEdited, this, [this](const QString& id) {
         if (id == doc_->baseId()) updateRemovalList();
     });
+    // The run settings: the controls edit the document and show what it holds (the
+    // defaults are the engine's, as `zoomorph design`: RunSettings.h).
+    connectRunSpin(proxyFaces_, doc::RunSetting::ProxyFaces, &doc::ProjectDocument::setProxyFaces);
+    connectRunSpin(generations_, doc::RunSetting::Generations, &doc::ProjectDocument::setGenerations);
+    connectRunSpin(seed_, doc::RunSetting::Seed, &doc::ProjectDocument::setSeed);
+    connect(placementsCompete_, &QCheckBox::toggled, this, [this](bool on) {
+        if (!doc_->setPlacementsCompete(on)) showRunSetting(doc::RunSetting::PlacementsCompete);
+        edits_.changed(nullptr);
+    });
+    connect(automaticRemovals_, &QCheckBox::toggled, this, [this](bool on) {
+        if (!doc_->setAutomaticRemovals(on)) showRunSetting(doc::RunSetting::AutomaticRemovals);
+        edits_.changed(nullptr);
+    });
+    connect(removeSegments_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+        const int id = item->data(Qt::UserRole).toInt();
+        if (!doc_->setBaseSegmentRemoved(id, item->checkState() == Qt::Checked)) showRunSetting(doc::RunSetting::RemoveBaseSegments);
+        edits_.changed(nullptr);
+    });
+    connect(doc_, &doc::ProjectDocument::runSettingChanged, this, &DesignDock::showRunSetting);
     connect(doc_, &doc::ProjectDocument::weightChanged, this, &DesignDock::onWeightChanged);
     connect(doc_, &doc::ProjectDocument::termEnabledChanged, this, &DesignDock::onTermEnabledChanged);
     connect(doc_, &doc::ProjectDocument::termParameterChanged, this, &DesignDock::updateUnavailableTerms);
@@ -390,10 +413,54 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     for (auto it = sliders_.cbegin(); it != sliders_.cend(); ++it) onWeightChanged(it.key(), doc_->weight(it.key()));
     for (const QString& id : termOrder_) onTermEnabledChanged(id, doc_->termEnabled(id));
     updateUnavailableTerms();
+    showRunSettings();
     updateAvailability();
     updateRemovalList();
     resetControl();
     updateReselection();
+}
+
+void DesignDock::connectRunSpin(QSpinBox* spin, doc::RunSetting setting, bool (doc::ProjectDocument::*set)(int, bool)) {
+    edits_.track(spin);
+    connect(spin, &QSpinBox::valueChanged, this, [this, spin, setting, set](int value) {
+        const bool merge = edits_.continues(spin);
+        if (!(doc_->*set)(value, merge)) showRunSetting(setting);
+        edits_.changed(spin);
+    });
+}
+
+void DesignDock::showRunSetting(doc::RunSetting setting) {
+    const doc::RunSettings& r = doc_->runSettings();
+    const auto show = [](auto* control, auto&& apply) {
+        const QSignalBlocker b(control);
+        apply(control);
+    };
+    switch (setting) {
+        case doc::RunSetting::ProxyFaces: show(proxyFaces_, [&](QSpinBox* s) { s->setValue(r.proxyFaces); }); break;
+        case doc::RunSetting::Generations: show(generations_, [&](QSpinBox* s) { s->setValue(r.generations); }); break;
+        case doc::RunSetting::Seed: show(seed_, [&](QSpinBox* s) { s->setValue(r.seed); }); break;
+        case doc::RunSetting::PlacementsCompete:
+            show(placementsCompete_, [&](QCheckBox* c) { c->setChecked(r.placementsCompete); });
+            break;
+        case doc::RunSetting::AutomaticRemovals:
+            show(automaticRemovals_, [&](QCheckBox* c) { c->setChecked(r.automaticRemovals); });
+            break;
+        case doc::RunSetting::RemoveBaseSegments: {
+            const QSignalBlocker b(removeSegments_);
+            for (int i = 0; i < removeSegments_->count(); ++i) {
+                QListWidgetItem* item = removeSegments_->item(i);
+                item->setCheckState(r.removeBaseSegments.contains(item->data(Qt::UserRole).toInt()) ? Qt::Checked : Qt::Unchecked);
+            }
+            break;
+        }
+    }
+}
+
+void DesignDock::showRunSettings() {
+    for (doc::RunSetting s : {doc::RunSetting::ProxyFaces, doc::RunSetting::Generations, doc::RunSetting::Seed,
+                              doc::RunSetting::PlacementsCompete, doc::RunSetting::AutomaticRemovals,
+                              doc::RunSetting::RemoveBaseSegments})
+        showRunSetting(s);
 }
 
 void DesignDock::onWeightChanged(const QString& term, double value) {
@@ -539,9 +606,8 @@ bool DesignDock::setBaseStiffness(double value) {
 }
 
 void DesignDock::updateRemovalList() {
-    QSet<int> checked;
-    for (int i = 0; i < removeSegments_->count(); ++i)
-        if (removeSegments_->item(i)->checkState() == Qt::Checked) checked.insert(removeSegments_->item(i)->data(Qt::UserRole).toInt());
+    const QSignalBlocker block(removeSegments_);  // building the list is no edit
+    const QList<int>& checked = doc_->runSettings().removeBaseSegments;
     removeSegments_->clear();
     const zm::Shape* base = doc_->base();
     if (!base) return;
@@ -558,11 +624,9 @@ void DesignDock::updateRemovalList() {
 }
 
 void DesignDock::applyRemovalOptions(doc::DesignJobRequest& request) const {
-    request.automaticRemovals = automaticRemovals_->isChecked();
-    request.removeBaseSegments.clear();
-    for (int i = 0; i < removeSegments_->count(); ++i)
-        if (removeSegments_->item(i)->checkState() == Qt::Checked)
-            request.removeBaseSegments.push_back(removeSegments_->item(i)->data(Qt::UserRole).toInt());
+    // The document's removals, of the segments the run's base has.
+    request.automaticRemovals = doc_->runSettings().automaticRemovals;
+    request.removeBaseSegments = doc_->baseSegmentRemovals(request.baseId);
 }
 
 bool DesignDock::startSessionJob(doc::DesignJobRequest request, const QString& what) {
@@ -574,8 +638,8 @@ bool DesignDock::startSessionJob(doc::DesignJobRequest request, const QString& w
     request.weights = currentWeights();
     request.terms = selectedTerms();
     request.termParameters = selectedTermParameters();
-    request.generations = generations_->value();
-    request.seed = static_cast<std::uint64_t>(seed_->value());
+    request.generations = doc_->runSettings().generations;
+    request.seed = static_cast<std::uint64_t>(doc_->runSettings().seed);
     return startJob(std::move(request), what);
 }
 
@@ -694,7 +758,7 @@ bool DesignDock::evaluate() {
     for (auto it = w.cbegin(); it != w.cend(); ++it) request.weights[it.key().toStdString()] = it.value();
     request.terms = selectedTerms();
     request.termParameters = selectedTermParameters();
-    request.proxyFaces = proxyFaces_->value();
+    request.proxyFaces = doc_->runSettings().proxyFaces;
     evaluatedPair_ = tr("%1 + %2").arg(QString::fromStdString(doc_->base()->name), QString::fromStdString(doc_->animal()->name));
     if (!job_->start(std::move(request))) return false;
     evaluate_->setEnabled(false);
@@ -740,10 +804,14 @@ doc::DesignJobRequest DesignDock::designRequest() const {
     request.weights = currentWeights();
     request.terms = selectedTerms();
     request.termParameters = selectedTermParameters();
-    request.proxyFaces = proxyFaces_->value();
-    request.generations = generations_->value();
-    request.seed = static_cast<std::uint64_t>(seed_->value());
-    request.placementsCompete = placementsCompete_->isChecked();
+    // So are the run settings (RunSettings.h); runDesign adds the removals (applyRemovalOptions).
+    const doc::RunSettings& run = doc_->runSettings();
+    request.proxyFaces = run.proxyFaces;
+    request.generations = run.generations;
+    request.seed = static_cast<std::uint64_t>(run.seed);
+    request.placementsCompete = run.placementsCompete;
+    request.automaticRemovals = run.automaticRemovals;
+    request.removeBaseSegments = doc_->baseSegmentRemovals(request.baseId);
     return request;
 }
 

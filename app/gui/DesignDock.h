@@ -6,6 +6,11 @@
 // available —, "Evaluate energy" for the current base and animal on a worker thread with
 // progress and cancel, and the per-term result. When only the weights change after an
 // evaluation, the weighted total is recomputed at once from the cached term values.
+// The run settings — proxy faces, generations, seed, placements compete, the automatic
+// removals and the base segments to remove — are the document's too (RunSettings.h): each
+// change is an undoable command, the controls follow undo, redo and opening a project, and
+// the evaluation and the design read them from the document. One edit of a spin box
+// (arrows, wheel) is one undo step (EditMerge.h).
 // "Run design" runs the whole pipeline (search, refinement, full deformation, merge) on a
 // worker (doc::DesignJob) with progress and cancel; its result becomes one undoable
 // "Design base + animal" step of the document.
@@ -26,6 +31,8 @@
 //    and continues from the same state; Cancel works while paused.
 #include "document/DesignJob.h"
 #include "document/EnergyJob.h"
+#include "document/RunSettings.h"
+#include "gui/EditMerge.h"
 
 #include <QDockWidget>
 #include <QMap>
@@ -75,9 +82,10 @@ public:
     TermParameters selectedTermParameters() const;
     /// Term settings the project holds for terms no loaded plugin provides ("Not available: …").
     QLabel* unavailableTermsLabel() const { return unavailable_; }
-    /// The request Run design starts: the document's base, animal and term settings (enabled
-    /// terms, weights, parameters) and the dock's run options; runDesign adds the pins, the
-    /// further animals and the removal choices.
+    /// The request Run design starts: the document's base, animal, term settings (enabled
+    /// terms, weights, parameters) and run settings (proxy faces, generations, seed,
+    /// placements compete, removals of the base's segments); runDesign adds the pins and
+    /// the further animals.
     doc::DesignJobRequest designRequest() const;
     QPushButton* evaluateButton() const { return evaluate_; }
     QPushButton* cancelButton() const { return cancel_; }
@@ -86,6 +94,7 @@ public:
     doc::DesignJob* designJob() const { return designJob_; }
     QPushButton* runDesignButton() const { return runDesign_; }
     QPushButton* cancelDesignButton() const { return cancelDesign_; }
+    QSpinBox* proxyFacesBox() const { return proxyFaces_; }
     QSpinBox* generationsBox() const { return generations_; }
     QSpinBox* seedBox() const { return seed_; }
     QCheckBox* placementsCompeteBox() const { return placementsCompete_; }
@@ -96,6 +105,7 @@ public:
     QLabel* controlStatus() const { return controlStatus_; }
     QPushButton* mergeControlButton() const { return mergeControl_; }
     QCheckBox* automaticRemovalsBox() const { return automaticRemovals_; }
+    /// The current base's segments; a checked one is in the document's segments to remove.
     QListWidget* removeSegmentsList() const { return removeSegments_; }
     QPushButton* pauseDesignButton() const { return pauseDesign_; }
     /// The window's actions for pause/resume (F8), pose mode (Ctrl+Shift+H) and refine
@@ -166,6 +176,11 @@ private:
     void updateReselection();
     void resetControl();
     void updateRemovalList();
+    /// Shows the document's run setting in its control (without echoing it back).
+    void showRunSetting(doc::RunSetting setting);
+    void showRunSettings();
+    /// A spin box of a run setting: changes go to the document through `set` (one undo step per edit).
+    void connectRunSpin(QSpinBox* spin, doc::RunSetting setting, bool (doc::ProjectDocument::*set)(int, bool));
     void applyRemovalOptions(doc::DesignJobRequest& request) const;
     bool startSessionJob(doc::DesignJobRequest request, const QString& what);
     /// Adds the document's pins and further animals, then starts the job and shows it.
@@ -218,6 +233,7 @@ private:
     AnimalsPanel* animals_;
     int lastPercent_ = 0;
     QTimer* pauseWatch_ = nullptr;
+    EditMerge edits_;  ///< spin-box edits as one undo step (weights, run settings)
 };
 
 }  // namespace zm::gui

@@ -484,7 +484,7 @@ void MainWindow::showError(const QString& title, const QString& text) {
 void MainWindow::reportTermSettings(const QStringList& problems) {
     if (problems.isEmpty()) return;
     // One box (and Log entry) for all of them: the rest of the project opened as saved.
-    showError(tr("Open project"), tr("The project was opened; some of its energy-term settings could not be used:\n%1")
+    showError(tr("Open project"), tr("The project was opened; some of its design settings could not be used:\n%1")
                                       .arg(problems.join(QLatin1Char('\n'))));
 }
 

@@ -21,7 +21,7 @@ int clampInt(double x) { return static_cast<int>(std::max<double>(INT_MIN, std::
 }  // namespace
 
 TermParameterPanel::TermParameterPanel(doc::ProjectDocument* document, const QList<doc::DesignTerm>& terms, QWidget* parent)
-    : QWidget(parent), doc_(document) {
+    : QWidget(parent), doc_(document), edits_(document->undoStack()) {
     auto* v = new QVBoxLayout(this);
     v->setContentsMargins(0, 0, 0, 0);
     for (const doc::DesignTerm& t : terms) {
@@ -48,10 +48,12 @@ TermParameterPanel::TermParameterPanel(doc::ProjectDocument* document, const QLi
 QWidget* TermParameterPanel::makeEditor(const QString& term, const sdk::ParameterSpec& spec, QWidget* parent) {
     using Type = sdk::ParameterSpec::Type;
     const QString name = QString::fromStdString(spec.name);
-    // A designer's change goes to the document (one undoable step); the editor then shows
-    // what the document holds (a refused value snaps back).
-    auto set = [this, term, name](double value) {
-        if (!doc_->setTermParameter(term, name, value)) showValue(term, name);
+    // A designer's change goes to the document (one undoable step; a spin box's edit folds
+    // into one); the editor then shows what the document holds (a refused value snaps back).
+    auto set = [this, term, name](double value, const QObject* control = nullptr) {
+        const bool merge = edits_.continues(control);
+        if (!doc_->setTermParameter(term, name, value, merge)) showValue(term, name);
+        edits_.changed(control);
     };
     switch (spec.type) {
         case Type::Boolean: {
@@ -71,7 +73,8 @@ QWidget* TermParameterPanel::makeEditor(const QString& term, const sdk::Paramete
             auto* spin = new QSpinBox(parent);
             spin->setRange(clampInt(spec.minimum), clampInt(spec.maximum));
             spin->setKeyboardTracking(false);
-            connect(spin, &QSpinBox::valueChanged, this, [set](int x) { set(x); });
+            edits_.track(spin);
+            connect(spin, &QSpinBox::valueChanged, this, [set, spin](int x) { set(x, spin); });
             return spin;
         }
         case Type::Real: break;
@@ -83,7 +86,8 @@ QWidget* TermParameterPanel::makeEditor(const QString& term, const sdk::Paramete
     const double span = spec.maximum - spec.minimum;
     spin->setSingleStep(span > 0 ? std::pow(10.0, std::floor(std::log10(span)) - 2) : 0.01);
     spin->setKeyboardTracking(false);
-    connect(spin, &QDoubleSpinBox::valueChanged, this, [set](double x) { set(x); });
+    edits_.track(spin);
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [set, spin](double x) { set(x, spin); });
     return spin;
 }
 

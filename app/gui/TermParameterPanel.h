@@ -10,7 +10,9 @@
 // designer's, else the declared default), also after undo, redo and opening a project.
 // Only values the designer changed are handed to a run; the others stay the term's
 // declared defaults exactly (a spin box rounds to its decimals, a default must not be).
+// One edit of a spin box (arrows, wheel) is one undo step (EditMerge.h).
 #include "document/DesignTerms.h"
+#include "gui/EditMerge.h"
 
 #include <QMap>
 #include <QWidget>
@@ -39,6 +41,7 @@ private:
 
     doc::ProjectDocument* doc_;
     QMap<QString, QWidget*> editors_;  ///< by "TERM.NAME"
+    EditMerge edits_;
 };
 
 }  // namespace zm::gui

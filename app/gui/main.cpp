@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
         QTimer::singleShot(0, &window, [&window] { window.designDock()->evaluate(); });
     }
     if (options->design) {
-        if (options->generations >= 0) window.designDock()->generationsBox()->setValue(options->generations);
+        if (options->generations >= 0) window.document()->setGenerations(options->generations);
         if (options->baseStiffness >= 0 || !options->weights.isEmpty()) {
             // Section 8 after the design: new weights re-select, the stiffness slider controls the base.
             auto* once = new QObject(&window);

@@ -56,6 +56,13 @@ if(TARGET zm_studio)
     add_dependencies(test_studio_terms zm_plugins)
   endif()
   target_compile_definitions(test_studio_terms PRIVATE ZM_EXAMPLE_PLUGIN_DIR="${_exdir}")
+  # The Design dock's run settings as document state (session 12): proxy faces, generations,
+  # seed, placements compete, removals; undo/redo, one undo step per spin-box edit, save/open,
+  # a damaged value reported while the rest opens. Uses the built-in coincidence term's "reach".
+  zm_add_qtest(test_studio_run_settings SOURCES test_studio_run_settings.cpp LIBS zm_studio LABELS gui GUI TIMEOUT 600)
+  if(TARGET zm_plugins)
+    add_dependencies(test_studio_run_settings zm_plugins)
+  endif()
   # Deliberately broken plugins from the plugin-host tests: the window must survive them.
   # (tests/pluginhost is configured after this folder: test for it by its source.)
   if(EXISTS ${CMAKE_SOURCE_DIR}/tests/pluginhost/CMakeLists.txt)

@@ -403,6 +403,7 @@ private slots:
         const QImage before = w_->viewport()->grabImage();
         // Cancel first: nothing changes, and the button is back.
         QSignalSpy finished(design, &DesignDock::designFinished);
+        design->generationsBox()->setValue(5);  // a short run (few generations); a document step
         const int steps = doc()->undoStack()->index();
         QTest::mouseClick(design->runDesignButton(), Qt::LeftButton);
         QVERIFY(design->designJob()->isRunning());
@@ -415,7 +416,6 @@ private slots:
         QVERIFY(design->runDesignButton()->isEnabled());
         // A short run (few generations) through the menu shortcut.
         finished.clear();
-        design->generationsBox()->setValue(5);
         QSignalSpy progress(design, &DesignDock::designProgress);
         w_->activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(w_.get()));
@@ -636,7 +636,7 @@ private slots:
         QVERIFY(finished.wait(600000));
         out = finished.at(0).at(0).value<doc::DesignJobResult>();
         QVERIFY2(out.status == doc::DesignJobResult::Status::Ok, qPrintable(out.error));
-        QCOMPARE(doc()->undoStack()->index(), steps + 4);
+        QCOMPARE(doc()->undoStack()->index(), steps + 5);  // the removal is a document step too
         QCOMPARE(doc()->undoStack()->undoText(), QStringLiteral("Refine chair + horse from a search node"));
         const doc::DesignResult* refined = doc()->result();
         QCOMPARE(refined->origin, QStringLiteral("refine"));
@@ -650,7 +650,8 @@ private slots:
         removed->setCheckState(Qt::Unchecked);
         design->automaticRemovalsBox()->setChecked(false);
         // Undo back to the first design.
-        for (int i = 0; i < 4; ++i) w_->action(QStringLiteral("actionUndo"))->trigger();
+        QCOMPARE(doc()->undoStack()->index(), steps + 7);  // and so are the two toggles above
+        for (int i = 0; i < 7; ++i) w_->action(QStringLiteral("actionUndo"))->trigger();
         QCOMPARE(doc()->undoStack()->index(), steps);
         QCOMPARE(doc()->result(), first);
         QCOMPARE(design->selectedNode(), session.startNode);
