@@ -149,7 +149,7 @@ private slots:
                 QVERIFY2(QString(e.what()).contains(expected), e.what());
             }
         };
-        refused({{"coincidence", {{"colour", 1}}}}, "has no parameter 'colour' (it has: reach)");
+        refused({{"coincidence", {{"colour", 1}}}}, "has no parameter 'colour' (it has: reach, parts)");
         refused({{"coincidence", {{"reach", 7}}}}, "out of range");
         refused({{"gash", {{"x", 1}}}}, "not among this run's terms");
         refused({{"no-such", {{"x", 1}}}}, "no energy term 'no-such'");

@@ -7,6 +7,7 @@
 // one message naming the file and the key while the other settings open.
 #include "gui/DesignDock.h"
 #include "gui/MainWindow.h"
+#include "../support/ProjectFileIo.h"
 #include "gui/TermParameterPanel.h"
 
 #include "document/DesignJob.h"
@@ -35,17 +36,8 @@ using namespace zm::gui;
 
 namespace {
 
-void writeFile(const QString& path, const QByteArray& bytes) {
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(bytes);
-}
-
-QJsonObject readDesign(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return {};
-    return QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("design")).toObject();
-}
+using zmtest::readDesign;
+using zmtest::writeFile;
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 // loaded by plugin path beside the built-in terms.
 #include "gui/DesignDock.h"
 #include "gui/MainWindow.h"
+#include "../support/ProjectFileIo.h"
 #include "gui/TermParameterPanel.h"
 
 #include "document/DesignJob.h"
@@ -43,17 +44,8 @@ const QString kAxis = QStringLiteral("up-axis");
 
 bool contains(const std::vector<std::string>& ids, const char* id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
 
-void writeFile(const QString& path, const QByteArray& bytes) {
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(bytes);
-}
-
-QJsonObject readDesign(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return {};
-    return QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("design")).toObject();
-}
+using zmtest::readDesign;
+using zmtest::writeFile;
 
 }  // namespace
 

@@ -171,7 +171,7 @@ private slots:
         QVERIFY2(before >= 0 && after >= 0 && after < before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
         const std::pair<QStringList, const char*> refused[] = {
             {{"--param", "nosuch.x=1"}, "no energy term 'nosuch'"},
-            {{"--param", "coincidence.colour=1"}, "has no parameter 'colour' (it has: reach)"},
+            {{"--param", "coincidence.colour=1"}, "has no parameter 'colour' (it has: reach, parts)"},
             {{"--param", "coincidence.reach=7"}, "out of range"},
             {{"--param", "coincidence.reach=far"}, "'far' is not a number"},
             {{"--param", "coincidence=1"}, "is not TERM.NAME=VALUE"},
