@@ -154,7 +154,6 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base) : mesh_(base.mesh)
     if (grounded_.size() < 2) grounded_.clear();  // one part on the ground: the shift keeps it there
     // Measured from where they stood: legs whose feet differ by a tessellation step at rest
     // are not lifted.
-    restLifts_.clear();
     restLifts_ = groundLifts(std::vector<PartTransform>(parts_.size()));
 }
 
