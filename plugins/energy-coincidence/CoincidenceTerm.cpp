@@ -127,15 +127,11 @@ double CoincidenceTerm::evaluate(sdk::EvaluationContext& context, const sdk::Par
     // Only free faces count (SDK 1.4; all faces from an older host): see the header.
     const auto faceZones = context.baseFaceZones();
     const bool freeOnly = faceZones.size == base.faces.size;
-    // Coverage g_i = exp(−d_i²/τ²) of each base vertex on a free face; a face counts a third
-    // of its area for each of its vertices, in its part (segment).
-    std::vector<double> coverage(base.vertices.size, -1.0);
-    auto coverageOf = [&](int v) {
-        if (coverage[v] < 0) {
-            const double d2 = grid.nearestSquared(base.vertices[v], 3);
-            coverage[v] = std::isfinite(d2) ? std::exp(-d2 / (tau * tau)) : 0.0;
-        }
-        return coverage[v];
+    // Coverage g_i = exp(−d_i²/τ²) of a base vertex on a free face; a face counts a third of
+    // its area for each of its vertices.
+    auto coverageAt = [&](const Eigen::Vector3d& p) {
+        const double d2 = grid.nearestSquared(p, 3);
+        return std::isfinite(d2) ? std::exp(-d2 / (tau * tau)) : 0.0;
     };
     const double partsWeighting = std::clamp(params.get("parts", 0.0), 0.0, 1.0);
     const auto faceSegments = context.baseFaceSegments();  // SDK 1.6
@@ -154,10 +150,15 @@ double CoincidenceTerm::evaluate(sdk::EvaluationContext& context, const sdk::Par
         for (std::size_t i = 0; i < base.vertices.size; ++i) {
             if (area[i] <= 0) continue;
             total += area[i];
-            covered += area[i] * coverageOf(static_cast<int>(i));
+            covered += area[i] * coverageAt(base.vertices[i]);
         }
         return total > 0 ? 2.0 * (1.0 - covered / total) : 0.0;  // on E_r's range [0, 2]: see the header
     }
+    std::vector<double> coverage(base.vertices.size, -1.0);  // per vertex, once: shared by its faces
+    auto coverageOf = [&](int v) {
+        if (coverage[v] < 0) coverage[v] = coverageAt(base.vertices[v]);
+        return coverage[v];
+    };
     std::map<int, std::pair<double, double>> parts;  // segment → (covered area, free area)
     for (std::size_t f = 0; f < base.faces.size; ++f) {
         if (freeOnly && faceZones[f] < 0) continue;
