@@ -453,15 +453,17 @@ private slots:
     }
 
     void deformationNormalizerIsTheMedianOverTheSearch() {
-        // Point 5: D_m (Eq. 3) is the median of the raw deformation energies met during the
-        // whole search (not of its first level only): after normalisation the median
-        // E_df^a over the deforming nodes is 1.
+        // Point 5, without the sampled descents: D_m (Eq. 3) is the median of the raw
+        // deformation energies met during the whole search (not of its first level only):
+        // after normalisation the median E_df^a over the deforming nodes is 1.
         const ProblemOptions po = smallProxies();
         DesignProblem problem(makeDefaultShape("stool"), makeDefaultShape("dog"), po);
         EvaluatorPool pool(problem, host_, 2);
         CorrespondenceSearchOptions o;
         o.nodeBudget = 120;
+        o.deformationSampleDescents = 0;
         const CorrespondenceSearchResult r = CorrespondenceSearch(problem, pool, o).run();
+        QVERIFY(r.normalizerSample.empty());
         std::vector<double> values;
         int deeper = 0;
         for (const CorrespondenceNode& n : r.nodes) {
@@ -474,6 +476,80 @@ private slots:
         std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
         QVERIFY2(std::abs(values[values.size() / 2] - 1.0) < 1e-9, qPrintable(QString::number(values[values.size() / 2])));
         QVERIFY(r.deformationNormalizer > 0);
+    }
+
+    void deformationNormalizerIsSampledOverTheTree() {
+        // Session 13: the paper's search visits the whole pruned tree, whose nodes are nearly
+        // all deep; a budgeted best-first search visits mostly level 1. D_m is the median raw
+        // deformation of the deepest feasible nodes of seeded random descents: after
+        // normalisation the median E_df^a over that sample is 1, the sample lies below level
+        // 1, the same search gives the same D_m, and it exceeds the median over level 1 (the
+        // D_m a budget-bound search had on real pairs), since deeper nodes bend the animal more.
+        const ProblemOptions po = smallProxies();
+        DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("horse"), po);
+        EvaluatorPool pool(problem, host_, 2);
+        CorrespondenceSearchOptions o;
+        o.nodeBudget = 120;
+        o.deformationSampleDescents = 12;
+        const CorrespondenceSearchResult r = CorrespondenceSearch(problem, pool, o).run();
+        QVERIFY(!r.normalizerSample.empty());
+        QVERIFY(static_cast<int>(r.normalizerSample.size()) <= o.deformationSampleDescents);
+        auto deformation = [](const CorrespondenceNode& n) {
+            for (const TermValue& t : n.terms)
+                if (t.id == "animal-deformation") return t.value;
+            return -1.0;
+        };
+        auto median = [](std::vector<double> v) {
+            std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+            return v[v.size() / 2];
+        };
+        std::vector<double> sample, levelOne;
+        int deep = 0;
+        for (int i : r.normalizerSample) {
+            sample.push_back(deformation(r.nodes[i]));
+            deep += r.nodes[i].depth >= 2;
+            QVERIFY(r.nodes[i].feasible());
+        }
+        for (const CorrespondenceNode& n : r.nodes)
+            if (n.depth == 1 && !n.placement && n.feasible() && deformation(n) > 0) levelOne.push_back(deformation(n));
+        const double sampled = median(sample), first = median(levelOne);
+        qInfo("D_m %.4g; sample of %zu (%d below level 1): median E_df^a %.6f; level-1 median E_df^a %.4f",
+              r.deformationNormalizer, sample.size(), deep, sampled, first);
+        QVERIFY2(std::abs(sampled - 1.0) < 1e-9, qPrintable(QString::number(sampled)));
+        QVERIFY(2 * deep > static_cast<int>(sample.size()));
+        QVERIFY(first < 1.0);
+        const CorrespondenceSearchResult again = CorrespondenceSearch(problem, pool, o).run();
+        QCOMPARE(again.deformationNormalizer, r.deformationNormalizer);
+    }
+
+    void levelOneIsCompleteUnderEveryTurn() {
+        // Session 13: with a budget smaller than level 1, the groups were evaluated turn by
+        // turn until the budget ran out, so the last turns had no node at all (the real
+        // chair-101 + horse-387: 72 groups under turns 0 and 1, 40 under 2, none under 3)
+        // and no correspondence of two groups was evaluated. Level 1 is now complete and
+        // the levels below get their own nodes.
+        const ProblemOptions po = smallProxies();
+        DesignProblem problem(makeDefaultShape("chair"), makeDefaultShape("horse"), po);
+        EvaluatorPool pool(problem, host_, 2);
+        CorrespondenceSearchOptions o;
+        o.nodeBudget = 20;  // fewer than level 1's groups under one turn
+        o.minDeepNodes = 24;
+        o.deformationSampleDescents = 4;
+        CorrespondenceSearch search(problem, pool, o);
+        const CorrespondenceSearchResult r = search.run();
+        std::map<int, int> levelOne;
+        int levelOneTotal = 0, deeper = 0;
+        for (const CorrespondenceNode& n : r.nodes) {
+            if (n.placement) continue;
+            if (n.depth == 1) ++levelOne[n.turn], ++levelOneTotal;
+            deeper += n.depth >= 2;
+        }
+        for (int turn : search.turns())
+            QCOMPARE(levelOne[turn], static_cast<int>(search.pairGroups(turn).size()));
+        qInfo("%d level-1 nodes under %zu turns, %d deeper nodes, %zu in all", levelOneTotal, search.turns().size(), deeper,
+              r.nodes.size());
+        QVERIFY(deeper >= o.minDeepNodes / 2);
+        QVERIFY(static_cast<int>(r.nodes.size()) <= levelOneTotal + static_cast<int>(search.turns().size()) + o.minDeepNodes + 8);
     }
 
     void baseScalesMoveInRefinement() {

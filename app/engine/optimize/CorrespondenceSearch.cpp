@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <set>
 
 namespace zm {
@@ -428,6 +429,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     r.turns = turns_;
     r.placementsCompete = options_.placementsCompete;
     std::set<std::pair<int, Pairs>> seen;
+    int budget = options_.nodeBudget;  // grows past level 1 by minDeepNodes (header)
     auto checkCancel = [&] {
         if (cancel && cancel->load()) throw CancelledError();
     };
@@ -453,11 +455,12 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         for (std::size_t i = from; i < r.nodes.size(); ++i) r.pruned += !r.nodes[i].feasible();
         if (progress) {
             const int best = selectBestNode(r, options_.weights);
-            progress({static_cast<int>(r.nodes.size()), options_.nodeBudget, best >= 0 ? r.nodes[best].total(options_.weights) : kInf});
+            progress({static_cast<int>(r.nodes.size()), budget, best >= 0 ? r.nodes[best].total(options_.weights) : kInf});
         }
     };
 
-    // Level 0 and 1: the roots and all their children, evaluated with D_m = 1.
+    // Level 0 and 1: the roots and all their children (every group under every turn),
+    // evaluated with D_m = 1.
     for (int turn : turns_) {
         CorrespondenceNode root;
         root.turn = turn;
@@ -476,7 +479,6 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     for (std::size_t i = 0; i < rootCount; ++i) {
         if (r.nodes[i].placement) continue;
         for (const Pairs& g : groups_.at(r.nodes[i].turn)) {
-            if (static_cast<int>(r.nodes.size()) >= options_.nodeBudget) break;  // the budget holds from level 1 on
             CorrespondenceNode child;
             child.turn = r.nodes[i].turn;
             child.parent = static_cast<int>(i);
@@ -516,20 +518,104 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
             throw UsageError("", "the correspondence " + describePairs(seed) +
                                      " pairs segments across the mirror plane under every turn (or names an excluded base segment)");
     }
+    budget = std::max(options_.nodeBudget, static_cast<int>(r.nodes.size()) + options_.minDeepNodes);
     pool_.setDeformationNormalizer(1.0);
     evaluateNodes(0);
 
-    // D_m (Eq. 3): the median raw animal deformation energy of this first level, read from
-    // the terms that declare they divide by it (EnergyTerm::normalisedBySearchDm).
-    std::vector<double> raw;
-    for (const CorrespondenceNode& n : r.nodes) {
-        if (n.placement || n.depth == 0) continue;
+    // The raw animal deformation energy of a node (D of Eq. 3 before D_m), read from the
+    // terms that declare they divide by D_m (EnergyTerm::normalisedBySearchDm); -1 when
+    // it has none that is finite and positive. `scale` undoes the D_m the node was rescaled by.
+    auto rawDeformation = [](const CorrespondenceNode& n, double scale) {
         for (const TermValue& t : n.terms)
-            if (t.normalisedBySearchDm && !t.disabled && std::isfinite(t.value) && t.value > 0) raw.push_back(t.value);
-    }
-    if (!raw.empty()) {
-        std::nth_element(raw.begin(), raw.begin() + raw.size() / 2, raw.end());
-        r.deformationNormalizer = raw[raw.size() / 2];
+            if (t.normalisedBySearchDm && !t.disabled && std::isfinite(t.value) && t.value > 0) return t.value * scale;
+        return -1.0;
+    };
+    auto median = [](std::vector<double> v) {
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+    };
+    // The provisional D_m: the median over this first level.
+    std::vector<double> raw;
+    for (const CorrespondenceNode& n : r.nodes)
+        if (!n.placement && n.depth > 0)
+            if (const double d = rawDeformation(n, 1.0); d > 0) raw.push_back(d);
+    if (!raw.empty()) r.deformationNormalizer = median(raw);
+    // The groups that are feasible on their own (a group whose own node is pruned prunes
+    // every correspondence that contains it).
+    std::set<std::pair<int, Pairs>> feasibleGroups;
+    for (const CorrespondenceNode& n : r.nodes)
+        if (n.depth == 1 && n.parent >= 0 && !n.placement && n.feasible()) feasibleGroups.insert({n.turn, n.pairs});
+
+    // D_m over the tree: random descents (header, deformationSampleDescents). Each step adds
+    // one group, drawn uniformly among those that are feasible on their own and do not
+    // clash; the nodes are real nodes of the tree (kept, and expandable like any other).
+    bool sampledNormalizer = false;
+    if (options_.deformationSampleDescents > 0) {
+        std::mt19937 rng(20150801u);  // fixed: the search is deterministic
+        std::vector<int> starts;      // feasible level-1 nodes with a correspondence
+        for (int i = 0; i < static_cast<int>(r.nodes.size()); ++i)
+            if (r.nodes[i].depth == 1 && !r.nodes[i].placement && r.nodes[i].feasible()) starts.push_back(i);
+        std::vector<int> tips;  // the deepest feasible node of each descent
+        for (int k = 0; k < options_.deformationSampleDescents && !starts.empty(); ++k)
+            tips.push_back(starts[std::uniform_int_distribution<std::size_t>(0, starts.size() - 1)(rng)]);
+        std::vector<bool> live(tips.size(), true);
+        for (int depth = 2; depth <= options_.maxDepth; ++depth) {
+            const std::size_t from = r.nodes.size();
+            std::vector<std::pair<std::size_t, int>> grown;  // (descent, new node)
+            for (std::size_t k = 0; k < tips.size(); ++k) {
+                if (!live[k]) continue;
+                const CorrespondenceNode& tip = r.nodes[tips[k]];
+                std::set<int> usedA, usedB;
+                for (const auto& [a, b] : tip.pairs) usedA.insert(a), usedB.insert(b);
+                std::vector<const Pairs*> open;
+                for (const Pairs& g : groups_.at(tip.turn)) {
+                    bool clash = false;
+                    for (const auto& [a, b] : g) clash |= usedA.count(a) > 0 || usedB.count(b) > 0;
+                    if (!clash && feasibleGroups.count({tip.turn, g})) open.push_back(&g);
+                }
+                if (open.empty()) {
+                    live[k] = false;
+                    continue;
+                }
+                Pairs merged = tip.pairs;
+                const Pairs& g = *open[std::uniform_int_distribution<std::size_t>(0, open.size() - 1)(rng)];
+                merged.insert(merged.end(), g.begin(), g.end());
+                std::sort(merged.begin(), merged.end());
+                // Two descents may meet the same node: the second one follows the first.
+                int existing = -1;
+                for (std::size_t i = from; i < r.nodes.size() && existing < 0; ++i)
+                    if (r.nodes[i].turn == tip.turn && r.nodes[i].pairs == merged) existing = static_cast<int>(i);
+                if (existing < 0 && !seen.insert({tip.turn, merged}).second) {
+                    live[k] = false;  // met an earlier node outside this batch (a designer's seed)
+                    continue;
+                }
+                if (existing < 0) {
+                    CorrespondenceNode child;
+                    child.turn = tip.turn;
+                    child.parent = tips[k];
+                    child.depth = depth;
+                    child.pairs = std::move(merged);
+                    existing = static_cast<int>(r.nodes.size());
+                    r.nodes.push_back(std::move(child));
+                }
+                grown.push_back({k, existing});
+            }
+            if (grown.empty()) break;
+            evaluateNodes(from);
+            for (const auto& [k, node] : grown) {
+                if (r.nodes[node].feasible()) tips[k] = node;
+                else live[k] = false;  // pruned: the paper's search stops here too
+            }
+        }
+        raw.clear();
+        for (int tip : tips)
+            if (const double d = rawDeformation(r.nodes[tip], 1.0); d > 0) raw.push_back(d);
+        for (int tip : tips)
+            if (const double d = rawDeformation(r.nodes[tip], 1.0); d > 0) r.normalizerSample.push_back(tip);
+        if (!raw.empty()) {
+            r.deformationNormalizer = median(raw);
+            sampledNormalizer = true;
+        }
     }
     for (CorrespondenceNode& n : r.nodes)
         for (TermValue& t : n.terms)
@@ -543,7 +629,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
 
     // Best-first expansion within the budgets.
     while (true) {
-        if (static_cast<int>(r.nodes.size()) >= options_.nodeBudget || secondsSince(t0) > options_.timeBudgetSeconds) {
+        if (static_cast<int>(r.nodes.size()) >= budget || secondsSince(t0) > options_.timeBudgetSeconds) {
             r.budgetExhausted = true;
             break;
         }
@@ -600,7 +686,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         const std::size_t from = r.nodes.size();
         for (Candidate& candidate : candidates) {
             Pairs& merged = candidate.merged;
-            if (static_cast<int>(r.nodes.size()) >= options_.nodeBudget) break;
+            if (static_cast<int>(r.nodes.size()) >= budget) break;
             seen.insert({parent.turn, merged});
             CorrespondenceNode child;
             child.turn = parent.turn;
@@ -615,17 +701,15 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     // search": the level-1 median above only orders the expansion; the final D_m is the
     // median raw deformation over every deforming node of the search (roots and rigid
     // placements deform nothing and are left out), and every node is rescaled to it.
+    // With sampled descents, D_m is already the tree's (above) and stays.
     const double provisional = r.deformationNormalizer;
     raw.clear();
-    for (const CorrespondenceNode& n : r.nodes) {
-        if (n.placement || n.depth == 0) continue;
-        for (const TermValue& t : n.terms)
-            if (t.normalisedBySearchDm && !t.disabled && std::isfinite(t.value) && t.value > 0)
-                raw.push_back(t.value * provisional);
-    }
+    if (!sampledNormalizer)
+        for (const CorrespondenceNode& n : r.nodes)
+            if (!n.placement && n.depth > 0)
+                if (const double d = rawDeformation(n, provisional); d > 0) raw.push_back(d);
     if (!raw.empty()) {
-        std::nth_element(raw.begin(), raw.begin() + raw.size() / 2, raw.end());
-        r.deformationNormalizer = raw[raw.size() / 2];
+        r.deformationNormalizer = median(raw);
         for (CorrespondenceNode& n : r.nodes)
             for (TermValue& t : n.terms)
                 if (t.normalisedBySearchDm) t.value *= provisional / r.deformationNormalizer;

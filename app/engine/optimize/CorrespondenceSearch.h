@@ -84,6 +84,23 @@ struct CorrespondenceNode {
 
 struct CorrespondenceSearchOptions {
     int nodeBudget = 240;            ///< nodes evaluated (roots included)
+    /// Level 1 is always evaluated in full (every pair group under every turn: a group
+    /// without its own node can never be used), and the levels below it get at least this
+    /// many nodes, so the budget grows when level 1 alone would fill it. Real benchmark
+    /// pairs (a chair of 8 segments, a horse of 9) have ~290 groups under four turns: with
+    /// a plain budget of 240, level 1 filled it turn by turn, the last turns were never
+    /// visited and no correspondence of two pair groups was evaluated (issue 14, session 13).
+    int minDeepNodes = 80;
+    /// D_m of Eq. (3) is the median of the energies met by the paper's search, which visits
+    /// the whole pruned tree: nearly all of its nodes are deep, multi-pair ones. A budgeted
+    /// best-first search visits mostly level 1 and the cheapest deep nodes, so the median of
+    /// what it visits is far lower (0.001–0.01 on real chairs and horses, where a two-group
+    /// node deforms ~20 times more) and every real pose change looks expensive. This many
+    /// random descents from the roots (a group drawn uniformly among the feasible ones that
+    /// do not clash, down to maxDepth or the first pruned node, seeded: deterministic) sample
+    /// the tree instead; D_m is the median raw deformation of their deepest feasible nodes.
+    /// 0: the median over every node the search visits.
+    int deformationSampleDescents = 16;
     double timeBudgetSeconds = 60;   ///< stop expanding after this long
     int maxDepth = 4;                ///< pair groups in one correspondence
     /// Let the roots and rigid placements (no correspondence) win on energy alone; by
@@ -131,6 +148,10 @@ struct CorrespondenceSearchResult {
     std::vector<CorrespondenceNode> nodes;
     int best = -1;                     ///< lowest total under the search weights
     double deformationNormalizer = 1;  ///< D_m (Eq. 3)
+    /// The nodes D_m is the median of when it was sampled (the deepest feasible node of
+    /// each random descent, CorrespondenceSearchOptions::deformationSampleDescents); empty
+    /// when D_m is the median over every visited node.
+    std::vector<int> normalizerSample;
     int pruned = 0;                    ///< nodes with infinite energy (subtrees cut)
     int expanded = 0;
     bool budgetExhausted = false;      ///< stopped by the node or time budget

@@ -73,6 +73,7 @@ CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::func
     o.timeBudgetSeconds = options_.searchSeconds;
     o.maxDepth = options_.searchMaxDepth;
     o.branching = options_.searchBranching;
+    o.deformationSampleDescents = options_.searchDescents;
     o.placementsCompete = options_.placementsCompete;
     o.weights = options_.weights;
     o.excludedBaseSegments = options_.excludedBaseSegments;

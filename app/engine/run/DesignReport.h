@@ -50,6 +50,9 @@ struct SearchReport {
     int expanded = 0, pruned = 0;
     bool budgetExhausted = false;
     double seconds = 0, deformationNormalizer = 0;
+    /// Random descents whose deepest feasible nodes D_m is the median of (0: the median
+    /// over every visited node; CorrespondenceSearchOptions::deformationSampleDescents).
+    int deformationNormalizerSample = 0;
     std::vector<int> turns;
     SymmetryReport animalSymmetry, baseSymmetry;
     std::vector<SearchNodeReport> best;  ///< the lowest-energy nodes, best first

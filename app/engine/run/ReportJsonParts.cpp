@@ -116,6 +116,7 @@ json searchReportJson(const SearchReport& r) {
     j["budgetExhausted"] = r.budgetExhausted;
     j["seconds"] = r.seconds;
     j["deformationNormalizer"] = r.deformationNormalizer;
+    j["deformationNormalizerSample"] = r.deformationNormalizerSample;
     j["turns"] = r.turns;
     j["animalSymmetry"] = symmetryJson(r.animalSymmetry);
     j["baseSymmetry"] = symmetryJson(r.baseSymmetry);
@@ -133,6 +134,7 @@ SearchReport searchReportFromJson(const json& j) {
     r.budgetExhausted = j.at("budgetExhausted").get<bool>();
     r.seconds = j.at("seconds").get<double>();
     r.deformationNormalizer = j.at("deformationNormalizer").get<double>();
+    r.deformationNormalizerSample = j.value("deformationNormalizerSample", 0);  // absent before session 13
     r.turns = j.at("turns").get<std::vector<int>>();
     r.animalSymmetry = symmetryFrom(j.at("animalSymmetry"));
     r.baseSymmetry = symmetryFrom(j.at("baseSymmetry"));

@@ -44,6 +44,7 @@ SearchReport summariseSearch(const CorrespondenceSearchResult& r, const DesignPr
     s.budgetExhausted = r.budgetExhausted;
     s.seconds = r.seconds;
     s.deformationNormalizer = r.deformationNormalizer;
+    s.deformationNormalizerSample = static_cast<int>(r.normalizerSample.size());
     s.turns = r.turns;
     s.animalSymmetry = symmetryReport(r.animalSymmetry);
     s.baseSymmetry = symmetryReport(r.baseSymmetry);
