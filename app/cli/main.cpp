@@ -17,7 +17,7 @@ usage: zoomorph COMMAND [ARGS...]
 commands:
   design --base SHAPE --animal SHAPE -o RESULT.ply [--render P.png] [--report R.json] [--export-parts DIR]
          [--weights TERM=W,...] [--seed N] [--voxel SIZE] [--generations N] [--remove-base-segment ID]
-         [--start PHI.json] [--search-nodes N] [--search-seconds S] [--smooth] [--no-auto-remove] [--keep-voids]
+         [--start PHI.json] [--search-nodes N] [--search-seconds S] [--search-descents N] [--smooth] [--no-auto-remove] [--keep-voids]
          [--terms +stability] [--param TERM.NAME=VALUE] [--pose PHI.json]
          [--correspondence ANIMAL=BASE,...] [--placements-compete] [--animal-scale-range MIN,MAX]
         the main job: search, refinement, removals and volumetric merge, end to end

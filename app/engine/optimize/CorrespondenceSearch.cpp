@@ -564,34 +564,34 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
             std::vector<std::pair<std::size_t, int>> grown;  // (descent, new node)
             for (std::size_t k = 0; k < tips.size(); ++k) {
                 if (!live[k]) continue;
-                const CorrespondenceNode& tip = r.nodes[tips[k]];
+                const int turn = r.nodes[tips[k]].turn;  // copies: r.nodes grows below
+                Pairs merged = r.nodes[tips[k]].pairs;
                 std::set<int> usedA, usedB;
-                for (const auto& [a, b] : tip.pairs) usedA.insert(a), usedB.insert(b);
+                for (const auto& [a, b] : merged) usedA.insert(a), usedB.insert(b);
                 std::vector<const Pairs*> open;
-                for (const Pairs& g : groups_.at(tip.turn)) {
+                for (const Pairs& g : groups_.at(turn)) {
                     bool clash = false;
                     for (const auto& [a, b] : g) clash |= usedA.count(a) > 0 || usedB.count(b) > 0;
-                    if (!clash && feasibleGroups.count({tip.turn, g})) open.push_back(&g);
+                    if (!clash && feasibleGroups.count({turn, g})) open.push_back(&g);
                 }
                 if (open.empty()) {
                     live[k] = false;
                     continue;
                 }
-                Pairs merged = tip.pairs;
                 const Pairs& g = *open[std::uniform_int_distribution<std::size_t>(0, open.size() - 1)(rng)];
                 merged.insert(merged.end(), g.begin(), g.end());
                 std::sort(merged.begin(), merged.end());
                 // Two descents may meet the same node: the second one follows the first.
                 int existing = -1;
                 for (std::size_t i = from; i < r.nodes.size() && existing < 0; ++i)
-                    if (r.nodes[i].turn == tip.turn && r.nodes[i].pairs == merged) existing = static_cast<int>(i);
-                if (existing < 0 && !seen.insert({tip.turn, merged}).second) {
+                    if (r.nodes[i].turn == turn && r.nodes[i].pairs == merged) existing = static_cast<int>(i);
+                if (existing < 0 && !seen.insert({turn, merged}).second) {
                     live[k] = false;  // met an earlier node outside this batch (a designer's seed)
                     continue;
                 }
                 if (existing < 0) {
                     CorrespondenceNode child;
-                    child.turn = tip.turn;
+                    child.turn = turn;
                     child.parent = tips[k];
                     child.depth = depth;
                     child.pairs = std::move(merged);

@@ -31,10 +31,14 @@
 //    deformation) is pruned: its subtree is never expanded. Expansion is best-first by
 //    energy, within a node budget and a time budget; each batch of children is fitted and
 //    evaluated in parallel on the EvaluatorPool (deterministic: child i on evaluator i mod N).
+//  * Level 1 (every group under every turn) is evaluated in full; the budget holds for the
+//    levels below it, which get at least minDeepNodes nodes.
 //  * D_m of Eq. (3) is the median of the raw animal deformation energies met during the
-//    search (every node that deforms: not the roots, not the rigid placements). The
-//    median of the first level orders the expansion; at the end every node is rescaled to
-//    the median over the whole search.
+//    search: by default, the median of the first level orders the expansion and at the end
+//    every node is rescaled to the median over every node that deforms (not the roots, not
+//    the rigid placements). With deformationSampleDescents, it is estimated instead from
+//    the deepest feasible nodes of seeded random descents through the tree (the paper's
+//    search visits the whole pruned tree), fixed before the best-first expansion.
 //  * Every node keeps its per-term energies, so new weights re-select φ̂ at once
 //    (selectBestNode; Section 8, "Correspondence Search").
 //  * φ̂ is the lowest-energy node *with a correspondence* (Section 7.1: "we select the
@@ -99,8 +103,12 @@ struct CorrespondenceSearchOptions {
     /// random descents from the roots (a group drawn uniformly among the feasible ones that
     /// do not clash, down to maxDepth or the first pruned node, seeded: deterministic) sample
     /// the tree instead; D_m is the median raw deformation of their deepest feasible nodes.
-    /// 0: the median over every node the search visits.
-    int deformationSampleDescents = 16;
+    /// 0 (the default): the median over every node the search visits. Not the default because,
+    /// measured on the design-quality suite (session 13, 16 descents), the larger D_m made
+    /// bending cheap enough that the real chairs' animals stood on the seat as the chair's
+    /// back (body -> back, legs -> back posts): median coincidence 0.18 -> 0.20, but results
+    /// that stand, in one piece, 69 -> 67 of 70, and the one real animal chair was lost.
+    int deformationSampleDescents = 0;
     double timeBudgetSeconds = 60;   ///< stop expanding after this long
     int maxDepth = 4;                ///< pair groups in one correspondence
     /// Let the roots and rigid placements (no correspondence) win on energy alone; by

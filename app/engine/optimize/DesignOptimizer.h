@@ -51,7 +51,7 @@ struct OptimizerOptions {
     double searchSeconds = 60;
     int searchMaxDepth = 4;
     int searchBranching = 8;  ///< CorrespondenceSearchOptions::branching (0: every group)
-    int searchDescents = 16;  ///< CorrespondenceSearchOptions::deformationSampleDescents (0: D_m over the visited nodes)
+    int searchDescents = 0;  ///< CorrespondenceSearchOptions::deformationSampleDescents (0: D_m over the visited nodes)
     bool placementRoots = true;  ///< score the rigid placements alongside the tree
     /// CorrespondenceSearchOptions::placementsCompete: by default the placements are only
     /// the fallback when no correspondence is feasible.
