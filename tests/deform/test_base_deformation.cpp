@@ -87,15 +87,53 @@ private slots:
         QVERIFY(model.adjacencyGap(model.partTransforms(p)) < 1e-9);
     }
 
+    void groundedLegsOfOneHeightShareTheirScale() {
+        // Session 13: the benchmark chairs and tables are annotated without equal-scale
+        // constraints, so each leg had its own y scale; a shorter leg lifts its foot
+        // (adjacencyGap: infinite E_df^b beyond the tolerance) and 37–61 % of their CMA-ES
+        // candidates were infeasible. Grounded parts of one height now share the up-axis
+        // scale: the default table without its constraints has one y variable for its four
+        // legs (and still its own x and z per leg), and any value of it keeps all four down.
+        Shape table = makeDefaultShape("table");
+        table.annotations.constraints.equalScales.clear();
+        BaseDeformationModel model(table);
+        std::set<std::string> legsY;
+        int legXZ = 0;
+        for (int k = 0; k < model.parameterCount(); ++k) {
+            const std::string name = model.variableName(k);
+            if (name.find("leg-") == std::string::npos) continue;
+            if (name.find(".y") != std::string::npos) legsY.insert(name);
+            else ++legXZ;
+        }
+        QCOMPARE(static_cast<int>(legsY.size()), 1);  // one variable, named after all four
+        const std::string shared = *legsY.begin();
+        for (const char* leg : {"leg-front-left.y", "leg-front-right.y", "leg-back-left.y", "leg-back-right.y"})
+            QVERIFY2(shared.find(leg) != std::string::npos, shared.c_str());
+        QCOMPARE(legXZ, 8);
+        int k = -1;
+        for (int v = 0; v < model.parameterCount(); ++v)
+            if (model.variableName(v) == shared) k = v;
+        for (double s : {0.6, 0.8, 1.25, 1.6}) {
+            std::vector<double> p = model.restParameters();
+            p[k] = s;
+            const double gap = model.groundGap(model.partTransforms(p));
+            QVERIFY2(gap < 1e-6, qPrintable(QString("legs x%1: lift %2").arg(s).arg(gap)));  // rounding of feet a hair apart at rest
+        }
+    }
+
     void aLegLiftedOffTheGroundIsAGap() {
         // The floor counts as a part the grounded parts are attached to. The default table
         // without its equal-scale constraints (as a benchmark table annotated without them):
         // its four legs stand on the ground; one leg ×0.8 in y about its centre keeps its top
         // at the apron and lifts its foot by a fifth of its height. All four ×0.8: the table
         // is lower and stands on all four.
+        // Its legs are one height, so by default they share their y scale (below,
+        // groundedLegsOfOneHeightShareTheirScale); here each keeps its own.
         Shape table = makeDefaultShape("table");
         table.annotations.constraints.equalScales.clear();
-        BaseDeformationModel model(table);
+        BaseModelOptions independent;
+        independent.groundedPartsShareHeight = false;
+        BaseDeformationModel model(table, independent);
         std::set<std::string> grounded;
         for (int part : model.groundedParts()) {
             const std::string name = model.variableName(3 * part);  // variable k = 3·part + axis without ties

@@ -4,6 +4,7 @@
 
 #include <zoomorph/sdk/math/BaseScaleEnergy.h>
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <map>
@@ -12,6 +13,9 @@
 
 namespace zm {
 namespace {
+
+/// Grounded parts whose extents along up differ by at most this fraction are "one height".
+constexpr double kSameHeight = 0.03;
 
 struct UnionFind {
     std::vector<int> p;
@@ -22,7 +26,7 @@ struct UnionFind {
 
 }  // namespace
 
-BaseDeformationModel::BaseDeformationModel(const Shape& base) : mesh_(base.mesh) {
+BaseDeformationModel::BaseDeformationModel(const Shape& base, const BaseModelOptions& options) : mesh_(base.mesh) {
     if (!base.segmented()) throw InputError(base.name, "the base shape has no segmentation");
     segmentation_ = densify(base.faceSegments);
     const int k = segmentation_.count();
@@ -64,6 +68,22 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base) : mesh_(base.mesh)
         }
     }
 
+    // The parts on the ground: a positive scale keeps each part's lowest vertex its lowest.
+    lowestVertex_.assign(parts_.size(), -1);
+    for (int f = 0; f < mesh_.faceCount(); ++f) {
+        const int part = partOfSegment_[segmentation_.faceSegment[f]];
+        for (int c = 0; c < 3; ++c) {
+            const int v = mesh_.faces[f][c];
+            if (lowestVertex_[part] < 0 || mesh_.vertices[v][upAxis_] < mesh_.vertices[lowestVertex_[part]][upAxis_])
+                lowestVertex_[part] = v;
+        }
+    }
+    const Eigen::AlignedBox3d box = mesh_.bounds();
+    const double reach = box.min()[upAxis_] + 0.01 * box.diagonal().norm();
+    for (std::size_t p = 0; p < parts_.size(); ++p)
+        if (lowestVertex_[p] >= 0 && mesh_.vertices[lowestVertex_[p]][upAxis_] <= reach) grounded_.push_back(static_cast<int>(p));
+    if (grounded_.size() < 2) grounded_.clear();  // one part on the ground: the shift keeps it there
+
     // Scale variables: (part, axis), merged by equal-scale constraints.
     const int P = partCount();
     UnionFind vars(3 * P);
@@ -72,6 +92,20 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base) : mesh_(base.mesh)
         for (int id : e.segments)
             for (int axis : e.axes) slots.push_back(3 * partOfSegment_[dense(id, "constraints.equalScale")] + axis);
         for (std::size_t i = 1; i < slots.size(); ++i) vars.unite(slots[0], slots[i]);
+    }
+    // Grounded parts of one height share their up-axis scale (Section 6.2: "ensuring that
+    // the legs of a chair have equal length"), whether or not the annotations say so: a
+    // shorter leg lifts its foot off the floor (adjacencyGap), so with independent leg
+    // scales most refinement candidates of a base annotated without the constraint (the
+    // benchmark chairs and tables: 37–61 % of CMA-ES candidates infeasible, no progress)
+    // were infinite.
+    if (options.groundedPartsShareHeight) {
+        std::vector<std::pair<double, int>> heights;  // (extent along up, part)
+        for (int p : grounded_) heights.push_back({boxes[p].sizes()[upAxis_], p});
+        std::sort(heights.begin(), heights.end());
+        for (std::size_t i = 1; i < heights.size(); ++i)
+            if (heights[i].first - heights[i - 1].first <= kSameHeight * heights[i].first)
+                vars.unite(3 * heights[i - 1].second + upAxis_, 3 * heights[i].second + upAxis_);
     }
     variableOf_.assign(3 * P, -1);
     std::vector<int> varOfRoot(3 * P, -1);
@@ -137,21 +171,6 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base) : mesh_(base.mesh)
         std::set<int> distinct(vertices.begin(), vertices.end());
         for (int v : distinct) sharedSamples_.push_back({v, key.first, key.second});
     }
-    // The parts on the ground: a positive scale keeps each part's lowest vertex its lowest.
-    lowestVertex_.assign(parts_.size(), -1);
-    for (int f = 0; f < mesh_.faceCount(); ++f) {
-        const int part = partOfSegment_[segmentation_.faceSegment[f]];
-        for (int c = 0; c < 3; ++c) {
-            const int v = mesh_.faces[f][c];
-            if (lowestVertex_[part] < 0 || mesh_.vertices[v][upAxis_] < mesh_.vertices[lowestVertex_[part]][upAxis_])
-                lowestVertex_[part] = v;
-        }
-    }
-    const Eigen::AlignedBox3d box = mesh_.bounds();
-    const double reach = box.min()[upAxis_] + 0.01 * box.diagonal().norm();
-    for (std::size_t p = 0; p < parts_.size(); ++p)
-        if (lowestVertex_[p] >= 0 && mesh_.vertices[lowestVertex_[p]][upAxis_] <= reach) grounded_.push_back(static_cast<int>(p));
-    if (grounded_.size() < 2) grounded_.clear();  // one part on the ground: the shift keeps it there
     // Measured from where they stood: legs whose feet differ by a tessellation step at rest
     // are not lifted.
     restLifts_ = groundLifts(std::vector<PartTransform>(parts_.size()));

@@ -20,7 +20,8 @@
 //    legs, a lamp's foot, a tricycle's wheels) is attached to it, and adjacencyGap /
 //    adjacencyMismatch include how far the scales lift it off the ground — a table whose
 //    one leg the fit shortened stands on three and tips (the shift above grounds the
-//    lowest point only).
+//    lowest point only). Grounded parts of one height share their up-axis scale
+//    (BaseModelOptions), so scaling them never lifts one of them alone.
 #include "deform/SegmentAdjacency.h"
 #include "shape/Shape.h"
 
@@ -40,11 +41,17 @@ struct PartTransform {
     Vec3 apply(const Vec3& p) const { return scale.cwiseProduct(p - origin) + origin + translation; }
 };
 
+struct BaseModelOptions {
+    /// Grounded parts of one height (within 3 %) share their up-axis scale variable, as if
+    /// the annotations tied them (the legs of a chair keep equal lengths and stay on the floor).
+    bool groundedPartsShareHeight = true;
+};
+
 class BaseDeformationModel {
 public:
     /// Precondition: the shape is segmented. Throws InputError (naming the shape) when a
     /// constraint names a segment that has no faces.
-    explicit BaseDeformationModel(const Shape& base);
+    explicit BaseDeformationModel(const Shape& base, const BaseModelOptions& options = {});
     ~BaseDeformationModel();
     BaseDeformationModel(const BaseDeformationModel&) = delete;
     BaseDeformationModel& operator=(const BaseDeformationModel&) = delete;
