@@ -110,6 +110,15 @@ private slots:
         for (const char* leg : {"leg-front-left.y", "leg-front-right.y", "leg-back-left.y", "leg-back-right.y"})
             QVERIFY2(shared.find(leg) != std::string::npos, shared.c_str());
         QCOMPARE(legXZ, 8);
+        // A proxy's model takes these ties instead of deriving its own (DesignProblem):
+        // the same variables, whatever the proxy's tessellation does to the feet.
+        QCOMPARE(static_cast<int>(model.derivedEqualScales().size()), 3);
+        BaseModelOptions given;
+        given.groundedPartsShareHeight = false;
+        given.extraEqualScales = model.derivedEqualScales();
+        const BaseDeformationModel same(table, given);
+        QCOMPARE(same.parameterCount(), model.parameterCount());
+        for (int v = 0; v < model.parameterCount(); ++v) QCOMPARE(same.variableName(v), model.variableName(v));
         int k = -1;
         for (int v = 0; v < model.parameterCount(); ++v)
             if (model.variableName(v) == shared) k = v;

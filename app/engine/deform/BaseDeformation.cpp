@@ -87,7 +87,9 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base, const BaseModelOpt
     // Scale variables: (part, axis), merged by equal-scale constraints.
     const int P = partCount();
     UnionFind vars(3 * P);
-    for (const auto& e : base.annotations.constraints.equalScales) {
+    std::vector<EqualScaleConstraint> equalScales = base.annotations.constraints.equalScales;
+    equalScales.insert(equalScales.end(), options.extraEqualScales.begin(), options.extraEqualScales.end());
+    for (const auto& e : equalScales) {
         std::vector<int> slots;
         for (int id : e.segments)
             for (int axis : e.axes) slots.push_back(3 * partOfSegment_[dense(id, "constraints.equalScale")] + axis);
@@ -104,8 +106,12 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base, const BaseModelOpt
         for (int p : grounded_) heights.push_back({boxes[p].sizes()[upAxis_], p});
         std::sort(heights.begin(), heights.end());
         for (std::size_t i = 1; i < heights.size(); ++i)
-            if (heights[i].first - heights[i - 1].first <= kSameHeight * heights[i].first)
+            if (heights[i].first - heights[i - 1].first <= kSameHeight * heights[i].first) {
                 vars.unite(3 * heights[i - 1].second + upAxis_, 3 * heights[i].second + upAxis_);
+                derivedEqualScales_.push_back({{segmentation_.ids[parts_[heights[i - 1].second].segments.front()],
+                                                segmentation_.ids[parts_[heights[i].second].segments.front()]},
+                                               {upAxis_}});
+            }
     }
     variableOf_.assign(3 * P, -1);
     std::vector<int> varOfRoot(3 * P, -1);

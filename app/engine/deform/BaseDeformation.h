@@ -45,6 +45,10 @@ struct BaseModelOptions {
     /// Grounded parts of one height (within 3 %) share their up-axis scale variable, as if
     /// the annotations tied them (the legs of a chair keep equal lengths and stay on the floor).
     bool groundedPartsShareHeight = true;
+    /// Further equal-scale constraints, as if in the annotations: a proxy's model takes the
+    /// ties its full-resolution model derived (derivedEqualScales), so both have the same
+    /// variables whatever the proxy's tessellation does to heights and feet.
+    std::vector<EqualScaleConstraint> extraEqualScales;
 };
 
 class BaseDeformationModel {
@@ -89,6 +93,9 @@ public:
     double groundGap(const std::vector<PartTransform>& transforms) const;
     /// The parts that stand on the ground at rest.
     std::vector<int> groundedParts() const;
+    /// The up-axis ties of grounded parts of one height (BaseModelOptions), as equal-scale
+    /// constraints on segment ids; empty without groundedPartsShareHeight.
+    const std::vector<EqualScaleConstraint>& derivedEqualScales() const { return derivedEqualScales_; }
     /// The same mismatch as vectors, T_P(v) − T_Q(v), at a few shared vertices of every pair
     /// of adjacent parts (the extremes of their shared vertices along each axis: where a
     /// seam's ends part first), for fits that keep the parts attached (BaseFit.h); then, for
@@ -124,6 +131,7 @@ private:
     std::vector<int> lowestVertex_;            // per part, its lowest vertex along up (kept by its own transform)
     std::vector<int> grounded_;                // parts standing on the ground at rest (two or more, or none)
     std::vector<double> restLifts_;            // their groundLifts at rest (subtracted)
+    std::vector<EqualScaleConstraint> derivedEqualScales_;
     int upAxis_ = 1;
     std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver_;
 };

@@ -40,8 +40,11 @@ DesignProblem::DesignProblem(const Shape& base, const Shape& animal, const Probl
 
     baseProxy_ = makeProxyShape(base_, options_.baseProxyFaces, nullptr);
     animalProxy_ = makeProxyShape(animal_, options_.animalProxyFaces, &proxyWeights_);
-    baseModel_ = std::make_unique<BaseDeformationModel>(*baseProxy_);
     fullBaseModel_ = std::make_unique<BaseDeformationModel>(base_);
+    BaseModelOptions proxyModel;  // the full model's grounded ties, not the proxy's own
+    proxyModel.groundedPartsShareHeight = false;
+    proxyModel.extraEqualScales = fullBaseModel_->derivedEqualScales();
+    baseModel_ = std::make_unique<BaseDeformationModel>(*baseProxy_, proxyModel);
     baseLabels_ = faceLabels(*baseProxy_);
     if (baseModel_->parameterCount() != fullBaseModel_->parameterCount())
         throw InputError(base_.name, "the proxy lost a segment (a segment is too small for the proxy size; raise the proxy face count)");
