@@ -84,7 +84,9 @@ private slots:
                           "--search-nodes", "80"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const QJsonObject search = readJson(at("search.json"))["search"].toObject();
-        QVERIFY(search["nodes"].toInt() <= 80);
+        // The budget asked for, or level 1 in full plus the deeper levels' 80 when larger.
+        QVERIFY(search["budget"].toInt() >= 80);
+        QVERIFY(search["nodes"].toInt() <= search["budget"].toInt());
         QVERIFY(!search["best"].toArray().isEmpty());
         // `energy --config` evaluates the searched configuration as the search did: with the
         // search's D_m (Eq. 3), so its total is the best node's.

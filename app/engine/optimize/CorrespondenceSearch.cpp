@@ -519,6 +519,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
                                      " pairs segments across the mirror plane under every turn (or names an excluded base segment)");
     }
     budget = std::max(options_.nodeBudget, static_cast<int>(r.nodes.size()) + options_.minDeepNodes);
+    r.budget = budget;
     pool_.setDeformationNormalizer(1.0);
     evaluateNodes(0);
 

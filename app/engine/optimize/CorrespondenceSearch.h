@@ -161,6 +161,7 @@ struct CorrespondenceSearchResult {
     /// when D_m is the median over every visited node.
     std::vector<int> normalizerSample;
     int pruned = 0;                    ///< nodes with infinite energy (subtrees cut)
+    int budget = 0;                    ///< the node budget held: nodeBudget, or level 1 + minDeepNodes when larger
     int expanded = 0;
     bool budgetExhausted = false;      ///< stopped by the node or time budget
     double seconds = 0;

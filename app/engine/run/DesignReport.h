@@ -48,6 +48,7 @@ struct SearchReport {
     std::string method;
     std::size_t nodes = 0;
     int expanded = 0, pruned = 0;
+    int budget = 0;  ///< the node budget held (the requested one, or level 1 + the deep nodes when larger)
     bool budgetExhausted = false;
     double seconds = 0, deformationNormalizer = 0;
     /// Random descents whose deepest feasible nodes D_m is the median of (0: the median

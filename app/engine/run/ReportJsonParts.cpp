@@ -113,6 +113,7 @@ json searchReportJson(const SearchReport& r) {
     j["nodes"] = r.nodes;
     j["expanded"] = r.expanded;
     j["pruned"] = r.pruned;
+    j["budget"] = r.budget;
     j["budgetExhausted"] = r.budgetExhausted;
     j["seconds"] = r.seconds;
     j["deformationNormalizer"] = r.deformationNormalizer;
@@ -132,6 +133,7 @@ SearchReport searchReportFromJson(const json& j) {
     r.expanded = j.at("expanded").get<int>();
     r.pruned = j.at("pruned").get<int>();
     r.budgetExhausted = j.at("budgetExhausted").get<bool>();
+    r.budget = j.value("budget", 0);  // absent before session 13
     r.seconds = j.at("seconds").get<double>();
     r.deformationNormalizer = j.at("deformationNormalizer").get<double>();
     r.deformationNormalizerSample = j.value("deformationNormalizerSample", 0);  // absent before session 13

@@ -42,6 +42,7 @@ SearchReport summariseSearch(const CorrespondenceSearchResult& r, const DesignPr
     s.expanded = r.expanded;
     s.pruned = r.pruned;
     s.budgetExhausted = r.budgetExhausted;
+    s.budget = r.budget;
     s.seconds = r.seconds;
     s.deformationNormalizer = r.deformationNormalizer;
     s.deformationNormalizerSample = static_cast<int>(r.normalizerSample.size());
