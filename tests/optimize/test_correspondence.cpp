@@ -30,6 +30,18 @@ int segmentByName(const Shape& s, const std::string& name) {
     return -1;
 }
 
+/// A node's E_df^a (after D_m); -1 when it has none (roots, unevaluated nodes).
+double animalDeformation(const CorrespondenceNode& n) {
+    for (const TermValue& t : n.terms)
+        if (t.id == "animal-deformation") return t.value;
+    return -1.0;
+}
+
+double medianOf(std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+
 /// The animal turned into a base shape: same mesh and segments, every segment free.
 Shape asBase(Shape s) {
     s.annotations.role = ShapeRole::Base;
@@ -469,12 +481,11 @@ private slots:
         for (const CorrespondenceNode& n : r.nodes) {
             if (n.placement || n.depth == 0) continue;
             deeper += n.depth >= 2;
-            for (const TermValue& t : n.terms)
-                if (t.id == "animal-deformation" && std::isfinite(t.value) && t.value > 0) values.push_back(t.value);
+            if (const double d = animalDeformation(n); std::isfinite(d) && d > 0) values.push_back(d);
         }
         QVERIFY(deeper > 0);  // the median is over more than the first level
-        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-        QVERIFY2(std::abs(values[values.size() / 2] - 1.0) < 1e-9, qPrintable(QString::number(values[values.size() / 2])));
+        const double median = medianOf(values);
+        QVERIFY2(std::abs(median - 1.0) < 1e-9, qPrintable(QString::number(median)));
         QVERIFY(r.deformationNormalizer > 0);
     }
 
@@ -494,25 +505,16 @@ private slots:
         const CorrespondenceSearchResult r = CorrespondenceSearch(problem, pool, o).run();
         QVERIFY(!r.normalizerSample.empty());
         QVERIFY(static_cast<int>(r.normalizerSample.size()) <= o.deformationSampleDescents);
-        auto deformation = [](const CorrespondenceNode& n) {
-            for (const TermValue& t : n.terms)
-                if (t.id == "animal-deformation") return t.value;
-            return -1.0;
-        };
-        auto median = [](std::vector<double> v) {
-            std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-            return v[v.size() / 2];
-        };
         std::vector<double> sample, levelOne;
         int deep = 0;
         for (int i : r.normalizerSample) {
-            sample.push_back(deformation(r.nodes[i]));
+            sample.push_back(animalDeformation(r.nodes[i]));
             deep += r.nodes[i].depth >= 2;
             QVERIFY(r.nodes[i].feasible());
         }
         for (const CorrespondenceNode& n : r.nodes)
-            if (n.depth == 1 && !n.placement && n.feasible() && deformation(n) > 0) levelOne.push_back(deformation(n));
-        const double sampled = median(sample), first = median(levelOne);
+            if (n.depth == 1 && !n.placement && n.feasible() && animalDeformation(n) > 0) levelOne.push_back(animalDeformation(n));
+        const double sampled = medianOf(sample), first = medianOf(levelOne);
         qInfo("D_m %.4g; sample of %zu (%d below level 1): median E_df^a %.6f; level-1 median E_df^a %.4f",
               r.deformationNormalizer, sample.size(), deep, sampled, first);
         QVERIFY2(std::abs(sampled - 1.0) < 1e-9, qPrintable(QString::number(sampled)));
