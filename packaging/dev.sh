@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The developer workflow in one place. The README's two commands are:
-#   bash packaging/dev.sh demo   — set up, build, run the main job on the default library
+#   bash packaging/dev.sh demo   — set up, build the CLI and plugins only, run the main job on
+#                                  the default library; says how long each step took
 #   bash packaging/dev.sh test   — set up, build, run the whole test suite
 # Other verbs: setup, build; sanitize (ASan+UBSan build of the parsing layers and their
 # tests, packaging/sanitize.sh); fuzz [run|regress|build] [target...] (libFuzzer targets,
@@ -29,6 +30,22 @@ configure() {
 build() {
   configure
   cmake --build "$BUILD" -j "$JOBS"
+}
+
+# `timed LABEL command...`: runs the command and says how long it took (issue 18: the demo
+# reports each step's time).
+timed() {
+  local label=$1; shift
+  local start=$SECONDS
+  "$@"
+  echo "demo: $label took $((SECONDS - start)) s"
+}
+
+build_demo() {
+  # Only what the demo runs: the `zoomorph` CLI and the plugins it loads (its dependency
+  # zm_plugins). The tests, the studio and the fuzz targets are built by `test`.
+  configure
+  cmake --build "$BUILD" --target zoomorph -j "$JOBS"
 }
 
 quality() {
@@ -62,7 +79,7 @@ case "${1:-}" in
   setup) setup ;;
   build) setup && build ;;
   test)  setup && build && run_tests ;;
-  demo)  setup && build && demo ;;
+  demo)  timed setup setup && timed configure+build build_demo && timed design demo ;;
   # CI, after test: the .deb and .tar.gz from $BUILD, installed into a scratch root and
   # checked (packaging/package-test.sh, docs/packaging.md)
   package-test) setup && build && bash "$ROOT/packaging/package-test.sh" "$BUILD" ;;
