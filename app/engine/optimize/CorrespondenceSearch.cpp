@@ -111,7 +111,8 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
         turns_.push_back(turn);
     }
 
-    const ZoneField restZones(base.mesh, problem.baseProxyLabels());
+    ZoneField restZones(base.mesh, problem.baseProxyLabels());
+    restZones.setGround(problem.up());
     // Pair groups per turn (see the header).
     for (int turn : turns_) {
         std::vector<Pairs>& groups = groups_[turn];

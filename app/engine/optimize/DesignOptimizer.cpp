@@ -142,33 +142,45 @@ Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResul
         return c;
     };
     const int dimension = nHandles + nScales + 1;
-    CmaEs cma(Eigen::VectorXd::Zero(dimension), 1.0, options_.seed);
+    double sigma0 = 1.0;  // in units of each variable's step
+    auto cma = std::make_unique<CmaEs>(Eigen::VectorXd::Zero(dimension), sigma0, options_.seed);
+    int runStart = 0;  // the generation the current CMA-ES run began at
+    result.restarts = 0;
     double startEnergy = pool_.evaluate({start}, options_.weights)[0];
     Eigen::VectorXd bestX = Eigen::VectorXd::Zero(dimension);
     double bestEnergy = startEnergy;
     result.history.clear();
     for (int g = 0; g < options_.maxGenerations; ++g) {
         checkCancel(cancel);
-        const auto& xs = cma.ask();
+        const auto& xs = cma->ask();
         std::vector<Configuration> configs;
         configs.reserve(xs.size());
         for (const auto& x : xs) configs.push_back(toConfiguration(x));
         const std::vector<double> f = pool_.evaluate(configs, options_.weights);
         result.evaluations += static_cast<int>(f.size());
         for (double e : f) result.infeasibleEvaluations += !std::isfinite(e);
-        cma.tell(f);
-        if (cma.bestFitness() < bestEnergy) {
-            bestEnergy = cma.bestFitness();
-            bestX = cma.best();
+        cma->tell(f);
+        if (cma->bestFitness() < bestEnergy) {
+            bestEnergy = cma->bestFitness();
+            bestX = cma->best();
         }
         result.history.push_back(bestEnergy);
         result.generations = g + 1;
         if (progress) progress({"refine", g + 1, options_.maxGenerations, bestEnergy});
         // Section 7.2: stop when the energy has not decreased by more than 10% over the
         // last 25 iterations (relative to its magnitude; energies can be negative).
-        if (g >= options_.stallWindow) {
+        if (g - runStart >= options_.stallWindow) {
             const double then = result.history[g - options_.stallWindow];
-            if (then - bestEnergy <= options_.stallFraction * std::max(std::abs(then), 1e-9)) break;
+            if (then - bestEnergy > options_.stallFraction * std::max(std::abs(then), 1e-9)) continue;
+            if (!(bestEnergy < startEnergy) && result.restarts < options_.refineRestarts) {
+                // Not one candidate beat the start: smaller steps from the start (header).
+                sigma0 *= options_.restartStepFactor;
+                cma = std::make_unique<CmaEs>(Eigen::VectorXd::Zero(dimension), sigma0,
+                                              options_.seed + static_cast<std::uint64_t>(++result.restarts));
+                runStart = g + 1;
+                continue;
+            }
+            break;
         }
     }
     return bestEnergy < startEnergy ? toConfiguration(bestX) : start;  // never worse than the start

@@ -29,6 +29,14 @@ struct OptimizerOptions {
     int maxGenerations = 150;
     int stallWindow = 25;
     double stallFraction = 0.10;
+    /// When a stall window ends without a single candidate better than the start, the steps
+    /// were too large for this start (a search node at a tiny D_m, where every handle move
+    /// costs more deformation than it gains elsewhere): CMA-ES starts again from the start
+    /// with its step times restartStepFactor, at most refineRestarts times, within
+    /// maxGenerations in all. Measured in session 14: 8 of the suite's 70 refinements had
+    /// ended at 0.0 % after 26 generations.
+    int refineRestarts = 2;
+    double restartStepFactor = 0.25;
     double initialStep = 0.005;  ///< CMA-ES step of a handle offset, as a fraction of the base diagonal
     /// A skeleton handle's step is at most this fraction of its shortest bone in the start
     /// pose: with one step for all handles, an octopus's short tentacle bones (2–5 % of the
@@ -88,6 +96,7 @@ struct OptimizerResult {
     EnergyBreakdown searchedEnergy, refinedEnergy;
     int placementsTried = 0, generations = 0, evaluations = 0;
     int infeasibleEvaluations = 0;  ///< refinement candidates with C(φ_a) = ∞ (Eq. 3)
+    int restarts = 0;               ///< refinement restarts at a smaller step (refineRestarts)
     double searchSeconds = 0, refineSeconds = 0;
     std::vector<double> history;  ///< best energy per generation
 };

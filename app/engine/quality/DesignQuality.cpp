@@ -141,7 +141,8 @@ DesignQuality measureDesignQuality(const TriangleMesh& result, const QualityInpu
     DesignQuality q;
     q.voxelSize = h;
     const MeshQuery resultQuery(result);
-    const ZoneField zones(in.base, in.baseFaceLabels);
+    ZoneField zones(in.base, in.baseFaceLabels);
+    zones.setGround(in.up.vector());  // below the floor is restricted, as in the energy and the merge
     const SignedDistanceField& baseField = zones.distanceField();
     std::vector<std::unique_ptr<SignedDistanceField>> animalFields;
     for (const TriangleMesh& a : in.animals) animalFields.push_back(std::make_unique<SignedDistanceField>(a));

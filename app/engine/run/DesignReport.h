@@ -68,6 +68,7 @@ struct AnimalDesignReport {
     std::map<int, Vec3> pins;                   ///< pose constraints held for this animal
     int generations = 0, evaluations = 0;
     int infeasibleEvaluations = 0;              ///< of those, candidates with C(φ_a) = ∞
+    int restarts = 0;                           ///< CMA-ES restarts at a smaller step (OptimizerOptions::refineRestarts)
     std::vector<double> history;                ///< best energy per refinement generation
     double searchSeconds = 0, refineSeconds = 0;
 };

@@ -46,13 +46,14 @@ std::vector<TermSetting> termsFrom(const json& j) {
 
 json refinementJson(const AnimalDesignReport& a) {
     return {{"generations", a.generations}, {"evaluations", a.evaluations},
-            {"infeasibleEvaluations", a.infeasibleEvaluations}, {"history", a.history}};
+            {"infeasibleEvaluations", a.infeasibleEvaluations}, {"restarts", a.restarts}, {"history", a.history}};
 }
 
 void refinementFrom(const json& j, AnimalDesignReport& a) {
     a.generations = j.at("generations").get<int>();
     a.evaluations = j.at("evaluations").get<int>();
     a.infeasibleEvaluations = j.value("infeasibleEvaluations", 0);  // absent in reports before session 8
+    a.restarts = j.value("restarts", 0);                            // absent before session 14
     a.history.clear();
     for (const json& e : j.at("history"))  // an infinite best energy is written as null
         a.history.push_back(e.is_null() ? std::numeric_limits<double>::infinity() : e.get<double>());

@@ -59,6 +59,7 @@ AnimalDesignReport animalReport(const DesignAnimal& a, const DesignProblem& prob
     out.generations = r.generations;
     out.evaluations = r.evaluations;
     out.infeasibleEvaluations = r.infeasibleEvaluations;
+    out.restarts = r.restarts;
     out.history = r.history;
     out.searchSeconds = r.searchSeconds;
     out.refineSeconds = r.refineSeconds;

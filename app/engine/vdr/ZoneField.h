@@ -14,6 +14,15 @@
 // decided differently from the full mesh: the energy saw a bird's head above a table top as
 // free (and visible) while the merge of the full mesh carved it away.
 //
+// The ground (an extension of Eq. 1; the paper leaves it implicit): with setGround(up), the
+// design stands on the plane through the deformed base's lowest point along `up`, and
+// everything below that plane is restricted -- nothing of a design can stand in the floor.
+// Those points get the zone kGroundZone (-2): restricted, like -1, for every term that tests
+// the sign; the gash term counts only -1, because a cut on the floor is the design's sole,
+// not a visible gash. Without it an animal pushed through the floor was "free" under a table
+// top, the energy stood the design on its buried feet, and the merge kept a stub of it that
+// the design then rocked on (table-147 + teddy-165, session 14).
+//
 // Preconditions: one label per base face, each beta > 0 or +inf (not NaN), otherwise
 // UsageError; the base mesh as SignedDistanceField.h requires (non-empty, indices in
 // range, finite, outward). Thread safety: const queries are concurrent;
@@ -39,6 +48,9 @@ struct ZoneQueryResult {
     void resize(std::size_t n);
 };
 
+/// The zone of a point below the ground plane (setGround): restricted.
+inline constexpr int kGroundZone = -2;
+
 struct ZoneSample {
     int zone = 1;
     DistanceSample distance;
@@ -51,8 +63,17 @@ public:
     /// Labels from the shape's segments and per-face overrides (Shape::faceLabel).
     explicit ZoneField(const Shape& base, const SignedDistanceOptions& options = {});
 
-    /// New positions of the base vertices (same faces): refit.
+    /// New positions of the base vertices (same faces): refit (and move the ground with
+    /// the base's lowest point).
     void updateVertices(const std::vector<Vec3>& vertices);
+    /// Make the half-space below the base's lowest point along `up` (unit) restricted
+    /// (kGroundZone), from a hair (1e-4 of the base's diagonal) below that point.
+    void setGround(const Vec3& up);
+    bool hasGround() const { return hasGround_; }
+    /// Whether p is below the ground (then zone(p) is kGroundZone), without a distance query.
+    bool belowGround(const Vec3& p) const { return hasGround_ && up_.dot(p) < groundLevel_ - groundTolerance_; }
+    /// The ground plane's height along the up vector (valid when hasGround()).
+    double groundLevel() const { return groundLevel_; }
 
     int zone(const Vec3& p) const { return query(p).zone; }
     ZoneSample query(const Vec3& p, int hintFace = -1) const;
@@ -66,12 +87,16 @@ public:
 
 private:
     int labelledFace(const DistanceSample& d) const;
+    void placeGround(const std::vector<Vec3>& vertices);
 
     SignedDistanceField field_;
     std::vector<VdrLabel> labels_;
     // Faces around each vertex (CSR), and whether they carry different labels.
     std::vector<int> vertexFaceStart_, vertexFaces_;
     std::vector<std::uint8_t> labelBorderVertex_;
+    bool hasGround_ = false;
+    Vec3 up_ = Vec3::Zero();
+    double groundLevel_ = 0, groundTolerance_ = 0;
 };
 
 }  // namespace zm
