@@ -11,7 +11,9 @@ std::vector<char> gashVertices(sdk::EvaluationContext& context) {
         if (zones[m] != 1 || inside[m]) continue;  // m: free and outside the base
         for (int k = adj.offsets[m]; k < adj.offsets[m + 1]; ++k) {
             const int n = adj.indices[k];
-            if (zones[n] == -1 && !inside[n]) {  // n: restricted and outside
+            // n: restricted and outside -- below the ground too (zone -2, SDK 1.7): an animal
+            // cut off at the floor looks truncated, its feet sunk into the floor.
+            if (zones[n] < 0 && !inside[n]) {
                 gash[m] = 1;
                 break;
             }

@@ -18,10 +18,13 @@
 // design stands on the plane through the deformed base's lowest point along `up`, and
 // everything below that plane is restricted -- nothing of a design can stand in the floor.
 // Those points get the zone kGroundZone (-2): restricted, like -1, for every term that tests
-// the sign; the gash term counts only -1, because a cut on the floor is the design's sole,
-// not a visible gash. Without it an animal pushed through the floor was "free" under a table
-// top, the energy stood the design on its buried feet, and the merge kept a stub of it that
-// the design then rocked on (table-147 + teddy-165, session 14).
+// the sign (the gash term too: an animal cut off at the floor looks truncated, its feet sunk
+// in the floor; a version that did not count that cut let the search sink animals into the
+// floor on 39 of the 70 suite pairs, session 14). The merge tells the two apart: the cut on
+// the floor is the design's sole, so removing a base leg never "reveals" it. Without the
+// ground an animal pushed through the floor was "free" under a table top, the energy stood
+// the design on its buried feet, and the merge kept a stub of it that the design then rocked
+// on (table-147 + teddy-165, session 14).
 //
 // Preconditions: one label per base face, each beta > 0 or +inf (not NaN), otherwise
 // UsageError; the base mesh as SignedDistanceField.h requires (non-empty, indices in
