@@ -95,6 +95,45 @@ private slots:
         QVERIFY(unbounded > 2 * bounded + 0.1);
     }
 
+    void restartsWhenTheFirstWindowStalls() {
+        // A stall fraction no run can meet (1000 % in 3 generations) makes every CMA-ES run
+        // stall in its first window: the refinement restarts at a quarter step from the best
+        // point so far, refineRestarts times, and then stops; it never ends above its start.
+        // Before session 14 it stopped after the first window.
+        struct Run {
+            OptimizerResult result;
+            double startEnergy, refinedEnergy;
+        };
+        auto refineWith = [&](int restarts) {
+            OptimizerOptions o;
+            o.stallWindow = 3;
+            o.stallFraction = 10.0;
+            o.maxGenerations = 40;
+            o.refineRestarts = restarts;
+            DesignOptimizer optimizer(*problem_, host_, o);
+            const Configuration start = optimizer.pool()[0].restConfiguration();
+            OptimizerResult r;
+            const Configuration refined = optimizer.refine(start, r, {}, nullptr);
+            const double e0 = optimizer.pool()[0].evaluate(start, o.weights).total;
+            const double e1 = optimizer.pool()[0].evaluate(refined, o.weights).total;
+            return Run{r, e0, e1};
+        };
+        const Run a = refineWith(0), b = refineWith(2);
+        for (const Run& run : {a, b})
+            QVERIFY2(run.refinedEnergy <= run.startEnergy + 1e-12,
+                     qPrintable(QString("%1 > %2").arg(run.refinedEnergy).arg(run.startEnergy)));
+        const OptimizerResult& none = a.result;
+        const OptimizerResult& two = b.result;
+        QCOMPARE(none.restarts, 0);
+        QCOMPARE(none.generations, 4);  // generations 0..3: the first window
+        QCOMPARE(two.restarts, 2);
+        QCOMPARE(two.generations, 12);  // three runs of one window each
+        QCOMPARE(int(two.history.size()), 12);
+        for (std::size_t g = 1; g < two.history.size(); ++g) QVERIFY(two.history[g] <= two.history[g - 1]);
+        // The first run is the same in both (same seed, same steps).
+        for (int g = 0; g < 4; ++g) QCOMPARE(two.history[g], none.history[g]);
+    }
+
     void fixedSeedReproduces() {
         const OptimizerResult a = runOnce(9), b = runOnce(9);
         QCOMPARE(a.refined.animalHandles.size(), b.refined.animalHandles.size());

@@ -172,11 +172,10 @@ Configuration DesignOptimizer::refine(const Configuration& start, OptimizerResul
         if (g - runStart >= options_.stallWindow) {
             const double then = result.history[g - options_.stallWindow];
             if (then - bestEnergy > options_.stallFraction * std::max(std::abs(then), 1e-9)) continue;
-            if (!(bestEnergy < startEnergy) && result.restarts < options_.refineRestarts) {
-                // Not one candidate beat the start: smaller steps from the start (header).
+            if (g - runStart == options_.stallWindow && result.restarts < options_.refineRestarts) {
+                // This run stalled in its first window: smaller steps from the best (header).
                 sigma0 *= options_.restartStepFactor;
-                cma = std::make_unique<CmaEs>(Eigen::VectorXd::Zero(dimension), sigma0,
-                                              options_.seed + static_cast<std::uint64_t>(++result.restarts));
+                cma = std::make_unique<CmaEs>(bestX, sigma0, options_.seed + static_cast<std::uint64_t>(++result.restarts));
                 runStart = g + 1;
                 continue;
             }

@@ -29,12 +29,13 @@ struct OptimizerOptions {
     int maxGenerations = 150;
     int stallWindow = 25;
     double stallFraction = 0.10;
-    /// When a stall window ends without a single candidate better than the start, the steps
-    /// were too large for this start (a search node at a tiny D_m, where every handle move
-    /// costs more deformation than it gains elsewhere): CMA-ES starts again from the start
-    /// with its step times restartStepFactor, at most refineRestarts times, within
-    /// maxGenerations in all. Measured in session 14: 8 of the suite's 70 refinements had
-    /// ended at 0.0 % after 26 generations.
+    /// When a CMA-ES run stalls in its very first window (not 10 % better after stallWindow
+    /// generations), its steps were too large for this start (a search node at a tiny D_m,
+    /// where every handle move costs more deformation than it gains elsewhere): CMA-ES starts
+    /// again from the best point so far with its step times restartStepFactor, at most
+    /// refineRestarts times, within maxGenerations in all. A run that made progress and then
+    /// stalled has converged, and ends the refinement. Measured in session 14: 20 of the
+    /// suite's 70 refinements stopped after their first window, 8 of them at 0.0 %.
     int refineRestarts = 2;
     double restartStepFactor = 0.25;
     double initialStep = 0.005;  ///< CMA-ES step of a handle offset, as a fraction of the base diagonal
