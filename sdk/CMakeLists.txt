@@ -32,7 +32,7 @@ function(zm_add_plugin name)
   install(TARGETS ${name} LIBRARY DESTINATION lib/zoomorph/plugins)
   install(FILES "${ZM_PLUGIN_OUTPUT_DIR}/${name}.zmplugin.json" DESTINATION lib/zoomorph/plugins)
 endfunction()
-set(ZM_SDK_VERSION "1.7" CACHE INTERNAL "")
+set(ZM_SDK_VERSION "1.6" CACHE INTERNAL "")
 
 install(DIRECTORY include/ DESTINATION include COMPONENT sdk)
 

@@ -45,8 +45,7 @@ int runZone(const Args& args) {
     std::unique_ptr<Shape> proxy;
     if (p.has("proxy-faces"))
         proxy = makeProxyShape(loaded.shape, static_cast<int>(p.number("proxy-faces", 4000, 4, 1e7)), nullptr);
-    ZoneField field(proxy ? *proxy : loaded.shape);
-    field.setGround(loaded.shape.annotations.up.vector());  // as a design sees it: the floor is restricted
+    const ZoneField field(proxy ? *proxy : loaded.shape);
     ZoneQueryResult result;
     field.evaluate(points, result);
 
@@ -55,7 +54,6 @@ int runZone(const Args& args) {
         for (std::size_t i = 0; i < result.size(); ++i)
             j.push_back({{"zone", static_cast<int>(result.zone[i])},
                          {"inside", result.inside[i] != 0},
-                         {"belowGround", result.zone[i] == kGroundZone},
                          {"distance", result.distance[i]},
                          {"face", result.face[i]},
                          {"faceLabel", describeLabel(field.labels()[static_cast<std::size_t>(result.face[i])])}});

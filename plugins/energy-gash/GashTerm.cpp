@@ -11,9 +11,7 @@ std::vector<char> gashVertices(sdk::EvaluationContext& context) {
         if (zones[m] != 1 || inside[m]) continue;  // m: free and outside the base
         for (int k = adj.offsets[m]; k < adj.offsets[m + 1]; ++k) {
             const int n = adj.indices[k];
-            // n: restricted and outside -- below the ground too (zone -2, SDK 1.7): an animal
-            // cut off at the floor looks truncated, its feet sunk into the floor.
-            if (zones[n] < 0 && !inside[n]) {
+            if (zones[n] == -1 && !inside[n]) {  // n: restricted and outside
                 gash[m] = 1;
                 break;
             }

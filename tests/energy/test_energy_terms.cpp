@@ -145,11 +145,6 @@ private slots:
         // A restricted neighbour inside the base does not make a visible gash either.
         c.inside = {0, 0, 1, 1};
         QCOMPARE(t.evaluate(c, {}), 0.0);
-        // Below the ground (zone -2, SDK 1.7) is restricted too: the animal cut off at the
-        // floor is a gash of the same length (plugin 1.0.0 counted only -1 and saw none).
-        c.inside = {0, 0, 0, 0};
-        c.zones = {1, 1, -2, -2};
-        QCOMPARE(t.evaluate(c, {}), 2.0 / 4.0);
     }
 
     void attachmentKeepsOnePiece() {

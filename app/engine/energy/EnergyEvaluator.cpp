@@ -23,7 +23,6 @@ public:
     State(const DesignProblem& p, GuardedDeformer& d, const double& dm)
         : problem_(p), deformer_(d), normalizer_(dm), zones_(p.baseProxy().mesh, p.baseProxyLabels()),
           views_(p.options().visibilityResolution, p.options().visibilityViews, p.base().annotations.up.axis) {
-        zones_.setGround(p.up());  // nothing of the design below the floor (ZoneField.h)
         animalRest_ = p.animalProxy().mesh.vertices;
         baseFaces_ = p.baseProxy().mesh.faces;
         animalFaces_ = p.animalProxy().mesh.faces;

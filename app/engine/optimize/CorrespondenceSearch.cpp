@@ -111,8 +111,7 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
         turns_.push_back(turn);
     }
 
-    ZoneField restZones(base.mesh, problem.baseProxyLabels());
-    restZones.setGround(problem.up());
+    const ZoneField restZones(base.mesh, problem.baseProxyLabels());
     // Pair groups per turn (see the header).
     for (int turn : turns_) {
         std::vector<Pairs>& groups = groups_[turn];

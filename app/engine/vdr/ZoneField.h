@@ -14,17 +14,18 @@
 // decided differently from the full mesh: the energy saw a bird's head above a table top as
 // free (and visible) while the merge of the full mesh carved it away.
 //
-// The ground (an extension of Eq. 1; the paper leaves it implicit): with setGround(up), the
-// design stands on the plane through the deformed base's lowest point along `up`, and
-// everything below that plane is restricted -- nothing of a design can stand in the floor.
-// Those points get the zone kGroundZone (-2): restricted, like -1, for every term that tests
-// the sign (the gash term too: an animal cut off at the floor looks truncated, its feet sunk
-// in the floor; a version that did not count that cut let the search sink animals into the
-// floor on 39 of the 70 suite pairs, session 14). The merge tells the two apart: the cut on
-// the floor is the design's sole, so removing a base leg never "reveals" it. Without the
-// ground an animal pushed through the floor was "free" under a table top, the energy stood
-// the design on its buried feet, and the merge kept a stub of it that the design then rocked
-// on (table-147 + teddy-165, session 14).
+// The ground (an extension of Eq. 1 for the merge): with setGround(up), the design stands
+// on the plane through the deformed base's lowest point along `up`, and everything below it
+// is restricted, with the zone kGroundZone (-2) -- nothing of a printed design can stand in
+// the floor, so the merge cuts what pokes through it there. The merge tells the two kinds
+// of restricted apart: the cut on the floor is the design's sole, so removing a base leg
+// never "reveals" it. Without it, a teddy pushed through a table's floor left a stub 2
+// voxels below the table's feet at a zone boundary, and the result rocked on the stub
+// (table-147 + teddy-165, session 14). The energy's ZoneField has no ground (measured in
+// session 14: with it, 36 of the 70 suite pairs changed and the median coincidence fell
+// 0.17 -> 0.16, default pairs 0.23 -> 0.19: without the stand-on-your-buried-feet reading
+// of an animal below the floor, the energy preferred animals beside rocking chairs and under
+// lamps), so its standing term still stands a design on animal parts below the base.
 //
 // Preconditions: one label per base face, each beta > 0 or +inf (not NaN), otherwise
 // UsageError; the base mesh as SignedDistanceField.h requires (non-empty, indices in

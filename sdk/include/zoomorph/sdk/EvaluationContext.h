@@ -50,9 +50,7 @@ public:
     virtual ArrayView<Eigen::Vector3d> baseSegmentScales() = 0;
 
     // ---- relations between the two, per deformed animal vertex
-    /// r(p) of Eq. (1) at each animal vertex: +1 free, -1 restricted; since SDK 1.7 also -2:
-    /// below the ground (the plane through the deformed base's lowest point), restricted
-    /// too -- test the sign for "restricted", and -1 for "restricted by a base label".
+    /// r(p) of Eq. (1) at each animal vertex: +1 free, -1 restricted.
     virtual ArrayView<std::int8_t> animalVertexZones() = 0;
     /// 1 where the vertex lies inside the deformed base.
     virtual ArrayView<std::uint8_t> animalVertexInsideBase() = 0;

@@ -6,8 +6,8 @@
 // manifest states the range it supports; the host checks the manifest before loading the
 // library and checks the compiled-in version again through the C entry point.
 #define ZOOMORPH_SDK_VERSION_MAJOR 1
-#define ZOOMORPH_SDK_VERSION_MINOR 7
-#define ZOOMORPH_SDK_VERSION_STRING "1.7"
+#define ZOOMORPH_SDK_VERSION_MINOR 6
+#define ZOOMORPH_SDK_VERSION_STRING "1.6"
 
 /// The versioned interface a plugin library implements (CloudCompare-style interface ID).
 #define ZOOMORPH_PLUGIN_INTERFACE_ID "org.zoomorph.Plugin/1"
