@@ -163,9 +163,8 @@ private slots:
         QVERIFY(d);
         QVERIFY(!d->removed);
         QCOMPARE(d->adjacentNotOverlapped, std::vector<int>{kSeat});
-        // The leg is still there, and the animal's part below the floor is cut at it
-        // (ZoneField::setGround): the result rests on the floor, y = 0.
-        QVERIFY(std::abs(minY(r.mesh)) < 0.03);
+        // The leg is still there: the result spans the base's full height.
+        QVERIFY(std::abs(minY(r.mesh) - (-0.3)) < 0.05);
         QCOMPARE(printabilityReport(r.mesh).topology.components, 1);
     }
 
@@ -573,30 +572,6 @@ private slots:
         append(insideOut, columnBox(Vec3(2, 0, 0), Vec3(3, 1, 1), {}), true);
         QVERIFY(fillEnclosedVoids(insideOut).empty());
         QCOMPARE(insideOut.faceCount(), 24);
-    }
-
-    void cutsWhatPokesThroughTheFloor() {
-        // An animal block beside the column, from 0.5 below the floor (y = 0) up to 1.4: the
-        // ground is restricted (ZoneField::setGround), so the merge cuts the block at the
-        // floor and the design rests on it. Before session 14 the block was kept whole.
-        MergeInputs in = columnBase();
-        addAnimal(in, Vec3(0.1, -0.5, -0.1), Vec3(0.6, 1.4, 0.1), false);
-        const MergeOptions o = coarse();
-        const MergeResult r = mergeVolumetric(in, o);
-        QVERIFY(r.stats.restrictedAnimalVoxels > 0);
-        const double lowest = minY(r.mesh);
-        qInfo("lowest point %.4f (voxel %.3f)", lowest, o.voxelSize);
-        QVERIFY(lowest > -o.voxelSize);
-        QVERIFY(lowest < o.voxelSize);
-        // The cut is the design's sole: the result's vertices on the floor span the block's
-        // footprint beyond the column (x up to 0.6), not only the column's (x ≤ 0.2).
-        double widest = -INFINITY;
-        for (const Vec3& v : r.mesh.vertices)
-            if (v.y() < lowest + o.voxelSize) widest = std::max(widest, v.x());
-        QVERIFY2(widest > 0.55, std::to_string(widest).c_str());
-        const PrintabilityReport p = printabilityReport(r.mesh);
-        QVERIFY(p.topology.closed() && p.topology.manifold());
-        QCOMPARE(p.topology.components, 1);
     }
 
     void refusesImpossibleInputsBeforeAllocating() {

@@ -205,10 +205,6 @@ private slots:
         // A finite-restricted shell (a wheel's 0.1): 3 voxels out is inside the shell, counts.
         for (int f : facesFacing(base, -Vec3::UnitX())) in.baseFaceLabels[f] = label(VdrLabel::Zone::Restricted, 0.1);
         QCOMPARE(measureDesignQuality(result, in).intrusion, 3 / n);
-        // Below the floor (the base's lowest point, y = 0) is restricted too (ZoneField::
-        // setGround, session 14), whatever the free bottom's label says: 3 voxels down counts.
-        result.vertices[closestVertex(base, Vec3(0.5, 0, 0.5))].y() -= 3 * h;
-        QCOMPARE(measureDesignQuality(result, in).intrusion, 4 / n);
     }
 
     void theBoundaryBetweenTwoLabelsIsNotAnIntrusion() {

@@ -512,41 +512,6 @@ private slots:
         QCOMPARE(z.distanceField().signedDistance(Vec3(1, 1, 1)), -1.0);
     }
 
-    void theGroundIsRestricted() {
-        // The cube [0, 1]^3 stands on y = 0, its Infinite Free bottom face.
-        zm::ZoneField z(zmtest::vdrUnitCube(), cubeLabels());
-        QCOMPARE(z.zone(Vec3(0.3, -0.2, 0.6)), 1);  // Eq. (1) alone: under the free bottom
-        QVERIFY(!z.hasGround());
-        z.setGround(Vec3(0, 2, 0));  // any length: normalised
-        QVERIFY(z.hasGround());
-        QCOMPARE(z.groundLevel(), 0.0);
-        QCOMPARE(z.zone(Vec3(0.3, -0.2, 0.6)), zm::kGroundZone);
-        QCOMPARE(z.zone(Vec3(3.0, -1e-3, 0.6)), zm::kGroundZone);  // beside the cube too
-        QCOMPARE(z.zone(Vec3(0.3, -1e-5, 0.6)), 1);  // within the hair: 1e-4 of the diagonal √3
-        QCOMPARE(z.zone(Vec3(0.3, 1.2, 0.6)), -1);   // above the floor: the labels, as before
-        QCOMPARE(z.zone(Vec3(0.5, 0.5, 0.5)), 1);
-        // The floor follows the deformed base's lowest point: lifted by 1, it is y = 1.
-        std::vector<Vec3> lifted = zmtest::vdrUnitCube().vertices;
-        for (Vec3& v : lifted) v.y() += 1;
-        z.updateVertices(lifted);
-        QCOMPARE(z.groundLevel(), 1.0);
-        QCOMPARE(z.zone(Vec3(0.3, 0.5, 0.6)), zm::kGroundZone);
-        QCOMPARE(z.zone(Vec3(0.3, 1.5, 0.6)), 1);  // inside
-        // Batched queries agree, and rezone (other labels) keeps the ground.
-        zm::ZoneQueryResult r;
-        z.evaluate({Vec3(0.3, 0.5, 0.6), Vec3(0.3, 2.4, 0.6)}, r);
-        QCOMPARE(int(r.zone[0]), zm::kGroundZone);
-        QCOMPARE(int(r.zone[1]), -1);  // above the Infinite Restricted top
-        zm::rezone(r, std::vector<VdrLabel>(12, VdrLabel{VdrLabel::Zone::Free, kInf}));
-        QCOMPARE(int(r.zone[0]), zm::kGroundZone);
-        QCOMPARE(int(r.zone[1]), 1);
-        // Upside down (up = -y) the floor is the cube's top face, y = 2.
-        z.setGround(Vec3(0, -1, 0));
-        QCOMPARE(z.zone(Vec3(0.3, 2.4, 0.6)), zm::kGroundZone);
-        QCOMPARE(z.zone(Vec3(0.3, 0.5, 0.6)), 1);  // below the Infinite Free bottom: free again
-        QVERIFY_THROWS_EXCEPTION(zm::UsageError, z.setGround(Vec3::Zero()));
-    }
-
     void batchedEqualsSingle() {
         zm::ZoneField z(zmtest::vdrUnitCube(), cubeLabels());
         z.updateVertices(scaled(zmtest::vdrUnitCube().vertices, 1.5));

@@ -197,8 +197,7 @@ Floor designFloor(const MergeInputs& in, const ZoneField& zones, double voxelSiz
     return {lo, std::max(voxelSize, 0.01 * (hi - baseLow))};
 }
 
-/// Condition (4): b is on the floor and no kept vertex of animal segment a is. A vertex
-/// below the ground counts as on the floor: the merge cuts the part there, so it stands on it.
+/// Condition (4): b is on the floor and no kept vertex of animal segment a is.
 bool removesSupport(const MergeInputs& in, std::size_t animal, int a, int b, const Floor& floor, const ZoneField& zones) {
     const Vec3 up = in.up.vector();
     bool baseOnFloor = false;
@@ -211,10 +210,7 @@ bool removesSupport(const MergeInputs& in, std::size_t animal, int a, int b, con
     for (std::size_t f = 0; f < mesh.faces.size(); ++f)
         if (segments[f] == a)
             for (int v : mesh.faces[f])
-                if (floor.touches(mesh.vertices[v], up)) {
-                    const int zone = zones.zone(mesh.vertices[v]);
-                    if (zone >= 0 || zone == kGroundZone) return false;
-                }
+                if (floor.touches(mesh.vertices[v], up) && zones.zone(mesh.vertices[v]) >= 0) return false;
     return true;
 }
 
@@ -446,7 +442,6 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
     // The zone field of the (deformed) base decides what of the animal stays (Eq. 1).
     report(0.15, "zones");
     ZoneField zones(in.base, effectiveBaseLabels(in));
-    zones.setGround(in.up.vector());  // what pokes through the floor is cut at it (ZoneField.h)
     std::vector<FloatGrid::Ptr> animals;
     std::vector<Int32Grid::Ptr> animalClosest;
     std::vector<std::vector<openvdb::Coord>> cuts;
@@ -459,14 +454,7 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
         std::vector<openvdb::Coord> removed;
         result.stats.restrictedAnimalVoxels += carve(
             animal, [&](const Vec3& p, const openvdb::Coord&) { return zones.zone(p) < 0; }, cancel, &removed);
-        // The cut on the floor is the design's sole, not a gash (ZoneField.h): removal
-        // condition (1) reads only the cuts the base's labels make.
-        std::vector<openvdb::Coord> cutByLabels;
-        if (in.automaticRemovals)
-            for (const openvdb::Coord& c : removed)
-                if (const openvdb::Vec3d w = xform->indexToWorld(c); !zones.belowGround(Vec3(w.x(), w.y(), w.z())))
-                    cutByLabels.push_back(c);
-        cuts.push_back(in.automaticRemovals ? cutSurface(*animal, cutByLabels) : std::vector<openvdb::Coord>{});
+        cuts.push_back(in.automaticRemovals ? cutSurface(*animal, removed) : std::vector<openvdb::Coord>{});
         nearCuts.push_back(nearRemoved(removed, kNearCutVoxels));
         animals.push_back(animal);
     }
@@ -556,8 +544,7 @@ MergeResult mergeVolumetric(const MergeInputs& in, const MergeOptions& options, 
 
 std::vector<VdrLabel> effectiveBaseLabels(const MergeInputs& in) {
     if (in.correspondences.empty() || in.baseFaceSegments.size() != in.baseFaceLabels.size()) return in.baseFaceLabels;
-    ZoneField zones(in.base, in.baseFaceLabels);
-    zones.setGround(in.up.vector());
+    const ZoneField zones(in.base, in.baseFaceLabels);
     std::vector<int> replaced;
     for (std::size_t k = 0; k < in.animals.size() && k < in.correspondences.size(); ++k) {
         if (k >= in.animalFaceSegments.size() || in.correspondences[k].empty()) continue;

@@ -141,8 +141,7 @@ DesignQuality measureDesignQuality(const TriangleMesh& result, const QualityInpu
     DesignQuality q;
     q.voxelSize = h;
     const MeshQuery resultQuery(result);
-    ZoneField zones(in.base, in.baseFaceLabels);
-    zones.setGround(in.up.vector());  // below the floor is restricted, as in the merge (ZoneField.h)
+    const ZoneField zones(in.base, in.baseFaceLabels);
     const SignedDistanceField& baseField = zones.distanceField();
     std::vector<std::unique_ptr<SignedDistanceField>> animalFields;
     for (const TriangleMesh& a : in.animals) animalFields.push_back(std::make_unique<SignedDistanceField>(a));

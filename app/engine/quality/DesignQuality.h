@@ -16,8 +16,7 @@
 //               inside an animal: the "implicit correspondence" of Section 7.1.
 //  intrusion    fraction of the result's vertices that are in a restricted zone of Eq. (1)
 //               (ZoneField: the label of the closest base face and the signed distance
-//               gamma; below the floor too, ZoneField::setGround, where the merge cuts)
-//               more than one voxel deep: restricted at the vertex v and at all of
+//               gamma) more than one voxel deep: restricted at the vertex v and at all of
 //               v +- h g (g the unit gradient of the distance to the base: depth along
 //               gamma), v +- h along each axis and v + h (+-1, +-1, +-1) / sqrt 3 — a sampled
 //               ball of radius h. So the voxel copy of the base surface (|gamma| < h/2), a

@@ -98,7 +98,7 @@ std::vector<VdrLabel> labelsWithReplacedSegments(const std::vector<VdrLabel>& la
 void rezone(ZoneQueryResult& result, const std::vector<VdrLabel>& labels) {
     for (std::size_t v = 0; v < result.size(); ++v) {
         const int f = result.face[v];
-        if (f < 0 || result.zone[v] == kGroundZone) continue;  // the ground overrides every label
+        if (f < 0) continue;
         const double gamma = result.inside[v] ? -result.distance[v] : result.distance[v];
         result.zone[v] = static_cast<std::int8_t>(zoneOf(gamma, labels[f]));
     }

@@ -54,8 +54,7 @@ std::vector<VdrLabel> labelsWithReplacedSegments(const std::vector<VdrLabel>& la
                                                  const std::vector<int>& replaced);
 
 /// zone[] of a query result recomputed for other labels of the same faces (Eq. 1; the
-/// distances, inside flags and closest faces do not depend on the labels). Points below the
-/// ground (kGroundZone) stay there: the ground does not depend on the labels either.
+/// distances, inside flags and closest faces do not depend on the labels).
 void rezone(ZoneQueryResult& result, const std::vector<VdrLabel>& labels);
 
 }  // namespace zm

@@ -5,9 +5,6 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include <Eigen/Geometry>
-
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -83,32 +80,13 @@ int ZoneField::labelledFace(const DistanceSample& d) const {
 ZoneField::ZoneField(const Shape& base, const SignedDistanceOptions& options)
     : ZoneField(base.mesh, faceLabels(base), options) {}
 
-void ZoneField::updateVertices(const std::vector<Vec3>& vertices) {
-    field_.updateVertices(vertices);
-    if (hasGround_) placeGround(vertices);
-}
-
-void ZoneField::setGround(const Vec3& up) {
-    if (!(up.norm() > 0) || !up.allFinite()) throw UsageError("", "ZoneField: the ground needs a non-zero up vector");
-    up_ = up.normalized();
-    hasGround_ = true;
-    placeGround(field_.query().vertices());
-}
-
-void ZoneField::placeGround(const std::vector<Vec3>& vertices) {
-    double lo = std::numeric_limits<double>::infinity();
-    Eigen::AlignedBox3d box;
-    for (const Vec3& v : vertices) lo = std::min(lo, up_.dot(v)), box.extend(v);
-    groundLevel_ = lo;
-    groundTolerance_ = 1e-4 * (vertices.empty() ? 0.0 : box.diagonal().norm());
-}
+void ZoneField::updateVertices(const std::vector<Vec3>& vertices) { field_.updateVertices(vertices); }
 
 ZoneSample ZoneField::query(const Vec3& p, int hintFace) const {
     ZoneSample z;
     z.distance = field_.sample(p, hintFace);
     // Eq. (1); distance.face stays the closest face the search found (its barycentrics refer to it).
     z.zone = zoneOf(z.distance.signedDistance(), labels_[static_cast<std::size_t>(labelledFace(z.distance))]);
-    if (belowGround(p)) z.zone = kGroundZone;
     return z;
 }
 

@@ -14,19 +14,6 @@
 // decided differently from the full mesh: the energy saw a bird's head above a table top as
 // free (and visible) while the merge of the full mesh carved it away.
 //
-// The ground (an extension of Eq. 1 for the merge): with setGround(up), the design stands
-// on the plane through the deformed base's lowest point along `up`, and everything below it
-// is restricted, with the zone kGroundZone (-2) -- nothing of a printed design can stand in
-// the floor, so the merge cuts what pokes through it there. The merge tells the two kinds
-// of restricted apart: the cut on the floor is the design's sole, so removing a base leg
-// never "reveals" it. Without it, a teddy pushed through a table's floor left a stub 2
-// voxels below the table's feet at a zone boundary, and the result rocked on the stub
-// (table-147 + teddy-165, session 14). The energy's ZoneField has no ground (measured in
-// session 14: with it, 36 of the 70 suite pairs changed and the median coincidence fell
-// 0.17 -> 0.16, default pairs 0.23 -> 0.19: without the stand-on-your-buried-feet reading
-// of an animal below the floor, the energy preferred animals beside rocking chairs and under
-// lamps), so its standing term still stands a design on animal parts below the base.
-//
 // Preconditions: one label per base face, each beta > 0 or +inf (not NaN), otherwise
 // UsageError; the base mesh as SignedDistanceField.h requires (non-empty, indices in
 // range, finite, outward). Thread safety: const queries are concurrent;
@@ -52,9 +39,6 @@ struct ZoneQueryResult {
     void resize(std::size_t n);
 };
 
-/// The zone of a point below the ground plane (setGround): restricted.
-inline constexpr int kGroundZone = -2;
-
 struct ZoneSample {
     int zone = 1;
     DistanceSample distance;
@@ -67,17 +51,8 @@ public:
     /// Labels from the shape's segments and per-face overrides (Shape::faceLabel).
     explicit ZoneField(const Shape& base, const SignedDistanceOptions& options = {});
 
-    /// New positions of the base vertices (same faces): refit (and move the ground with
-    /// the base's lowest point).
+    /// New positions of the base vertices (same faces): refit.
     void updateVertices(const std::vector<Vec3>& vertices);
-    /// Make the half-space below the base's lowest point along `up` (unit) restricted
-    /// (kGroundZone), from a hair (1e-4 of the base's diagonal) below that point.
-    void setGround(const Vec3& up);
-    bool hasGround() const { return hasGround_; }
-    /// Whether p is below the ground (then zone(p) is kGroundZone), without a distance query.
-    bool belowGround(const Vec3& p) const { return hasGround_ && up_.dot(p) < groundLevel_ - groundTolerance_; }
-    /// The ground plane's height along the up vector (valid when hasGround()).
-    double groundLevel() const { return groundLevel_; }
 
     int zone(const Vec3& p) const { return query(p).zone; }
     ZoneSample query(const Vec3& p, int hintFace = -1) const;
@@ -91,16 +66,12 @@ public:
 
 private:
     int labelledFace(const DistanceSample& d) const;
-    void placeGround(const std::vector<Vec3>& vertices);
 
     SignedDistanceField field_;
     std::vector<VdrLabel> labels_;
     // Faces around each vertex (CSR), and whether they carry different labels.
     std::vector<int> vertexFaceStart_, vertexFaces_;
     std::vector<std::uint8_t> labelBorderVertex_;
-    bool hasGround_ = false;
-    Vec3 up_ = Vec3::Zero();
-    double groundLevel_ = 0, groundTolerance_ = 0;
 };
 
 }  // namespace zm
