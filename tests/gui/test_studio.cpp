@@ -6,6 +6,7 @@
 // change nothing; broken plugins are reported, not fatal; the view renders; the dock
 // layout is restored; autosave recovery; and `zoomorph-studio --screenshot` writes a PNG
 // of the requested size (also without OpenGL, and on the offscreen platform).
+#include "../support/StudioTestMain.h"
 #include "gui/DesignDock.h"
 #include "gui/TermParameterPanel.h"
 #include "gui/LabelsDock.h"
@@ -930,14 +931,6 @@ private slots:
     }
 };
 
-int main(int argc, char** argv) {
-    render::installDefaultSurfaceFormat();
-    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("ZoomorphTest"));
-    QApplication::setApplicationName(QStringLiteral("test_studio"));
-    TestStudio test;
-    return QTest::qExec(&test, argc, argv);
-}
+ZM_STUDIO_TEST_MAIN(TestStudio, "test_studio")
 
 #include "test_studio.moc"

@@ -7,6 +7,7 @@
 //  * the gash curves of a design lie on the base surface (within rounding) and are drawn
 //    red over the result, with the View toggle hiding them;
 //  * the German catalogue loads and translates the window's strings.
+#include "../support/StudioTestMain.h"
 #include "gui/FaceFill.h"
 #include "gui/GashCurves.h"
 #include "gui/GashOverlay.h"
@@ -438,14 +439,6 @@ private slots:
     }
 };
 
-int main(int argc, char** argv) {
-    render::installDefaultSurfaceFormat();
-    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("ZoomorphTest"));
-    QApplication::setApplicationName(QStringLiteral("test_studio_annotate"));
-    TestStudioAnnotate test;
-    return QTest::qExec(&test, argc, argv);
-}
+ZM_STUDIO_TEST_MAIN(TestStudioAnnotate, "test_studio_annotate")
 
 #include "test_studio_annotate.moc"

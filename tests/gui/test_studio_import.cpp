@@ -13,6 +13,7 @@
 //  * a raw benchmark horse (shared data; role from the folder's manifest.csv) gets a
 //    skeleton, leg names and a salient head, and accepting it makes it the animal; a saved
 //    and reopened project keeps its skeleton and weights.
+#include "../support/StudioTestMain.h"
 #include "gui/LabelsDock.h"
 #include "gui/MainWindow.h"
 #include "gui/SegmentTableModel.h"
@@ -296,13 +297,5 @@ private slots:
     }
 };
 
-int main(int argc, char** argv) {
-    render::installDefaultSurfaceFormat();
-    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("ZoomorphTest"));
-    QApplication::setApplicationName(QStringLiteral("test_studio_import"));
-    TestStudioImport test;
-    return QTest::qExec(&test, argc, argv);
-}
+ZM_STUDIO_TEST_MAIN(TestStudioImport, "test_studio_import")
 #include "test_studio_import.moc"

@@ -5,6 +5,7 @@
 // and a change of another control starts a new one; the design request is built from the
 // document; saving and opening restores the dock; a damaged value in the project file gives
 // one message naming the file and the key while the other settings open.
+#include "../support/StudioTestMain.h"
 #include "gui/DesignDock.h"
 #include "gui/MainWindow.h"
 #include "../support/ProjectFileIo.h"
@@ -266,14 +267,6 @@ private slots:
     }
 };
 
-int main(int argc, char** argv) {
-    render::installDefaultSurfaceFormat();
-    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("ZoomorphTest"));
-    QApplication::setApplicationName(QStringLiteral("test_studio_run_settings"));
-    TestStudioRunSettings test;
-    return QTest::qExec(&test, argc, argv);
-}
+ZM_STUDIO_TEST_MAIN(TestStudioRunSettings, "test_studio_run_settings")
 
 #include "test_studio_run_settings.moc"

@@ -6,6 +6,7 @@
 // settings give one message naming the file while the rest of the project opens.
 // The outsiders' example term "stability" (off by default, a Real and a Choice parameter) is
 // loaded by plugin path beside the built-in terms.
+#include "../support/StudioTestMain.h"
 #include "gui/DesignDock.h"
 #include "gui/MainWindow.h"
 #include "../support/ProjectFileIo.h"
@@ -301,14 +302,6 @@ private slots:
     }
 };
 
-int main(int argc, char** argv) {
-    render::installDefaultSurfaceFormat();
-    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("ZoomorphTest"));
-    QApplication::setApplicationName(QStringLiteral("test_studio_terms"));
-    TestStudioTerms test;
-    return QTest::qExec(&test, argc, argv);
-}
+ZM_STUDIO_TEST_MAIN(TestStudioTerms, "test_studio_terms")
 
 #include "test_studio_terms.moc"
