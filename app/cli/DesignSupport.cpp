@@ -121,8 +121,9 @@ DesignSetup prepareDesign(const ArgParser& p, bool allowSeveralAnimals) {
     for (std::size_t k = 1; k < p.values("animal").size(); ++k) s.moreAnimals.push_back(resolveShapeArgument(p.values("animal")[k]));
     s.request.base = s.base.shape;
     s.request.baseId = s.base.meshPath;
-    s.request.animals.push_back({s.animal.shape, s.animal.meshPath, {}});
-    for (const LoadedShape& a : s.moreAnimals) s.request.animals.push_back({a.shape, a.meshPath, {}});
+    auto fileOf = [](const LoadedShape& a) { return a.annotationsPath.empty() ? a.meshPath : a.annotationsPath; };
+    s.request.animals.push_back({s.animal.shape, s.animal.meshPath, {}, fileOf(s.animal)});
+    for (const LoadedShape& a : s.moreAnimals) s.request.animals.push_back({a.shape, a.meshPath, {}, fileOf(a)});
     // An animal whose deformer no loaded plugin provides: named by its annotations file.
     auto checkDeformer = [&](const LoadedShape& a) {
         if (a.shape.annotations.role != ShapeRole::Animal) return;  // DesignProblem says what is wrong

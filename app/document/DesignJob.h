@@ -40,12 +40,14 @@ namespace zm::doc {
 /// A further animal of a design with several animals.
 struct DesignJobAnimal {
     zm::Shape shape;
-    QString id;  ///< project id, copied into the report
+    QString id;      ///< project id, copied into the report
+    QString source;  ///< the file it was opened from (messages name it); empty: a library shape
 };
 
 struct DesignJobRequest {
     zm::Shape base, animal;
     QString baseId, animalId;     ///< project ids, copied into the result
+    QString animalSource;         ///< the animal's file (messages name it); empty: a library shape
     EnergyWeights weights;
     std::vector<std::string> terms;  ///< the run's energy terms; empty: the plugins' defaults
     TermParameters termParameters;   ///< values of the terms' declared parameters

@@ -89,8 +89,10 @@ zm::DesignRequest engineRequest(const DesignJobRequest& request) {
     zm::DesignRequest r;
     r.base = request.base;
     r.baseId = request.baseId.toStdString();
-    r.animals.push_back({request.animal, request.animalId.toStdString(), request.pinnedHandles});
-    for (const DesignJobAnimal& a : request.moreAnimals) r.animals.push_back({a.shape, a.id.toStdString(), {}});
+    r.animals.push_back({request.animal, request.animalId.toStdString(), request.pinnedHandles,
+                         request.animalSource.toStdString()});
+    for (const DesignJobAnimal& a : request.moreAnimals)
+        r.animals.push_back({a.shape, a.id.toStdString(), {}, a.source.toStdString()});
     r.proxyFaces = request.proxyFaces;
     r.optimizer.seed = request.seed;
     r.optimizer.placementsCompete = request.placementsCompete;

@@ -660,7 +660,7 @@ bool DesignDock::startJob(doc::DesignJobRequest request, const QString& what) {
             continue;
         }
         if (id == request.animalId) continue;
-        request.moreAnimals.push_back({*s, id});
+        request.moreAnimals.push_back({*s, id, sourceFileOf(id)});
     }
     if (!designJob_->start(std::move(request))) return false;
     runDesign_->setEnabled(false);
@@ -794,12 +794,18 @@ bool DesignDock::runDesign() {
     return startJob(std::move(request), what);
 }
 
+QString DesignDock::sourceFileOf(const QString& shapeId) const {
+    const doc::ProjectShape* s = doc_->findShape(shapeId);
+    return s && !s->source.isLibrary() ? s->source.path : QString();
+}
+
 doc::DesignJobRequest DesignDock::designRequest() const {
     doc::DesignJobRequest request;
     if (doc_->base()) request.base = *doc_->base();
     if (doc_->animal()) request.animal = *doc_->animal();
     request.baseId = doc_->baseId();
     request.animalId = doc_->animalId();
+    request.animalSource = sourceFileOf(request.animalId);
     // The energy-term settings are the document's (what the project file stores).
     request.weights = currentWeights();
     request.terms = selectedTerms();

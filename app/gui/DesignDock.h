@@ -87,6 +87,9 @@ public:
     /// placements compete, removals of the base's segments); runDesign adds the pins and
     /// the further animals.
     doc::DesignJobRequest designRequest() const;
+    /// The file a project shape was opened from (the messages of a run name it); empty for a
+    /// default-library shape.
+    QString sourceFileOf(const QString& shapeId) const;
     QPushButton* evaluateButton() const { return evaluate_; }
     QPushButton* cancelButton() const { return cancel_; }
     QTableWidget* resultsTable() const { return results_; }

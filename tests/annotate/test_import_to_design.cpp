@@ -68,7 +68,7 @@ private slots:
         DesignRequest request;
         request.base = chair.shape;
         request.baseId = chairPath;
-        request.animals.push_back({horse.shape, horsePath, {}});
+        request.animals.push_back({horse.shape, horsePath, {}, horsePath});
         // A short search and refinement, as in docs/library-and-kernel.md (--generations 3
         // --search-seconds 20): enough for a design, which is all this test asks for.
         request.optimizer.maxGenerations = 3;

@@ -1,6 +1,6 @@
 // A third-party deformer in the workstation (SDK 1.3), under Xvfb through the real window:
 //  * without its plugin, an animal whose `.shape.json` asks for the "bend" deformer is refused
-//    when the design starts, with a message naming the file, the type and the loaded
+//    when the design starts, with a message naming the file (its path), the type and the loaded
 //    deformers; the window and the open shapes stay;
 //  * with the example plugin (plugins/example-bend) on the plugin path, the same animal
 //    designs, and the pose view draws the deformer's handles and the lines it supplies.
@@ -80,7 +80,8 @@ private slots:
         const doc::DesignJobResult out = runAndWait(*w);
         QVERIFY(out.status != doc::DesignJobResult::Status::Ok);
         QVERIFY(!out.result);
-        QVERIFY2(out.error.contains(QStringLiteral("dolphin-bend")) && out.error.contains(QStringLiteral("\"bend\"")) &&
+        // The message names the file the animal was opened from, not only its name.
+        QVERIFY2(out.error.contains(kAnimal) && out.error.contains(QStringLiteral("\"bend\"")) &&
                      out.error.contains(QStringLiteral("lbs")),
                  qPrintable(out.error));
         QVERIFY(w->document()->base() && w->document()->animal());  // the open shapes stay

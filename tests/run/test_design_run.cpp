@@ -21,7 +21,7 @@ DesignRequest smallRequest(const char* base, std::vector<const char*> animals) {
     DesignRequest r;
     r.base = makeDefaultShape(base);
     r.baseId = base;
-    for (const char* a : animals) r.animals.push_back({makeDefaultShape(a), a, {}});
+    for (const char* a : animals) r.animals.push_back({makeDefaultShape(a), a, {}, {}});
     r.proxyFaces = 800;
     r.optimizer.maxGenerations = 3;
     r.optimizer.searchNodeBudget = 30;

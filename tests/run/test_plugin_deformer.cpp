@@ -102,12 +102,19 @@ private slots:
         QVERIFY2(m.find(kExampleAnnotations) != std::string::npos, m.c_str());
         QVERIFY2(m.find("\"bend\"") != std::string::npos, m.c_str());
         QVERIFY2(m.find("lbs") != std::string::npos && m.find("ffd") != std::string::npos, m.c_str());
-        // The engine's design run says the same before any work, as an input error.
+        // The engine's design run says the same before any work, as an input error naming
+        // the animal's file (the studio passes it as the source; its id is a project id).
         DesignRequest r;
         r.base = makeDefaultShape("mug");
-        r.animals.push_back({animal.shape, animal.annotationsPath, {}});
+        r.animals.push_back({animal.shape, "s2", {}, animal.annotationsPath});
         RunControl control;
         QVERIFY_THROWS_EXCEPTION(InputError, runDesign(r, builtIn_, control));
+        const std::string run = messageOf([&] { runDesign(r, builtIn_, control); });
+        QVERIFY2(run.find(kExampleAnnotations) != std::string::npos && run.find("\"bend\"") != std::string::npos, run.c_str());
+        // Without a source (a library shape) the message names the shape and its id.
+        r.animals[0].source.clear();
+        const std::string named = messageOf([&] { runDesign(r, builtIn_, control); });
+        QVERIFY2(named.find(animal.shape.name + " (s2)") != std::string::npos, named.c_str());
     }
 
     void unknownTypeFailsTheCommandLine() {
@@ -153,7 +160,7 @@ private slots:
         DesignRequest r;
         r.base = makeDefaultShape("mug");
         r.baseId = "mug";
-        r.animals.push_back({loadShape(kExampleShape).shape, kExampleShape, {}});
+        r.animals.push_back({loadShape(kExampleShape).shape, kExampleShape, {}, kExampleShape});
         r.proxyFaces = 800;
         r.optimizer.maxGenerations = 3;
         r.optimizer.searchNodeBudget = 20;

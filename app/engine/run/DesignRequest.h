@@ -38,6 +38,9 @@ struct DesignAnimal {
     /// Pose constraints of this animal (Section 9): handle index → position in the base's
     /// frame, held in its search and refinement. Never applied to another animal.
     std::map<int, Vec3> pins;
+    /// Where the shape was read from (its mesh or annotations file), for messages about it;
+    /// empty for a shape that has no file (a default-library shape): then name and id.
+    std::string source;
 };
 
 /// Where the first animal's configuration comes from. Later animals are always searched.

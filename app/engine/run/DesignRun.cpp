@@ -144,12 +144,14 @@ std::function<void(const OptimizerProgress&)> Runner::optimizerProgress(int anim
 DesignOutcome Runner::run() {
     checkRequest(request_);
     // Every animal's deformer must be loaded before anything is computed (the message names
-    // the animal — its name and the caller's id: a path, a project id — and lists the loaded
-    // deformers).
+    // the animal's file — else its name and the caller's id, a project id — and lists the
+    // loaded deformers).
     for (const DesignAnimal& a : request_.animals)
         if (a.shape.annotations.role == ShapeRole::Animal)
             requireDeformer(host_, a.shape.annotations,
-                            a.id.empty() || a.id == a.shape.name ? a.shape.name : a.shape.name + " (" + a.id + ")");
+                            !a.source.empty()                    ? a.source
+                            : a.id.empty() || a.id == a.shape.name ? a.shape.name
+                                                                   : a.shape.name + " (" + a.id + ")");
     notify(at(Stage::Prepare));
     out_.problem = request_.problem ? request_.problem : prepareDesignProblem(request_);
     out_.search = request_.search;
