@@ -420,6 +420,41 @@ private slots:
         QCOMPARE(idSet(r.frame()), (std::set<std::int32_t>{10, 11, 500, 900}));
     }
 
+    void aScissorKeepsEveryPixelInsideIt() {
+        // Issue 18: the salience views draw with a scissor round the salient faces. Inside it
+        // every depth and id must be what a full draw gives; triangles outside are skipped.
+        const zm::TriangleMesh sphere = zmtest::makeUvSphere(Vec3(0.1, -0.2, 0.3), 1.0, 64, 40);
+        const zm::TriangleMesh box = zmtest::makeBox(Vec3(-1.5, -1.5, -0.2), Vec3(-0.2, 0.4, 1.6));
+        const zm::Camera cam = zm::Camera::fitting(sphere.bounds().extend(box.bounds()), Vec3(-1, -0.4, -1),
+                                                   Vec3(0, 1, 0), 1.0);
+        auto render = [&](std::optional<zm::PixelRect> scissor, zm::RasterStats& stats) {
+            zm::Rasterizer r(96, 96, false);
+            r.setCamera(cam);
+            zm::DrawSettings s;
+            s.scissor = scissor;
+            r.draw(box, s);
+            s.idOffset = box.faceCount();
+            r.draw(sphere, s);
+            stats = r.stats();
+            return r.frame();
+        };
+        zm::RasterStats full, cut;
+        const zm::FrameBuffer whole = render(std::nullopt, full);
+        const zm::PixelRect rect{30, 20, 61, 47};
+        const zm::FrameBuffer part = render(rect, cut);
+        QCOMPARE(full.scissored, 0LL);
+        QVERIFY(cut.scissored > sphere.faceCount() / 4);  // most of the sphere lies outside
+        int inside = 0;
+        for (int y = rect.y0; y <= rect.y1; ++y)
+            for (int x = rect.x0; x <= rect.x1; ++x) {
+                const std::size_t i = static_cast<std::size_t>(y) * 96 + x;
+                QCOMPARE(part.ids[i], whole.ids[i]);
+                QCOMPARE(part.depth[i], whole.depth[i]);
+                inside += whole.ids[i] >= 0;
+            }
+        QVERIFY(inside > 100);  // the rectangle shows both shapes, not background
+    }
+
     // --- Pictures ----------------------------------------------------------------
     void sphereSilhouetteArea() {
         const zm::TriangleMesh sphere = zmtest::makeUvSphere(Vec3(0, 0, 0), 1.0, 128, 80);

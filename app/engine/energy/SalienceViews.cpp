@@ -1,5 +1,6 @@
 #include "energy/SalienceViews.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -21,11 +22,15 @@ void SalienceViews::measure(const TriangleMesh& base, const TriangleMesh& animal
     drawnAnimal_.vertices = animal.vertices;
     drawnAnimal_.faces.clear();
     animalIds_.clear();
+    salientVertices_.clear();
     for (int f = 0; f < animal.faceCount(); ++f) {
         if (!faceDrawn[f]) continue;
         drawnAnimal_.faces.push_back(animal.faces[f]);
         animalIds_.push_back(faceSalient[f] ? f : -1);
+        if (faceSalient[f])
+            for (int k = 0; k < 3; ++k) salientVertices_.push_back(animal.faces[f][k]);
     }
+    if (salientVertices_.empty()) return;  // every salient face is cut away: none is seen
     baseIds_.assign(base.faceCount(), -1);  // occluders only
 
     Eigen::AlignedBox3d box = base.bounds();
@@ -38,11 +43,15 @@ void SalienceViews::measure(const TriangleMesh& base, const TriangleMesh& animal
         Vec3 dir = Vec3::Zero();
         dir[a] = std::cos(angle);
         dir[b] = std::sin(angle);
-        rasterizer_.setCamera(Camera::fitting(box, -dir, up, 1.0));
+        const Camera camera = Camera::fitting(box, -dir, up, 1.0);
+        rasterizer_.setCamera(camera);
         rasterizer_.clear();
         DrawSettings baseSettings, animalSettings;
         baseSettings.faceIds = baseIds_;
         animalSettings.faceIds = animalIds_;
+        // Only the pixels a salient face can cover decide what is seen: triangles outside
+        // them are skipped (Rasterizer's scissor; the same faces are seen, issue 18).
+        baseSettings.scissor = animalSettings.scissor = salientPixels(camera, animal);
         rasterizer_.draw(base, baseSettings);
         if (!drawnAnimal_.faces.empty()) rasterizer_.draw(drawnAnimal_, animalSettings);
         seen_.assign(animal.faceCount(), 0);
@@ -53,6 +62,29 @@ void SalienceViews::measure(const TriangleMesh& base, const TriangleMesh& animal
             if (seen_[f]) visible += animal.faceArea(f);
         out.visibleAreaPerView[view] = visible;
     }
+}
+
+std::optional<PixelRect> SalienceViews::salientPixels(const Camera& camera, const TriangleMesh& animal) const {
+    const FrameBuffer& frame = rasterizer_.frame();
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (int v : salientVertices_) {
+        const Vec3 p = camera.worldToScreen(animal.vertices[v], frame.width, frame.height);
+        // A vertex behind the near plane (never with a fitting camera) or not finite: no
+        // rectangle, the whole frame is drawn.
+        if (!p.allFinite() || !(p.z() > camera.zNear)) return std::nullopt;
+        for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    }
+    // Two pixels of slack cover the rasteriser's own 1/256-pixel snapping of the vertices.
+    constexpr int kSlack = 2;
+    auto clampTo = [](double value, int size) {
+        return static_cast<int>(std::clamp(value, -1.0, static_cast<double>(size)));
+    };
+    PixelRect r;
+    r.x0 = clampTo(std::floor(lo[0]) - kSlack, frame.width);
+    r.y0 = clampTo(std::floor(lo[1]) - kSlack, frame.height);
+    r.x1 = clampTo(std::ceil(hi[0]) + kSlack, frame.width);
+    r.y1 = clampTo(std::ceil(hi[1]) + kSlack, frame.height);
+    return r;
 }
 
 }  // namespace zm

@@ -11,6 +11,7 @@
 #include <zoomorph/sdk/EvaluationContext.h>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace zm {
@@ -24,11 +25,15 @@ public:
                  const std::vector<std::uint8_t>& faceSalient, sdk::SalientVisibility& out);
 
 private:
+    /// The pixels of this view that the drawn salient faces can cover (with slack).
+    std::optional<PixelRect> salientPixels(const Camera& camera, const TriangleMesh& animal) const;
+
     int views_;
     int upAxis_;
     Rasterizer rasterizer_;
     std::vector<std::int32_t> baseIds_, animalIds_;
     std::vector<std::uint8_t> seen_;
+    std::vector<int> salientVertices_;  ///< vertices of the drawn salient faces (repeats allowed)
     TriangleMesh drawnAnimal_;
 };
 

@@ -133,6 +133,7 @@ void Rasterizer::draw(const TriangleMesh& mesh, const DrawSettings& settings) {
     if (!(camera_.zNear > 0)) throw UsageError("", "camera zNear must be positive");
 
     const Setup s(camera_, frame_.width, frame_.height);
+    scissor_ = settings.scissor;
 
     // Per-vertex work once: view position, outcode, snapped screen position.
     view_.resize(static_cast<std::size_t>(nv));
@@ -247,6 +248,10 @@ void Rasterizer::rasterTriangle(const ScreenVertex& a, ScreenVertex b, ScreenVer
     const std::int64_t y0 = std::max<std::int64_t>(0, floorDiv(minY - kHalf + kSub - 1, kSub));
     const std::int64_t y1 = std::min<std::int64_t>(h - 1, floorDiv(maxY - kHalf, kSub));
     if (x0 > x1 || y0 > y1) return;
+    if (scissor_ && (x1 < scissor_->x0 || x0 > scissor_->x1 || y1 < scissor_->y0 || y0 > scissor_->y1)) {
+        ++stats_.scissored;
+        return;
+    }
 
     // Edge i is opposite vertex i: E_i(p) = cross(v_k - v_j, p - v_j).
     struct Edge {

@@ -24,10 +24,16 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
 namespace zm {
+
+/// A rectangle of pixels, bounds inclusive.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+};
 
 struct DrawSettings {
     /// Id written for face f: faceIds[f] when faceIds is not empty, else idOffset + f.
@@ -41,6 +47,12 @@ struct DrawSettings {
     /// Skip faces whose front side (counter-clockwise, see TriangleMesh.h) faces away
     /// from the camera.
     bool cullBackFaces = false;
+    /// Only these pixels matter to the caller (the salience views read the pixels where a
+    /// salient face can land): a triangle whose pixel bounding box misses the rectangle is
+    /// skipped (stats().scissored), one that meets it is drawn whole. Every pixel inside the
+    /// rectangle is therefore exactly what a draw without it gives; pixels outside it may
+    /// lack triangles. Unset: the whole frame.
+    std::optional<PixelRect> scissor;
 };
 
 /// Counters accumulated since the last clear() (for tests and tuning).
@@ -51,6 +63,7 @@ struct RasterStats {
     long long degenerate = 0;  ///< zero area on screen (after snapping) or non-finite
     long long clipped = 0;     ///< faces that needed polygon clipping
     long long fragments = 0;   ///< pixels written (passed the depth test)
+    long long scissored = 0;   ///< triangles skipped outside DrawSettings::scissor
 };
 
 class Rasterizer {
@@ -87,6 +100,7 @@ private:
                         std::int32_t id, const std::uint8_t* rgba);
 
     Camera camera_;
+    std::optional<PixelRect> scissor_;  ///< of the draw() in progress
     FrameBuffer frame_;
     RasterStats stats_;
     // Per-vertex scratch of draw(), kept to avoid reallocating (and page-faulting)
