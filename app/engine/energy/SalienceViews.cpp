@@ -67,13 +67,21 @@ void SalienceViews::measure(const TriangleMesh& base, const TriangleMesh& animal
 std::optional<PixelRect> SalienceViews::salientPixels(const Camera& camera, const TriangleMesh& animal) const {
     const FrameBuffer& frame = rasterizer_.frame();
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    // Camera::worldToScreen, with the camera's frame and scale taken once.
+    const CameraFrame axes = camera.frame();
+    const double scale = camera.pixelScale(frame.height);
+    const bool perspective = camera.projection == Projection::Perspective;
     for (int v : salientVertices_) {
-        const Vec3 p = camera.worldToScreen(animal.vertices[v], frame.width, frame.height);
+        const Vec3 d = animal.vertices[v] - camera.eye;
+        const double depth = d.dot(axes.forward);
         // A vertex behind the near plane (never with a fitting camera) or not finite: no
         // rectangle, the whole frame is drawn.
-        if (!p.allFinite() || !(p.z() > camera.zNear)) return std::nullopt;
-        for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+        if (!std::isfinite(depth) || !(depth > camera.zNear)) return std::nullopt;
+        const double k = perspective ? scale / depth : scale;
+        const double p[2] = {0.5 * frame.width + k * d.dot(axes.right), 0.5 * frame.height - k * d.dot(axes.up)};
+        for (int c = 0; c < 2; ++c) lo[c] = std::min(lo[c], p[c]), hi[c] = std::max(hi[c], p[c]);
     }
+    if (!std::isfinite(lo[0] + lo[1] + hi[0] + hi[1])) return std::nullopt;
     // Two pixels of slack cover the rasteriser's own 1/256-pixel snapping of the vertices.
     constexpr int kSlack = 2;
     auto clampTo = [](double value, int size) {
