@@ -6,7 +6,9 @@
 // that replaces the shape's segmentation and annotations) or discards it.
 //
 // A suggestion is a proposal, not an edit: receiving one changes no shape and pushes no
-// command; it is not stored in project files.
+// command. It is saved with the project (ProjectShape::suggestion, `shapes[].suggestion` of
+// the project file) and comes back, still a suggestion, when the project is opened; its
+// arrival marks the project modified, so that closing asks before it is lost.
 #include "shape/Shape.h"
 
 #include <QString>

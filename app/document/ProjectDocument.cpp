@@ -126,7 +126,10 @@ std::map<std::string, std::map<std::string, double>> ProjectDocument::runParamet
 ProjectContents ProjectDocument::contents() const {
     ProjectContents c = contents_;
     // Deep copies: the caller may keep them while the document goes on changing.
-    for (ProjectShape& s : c.shapes) s.shape = std::make_shared<zm::Shape>(*s.shape);
+    for (ProjectShape& s : c.shapes) {
+        s.shape = std::make_shared<zm::Shape>(*s.shape);
+        s.suggestion = suggestions_.value(s.id);  // immutable: shared, not copied
+    }
     c.weights = weights();
     c.termsEnabled = termsEnabled();  // the file records the enabled set exactly
     return c;
@@ -136,7 +139,7 @@ QString ProjectDocument::displayName() const {
     return filePath_.isEmpty() ? tr("Untitled") : QFileInfo(filePath_).fileName();
 }
 
-bool ProjectDocument::isModified() const { return recovered_ || !undo_->isClean(); }
+bool ProjectDocument::isModified() const { return recovered_ || unsavedSuggestion_ || !undo_->isClean(); }
 
 void ProjectDocument::updateModified() {
     const bool m = isModified();
@@ -379,7 +382,9 @@ bool ProjectDocument::setSuggestion(const QString& id, AnnotationSuggestion s) {
     const zm::Shape* shape = this->shape(id);
     if (!shape || s.faceSegments.size() != static_cast<std::size_t>(shape->mesh.faceCount())) return false;
     suggestions_[id] = std::make_shared<const AnnotationSuggestion>(std::move(s));
+    unsavedSuggestion_ = true;  // it is saved with the project: closing must ask
     emit suggestionChanged(id);
+    updateModified();
     return true;
 }
 
@@ -416,6 +421,14 @@ void ProjectDocument::setContents(ProjectContents contents, const QString& fileP
     undo_->clear();
     contents_ = std::move(contents);
     suggestions_.clear();
+    unsavedSuggestion_ = false;
+    // Saved suggestions go back beside their shapes (a suggestion that does not fit its
+    // mesh any more is dropped: parseProject already reported it).
+    for (ProjectShape& s : contents_.shapes) {
+        if (s.suggestion && s.shape && s.suggestion->faceSegments.size() == static_cast<std::size_t>(s.shape->mesh.faceCount()))
+            suggestions_[s.id] = s.suggestion;
+        s.suggestion.reset();
+    }
     idCounter_ = 0;
     for (const ProjectShape& s : contents_.shapes) {
         bool ok = false;
@@ -441,11 +454,13 @@ void ProjectDocument::setContents(ProjectContents contents, const QString& fileP
                          RunSetting::AutomaticRemovals, RunSetting::RemoveBaseSegments})
         emit runSettingChanged(r);
     if (pathChanged) emit filePathChanged(filePath_);
+    for (auto it = suggestions_.cbegin(); it != suggestions_.cend(); ++it) emit suggestionChanged(it.key());
     updateModified();
 }
 
 void ProjectDocument::markSaved(const QString& filePath) {
     recovered_ = false;
+    unsavedSuggestion_ = false;
     const bool changed = filePath_ != filePath;
     filePath_ = filePath;
     undo_->setClean();

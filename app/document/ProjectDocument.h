@@ -47,6 +47,11 @@ struct ProjectShape {
     /// The deformer (skeleton + weights, or an FFD lattice) came from an accepted suggestion,
     /// not from the mesh's sidecars: the project stores it.
     bool deformerEdited = false;
+    /// A suggested annotation not yet accepted or discarded (AnnotationSuggestion.h): saved
+    /// with the project so that an automatic annotation is not lost with the session.
+    /// ProjectDocument keeps it beside the shape (suggestion()); only contents() and
+    /// setContents() carry it here.
+    std::shared_ptr<const AnnotationSuggestion> suggestion;
 };
 
 /// Everything a project file holds (and what setContents replaces the document with).
@@ -213,7 +218,8 @@ private:
 
     QUndoStack* undo_ = nullptr;
     ProjectContents contents_;
-    QMap<QString, std::shared_ptr<const AnnotationSuggestion>> suggestions_;  ///< not in project files
+    QMap<QString, std::shared_ptr<const AnnotationSuggestion>> suggestions_;  ///< saved in project files (ProjectShape::suggestion)
+    bool unsavedSuggestion_ = false;  ///< a suggestion arrived since the last save: the project is modified
     QString filePath_;
     int idCounter_ = 0;
     bool recovered_ = false;

@@ -69,23 +69,14 @@ QJsonObject deformerToJson(const ShapeAnnotations& a) {
     return d;
 }
 
-QJsonObject shapeToJson(const ProjectShape& p, const QString& projectDir) {
-    const zm::Shape& s = *p.shape;
+/// Role, up, segments, face overrides and (when given) the per-face segments and the
+/// deformer: what a shape's entry and a saved suggestion share.
+QJsonObject annotationsToJson(const ShapeAnnotations& a, const std::vector<int>* faceSegments, bool withDeformer) {
     QJsonObject o;
-    o.insert(QStringLiteral("id"), p.id);
-    QJsonObject src;
-    if (p.source.isLibrary()) {
-        src.insert(QStringLiteral("library"), p.source.name);
-    } else {
-        src.insert(QStringLiteral("file"), p.source.path);
-        if (!projectDir.isEmpty()) src.insert(QStringLiteral("relative"), QDir(projectDir).relativeFilePath(p.source.path));
-    }
-    o.insert(QStringLiteral("source"), src);
-    o.insert(QStringLiteral("name"), QString::fromStdString(s.name));
-    o.insert(QStringLiteral("role"), QString::fromStdString(toString(s.annotations.role)));
-    o.insert(QStringLiteral("up"), QString::fromStdString(s.annotations.up.toString()));
+    o.insert(QStringLiteral("role"), QString::fromStdString(toString(a.role)));
+    o.insert(QStringLiteral("up"), QString::fromStdString(a.up.toString()));
     QJsonArray segments;
-    for (const auto& [id, info] : s.annotations.segments) {
+    for (const auto& [id, info] : a.segments) {
         QJsonObject seg;
         seg.insert(QStringLiteral("id"), id);
         seg.insert(QStringLiteral("name"), QString::fromStdString(info.name));
@@ -95,9 +86,9 @@ QJsonObject shapeToJson(const ProjectShape& p, const QString& projectDir) {
         segments.append(seg);
     }
     o.insert(QStringLiteral("segments"), segments);
-    if (!s.annotations.faceOverrides.empty()) {
+    if (!a.faceOverrides.empty()) {
         QJsonArray overrides;
-        for (const auto& [face, ov] : s.annotations.faceOverrides) {
+        for (const auto& [face, ov] : a.faceOverrides) {
             QJsonObject fo;
             fo.insert(QStringLiteral("face"), face);
             if (ov.vdr) {
@@ -109,12 +100,49 @@ QJsonObject shapeToJson(const ProjectShape& p, const QString& projectDir) {
         }
         o.insert(QStringLiteral("faceOverrides"), overrides);
     }
-    if (p.segmentationEdited && s.segmented()) {
+    if (faceSegments && !faceSegments->empty()) {
         QJsonArray faces;
-        for (int seg : s.faceSegments) faces.append(seg);
+        for (int seg : *faceSegments) faces.append(seg);
         o.insert(QStringLiteral("faceSegments"), faces);
     }
-    if (p.deformerEdited) o.insert(QStringLiteral("deformer"), deformerToJson(s.annotations));
+    if (withDeformer) o.insert(QStringLiteral("deformer"), deformerToJson(a));
+    return o;
+}
+
+/// A pending suggestion (AnnotationSuggestion.h): its annotations as a shape's, and what the
+/// Suggestion panel shows about them.
+QJsonObject suggestionToJson(const AnnotationSuggestion& s) {
+    QJsonObject o = annotationsToJson(s.annotations, &s.faceSegments, s.annotations.hasDeformer());
+    o.insert(QStringLiteral("upEstimated"), s.upEstimated);
+    o.insert(QStringLiteral("upConfidence"), s.upConfidence);
+    o.insert(QStringLiteral("namingMethod"), s.namingMethod);
+    o.insert(QStringLiteral("labelReferences"), s.labelReferences);
+    o.insert(QStringLiteral("salientSegments"), QJsonArray::fromStringList(s.salient));
+    o.insert(QStringLiteral("salientByMeshSaliency"), s.salientByMeshSaliency);
+    QJsonArray saliency;
+    for (const auto& [segment, value] : s.saliency) saliency.append(QJsonArray{segment, value});
+    o.insert(QStringLiteral("saliency"), saliency);
+    o.insert(QStringLiteral("rigged"), s.rigged);
+    o.insert(QStringLiteral("messages"), QJsonArray::fromStringList(s.messages));
+    o.insert(QStringLiteral("seconds"), s.seconds);
+    return o;
+}
+
+QJsonObject shapeToJson(const ProjectShape& p, const QString& projectDir) {
+    const zm::Shape& s = *p.shape;
+    QJsonObject o = annotationsToJson(s.annotations, p.segmentationEdited && s.segmented() ? &s.faceSegments : nullptr,
+                                      p.deformerEdited);
+    o.insert(QStringLiteral("id"), p.id);
+    QJsonObject src;
+    if (p.source.isLibrary()) {
+        src.insert(QStringLiteral("library"), p.source.name);
+    } else {
+        src.insert(QStringLiteral("file"), p.source.path);
+        if (!projectDir.isEmpty()) src.insert(QStringLiteral("relative"), QDir(projectDir).relativeFilePath(p.source.path));
+    }
+    o.insert(QStringLiteral("source"), src);
+    o.insert(QStringLiteral("name"), QString::fromStdString(s.name));
+    if (p.suggestion) o.insert(QStringLiteral("suggestion"), suggestionToJson(*p.suggestion));
     return o;
 }
 
@@ -393,38 +421,10 @@ void deformerFromJson(const Reader& r, const QJsonObject& d, const QString& path
     shape.annotations.lbs = std::move(lbs);
 }
 
-ProjectShape shapeFromJson(const Reader& r, const QJsonObject& o, const QString& path, const QString& projectDir,
-                           const ShapeResolver& resolver) {
-    ProjectShape p;
-    p.id = r.string(o.value(QStringLiteral("id")), at(path, QStringLiteral("id")));
-    if (p.id.isEmpty()) r.fail(at(path, QStringLiteral("id")), tr("must not be empty"));
-
-    const QString srcPath = at(path, QStringLiteral("source"));
-    const QJsonObject src = r.object(o.value(QStringLiteral("source")), srcPath);
-    if (src.contains(QStringLiteral("library"))) {
-        p.source = ShapeSource::library(r.string(src.value(QStringLiteral("library")), at(srcPath, QStringLiteral("library"))));
-    } else if (src.contains(QStringLiteral("file"))) {
-        QString file = r.string(src.value(QStringLiteral("file")), at(srcPath, QStringLiteral("file")));
-        // Prefer the relative path when the project and its meshes were moved together.
-        if (src.contains(QStringLiteral("relative")) && !projectDir.isEmpty()) {
-            const QString rel = QDir(projectDir).absoluteFilePath(
-                r.string(src.value(QStringLiteral("relative")), at(srcPath, QStringLiteral("relative"))));
-            if (QFileInfo::exists(rel)) file = QDir::cleanPath(rel);
-        }
-        p.source = ShapeSource::file(file);
-    } else {
-        r.fail(srcPath, tr("expected \"library\" or \"file\""));
-    }
-
-    zm::Shape shape;
-    try {
-        shape = resolver(p.source);
-    } catch (const std::exception& e) {
-        r.fail(srcPath, tr("cannot load %1: %2").arg(p.source.display(), QString::fromUtf8(e.what())));
-    }
-
-    if (o.contains(QStringLiteral("name")))
-        shape.name = r.string(o.value(QStringLiteral("name")), at(path, QStringLiteral("name"))).toStdString();
+/// Reads annotationsToJson's keys into shape (sizes checked against its mesh); keys that are
+/// missing leave shape as it is.
+void annotationsFromJson(const Reader& r, const QJsonObject& o, const QString& path, zm::Shape& shape,
+                         bool* segmentationRead, bool* deformerRead) {
     if (o.contains(QStringLiteral("role"))) {
         const QString role = r.string(o.value(QStringLiteral("role")), at(path, QStringLiteral("role")));
         if (role == QLatin1String("base")) shape.annotations.role = ShapeRole::Base;
@@ -452,7 +452,7 @@ ProjectShape shapeFromJson(const Reader& r, const QJsonObject& o, const QString&
             if (seg < 0) r.fail(at(fp, i), tr("expected a segment id >= 0"));
             shape.faceSegments[static_cast<std::size_t>(i)] = seg;
         }
-        p.segmentationEdited = true;
+        if (segmentationRead) *segmentationRead = true;
     }
     if (o.contains(QStringLiteral("segments"))) {
         const QString sp = at(path, QStringLiteral("segments"));
@@ -504,8 +504,95 @@ ProjectShape shapeFromJson(const Reader& r, const QJsonObject& o, const QString&
     if (o.contains(QStringLiteral("deformer"))) {
         deformerFromJson(r, r.object(o.value(QStringLiteral("deformer")), at(path, QStringLiteral("deformer"))),
                          at(path, QStringLiteral("deformer")), shape);
-        p.deformerEdited = true;
+        if (deformerRead) *deformerRead = true;
     }
+}
+
+/// A saved suggestion of `shape` (suggestionToJson). A suggestion is a proposal: one that does
+/// not read (damaged, or written for another mesh) is dropped with a warning naming the file
+/// and the JSON path, and the project opens without it.
+std::shared_ptr<const AnnotationSuggestion> suggestionFromJson(const Reader& r, const QJsonObject& shapeObject,
+                                                               const QString& shapePath, const zm::Shape& shape,
+                                                               QStringList& warnings) {
+    const QString path = at(shapePath, QStringLiteral("suggestion"));
+    try {
+        const QJsonObject o = r.object(shapeObject.value(QStringLiteral("suggestion")), path);
+        zm::Shape suggested;
+        suggested.mesh = shape.mesh;  // the sizes are checked against the shape's mesh
+        annotationsFromJson(r, o, path, suggested, nullptr, nullptr);
+        if (suggested.faceSegments.size() != static_cast<std::size_t>(shape.mesh.faceCount()))
+            r.fail(at(path, QStringLiteral("faceSegments")), tr("expected one segment per face (%1)").arg(shape.mesh.faceCount()));
+        AnnotationSuggestion s;
+        s.faceSegments = std::move(suggested.faceSegments);
+        s.annotations = std::move(suggested.annotations);
+        auto optional = [&](const char* key, auto read) {
+            if (o.contains(QLatin1String(key))) read(o.value(QLatin1String(key)), at(path, QLatin1String(key)));
+        };
+        optional("upEstimated", [&](const QJsonValue& v, const QString& p) { s.upEstimated = r.boolean(v, p); });
+        optional("upConfidence", [&](const QJsonValue& v, const QString& p) { s.upConfidence = r.number(v, p); });
+        optional("namingMethod", [&](const QJsonValue& v, const QString& p) { s.namingMethod = r.string(v, p); });
+        optional("labelReferences", [&](const QJsonValue& v, const QString& p) { s.labelReferences = r.integer(v, p); });
+        auto strings = [&](const QJsonValue& v, const QString& p) {
+            QStringList out;
+            const QJsonArray a = r.array(v, p);
+            for (qsizetype i = 0; i < a.size(); ++i) out << r.string(a.at(i), at(p, i));
+            return out;
+        };
+        optional("salientSegments", [&](const QJsonValue& v, const QString& p) { s.salient = strings(v, p); });
+        optional("salientByMeshSaliency", [&](const QJsonValue& v, const QString& p) { s.salientByMeshSaliency = r.boolean(v, p); });
+        optional("saliency", [&](const QJsonValue& v, const QString& p) {
+            const QJsonArray a = r.array(v, p);
+            for (qsizetype i = 0; i < a.size(); ++i) {
+                const QJsonArray pair = r.array(a.at(i), at(p, i));
+                if (pair.size() != 2) r.fail(at(p, i), tr("expected [segment, saliency]"));
+                s.saliency[r.integer(pair.at(0), at(at(p, i), qsizetype(0)))] = r.number(pair.at(1), at(at(p, i), qsizetype(1)));
+            }
+        });
+        optional("rigged", [&](const QJsonValue& v, const QString& p) { s.rigged = r.boolean(v, p); });
+        optional("messages", [&](const QJsonValue& v, const QString& p) { s.messages = strings(v, p); });
+        optional("seconds", [&](const QJsonValue& v, const QString& p) { s.seconds = r.number(v, p); });
+        return std::make_shared<const AnnotationSuggestion>(std::move(s));
+    } catch (const InputError& e) {
+        warnings << tr("%1 (the suggested annotation was dropped; the shape and its own annotations are kept)")
+                        .arg(QString::fromUtf8(e.what()));
+        return nullptr;
+    }
+}
+
+ProjectShape shapeFromJson(const Reader& r, const QJsonObject& o, const QString& path, const QString& projectDir,
+                           const ShapeResolver& resolver, QStringList& warnings) {
+    ProjectShape p;
+    p.id = r.string(o.value(QStringLiteral("id")), at(path, QStringLiteral("id")));
+    if (p.id.isEmpty()) r.fail(at(path, QStringLiteral("id")), tr("must not be empty"));
+
+    const QString srcPath = at(path, QStringLiteral("source"));
+    const QJsonObject src = r.object(o.value(QStringLiteral("source")), srcPath);
+    if (src.contains(QStringLiteral("library"))) {
+        p.source = ShapeSource::library(r.string(src.value(QStringLiteral("library")), at(srcPath, QStringLiteral("library"))));
+    } else if (src.contains(QStringLiteral("file"))) {
+        QString file = r.string(src.value(QStringLiteral("file")), at(srcPath, QStringLiteral("file")));
+        // Prefer the relative path when the project and its meshes were moved together.
+        if (src.contains(QStringLiteral("relative")) && !projectDir.isEmpty()) {
+            const QString rel = QDir(projectDir).absoluteFilePath(
+                r.string(src.value(QStringLiteral("relative")), at(srcPath, QStringLiteral("relative"))));
+            if (QFileInfo::exists(rel)) file = QDir::cleanPath(rel);
+        }
+        p.source = ShapeSource::file(file);
+    } else {
+        r.fail(srcPath, tr("expected \"library\" or \"file\""));
+    }
+
+    zm::Shape shape;
+    try {
+        shape = resolver(p.source);
+    } catch (const std::exception& e) {
+        r.fail(srcPath, tr("cannot load %1: %2").arg(p.source.display(), QString::fromUtf8(e.what())));
+    }
+
+    if (o.contains(QStringLiteral("name")))
+        shape.name = r.string(o.value(QStringLiteral("name")), at(path, QStringLiteral("name"))).toStdString();
+    annotationsFromJson(r, o, path, shape, &p.segmentationEdited, &p.deformerEdited);
+    if (o.contains(QStringLiteral("suggestion"))) p.suggestion = suggestionFromJson(r, o, path, shape, warnings);
     p.shape = std::make_shared<zm::Shape>(std::move(shape));
     return p;
 }
@@ -819,7 +906,7 @@ ProjectContents parseProject(const QByteArray& json, const QString& projectPath,
     QSet<QString> ids;
     for (qsizetype i = 0; i < shapes.size(); ++i) {
         const QString path = at(QStringLiteral("shapes"), i);
-        ProjectShape p = shapeFromJson(r, r.object(shapes.at(i), path), path, dir, resolver);
+        ProjectShape p = shapeFromJson(r, r.object(shapes.at(i), path), path, dir, resolver, *warnings);
         if (ids.contains(p.id)) r.fail(at(path, QStringLiteral("id")), tr("id \"%1\" appears twice").arg(p.id));
         ids.insert(p.id);
         c.shapes.push_back(std::move(p));

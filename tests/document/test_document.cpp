@@ -750,6 +750,91 @@ private slots:
         QVERIFY(id != base && id != animal);
     }
 
+    void aPendingSuggestionIsSavedAndReopened() {
+        // Issue 16: an automatic annotation (minutes on a large mesh) waits as a suggestion
+        // until accepted; it is saved with the project, makes the project modified, and comes
+        // back as a suggestion (not applied) when the project is opened.
+        ProjectDocument doc;
+        openPair(doc);
+        const QString animal = doc.animalId();
+        const zm::Shape& horse = *doc.animal();
+        AnnotationSuggestion s;
+        s.faceSegments.assign(static_cast<std::size_t>(horse.mesh.faceCount()), 0);
+        for (std::size_t f = 0; f < s.faceSegments.size(); f += 3) s.faceSegments[f] = 1;
+        s.annotations = horse.annotations;
+        s.annotations.segments = {{0, SegmentInfo{"torso", {}, false}}, {1, SegmentInfo{"head", {}, true}}};
+        s.annotations.up = UpAxis::parse("-z");
+        s.upEstimated = true;
+        s.upConfidence = 0.625;
+        s.namingMethod = QStringLiteral("skeleton");
+        s.salient = {QStringLiteral("head")};
+        s.saliency = {{0, 0.25}, {1, 0.75}};
+        s.rigged = horse.annotations.lbs.has_value();
+        s.messages = {QStringLiteral("the up axis is uncertain")};
+        s.seconds = 12.5;
+        const QString path = tmp_.filePath(QStringLiteral("suggested.zoomorph"));
+        saveProject(doc.contents(), path);
+        doc.markSaved(path);
+        QVERIFY(!doc.isModified());
+        QVERIFY(doc.setSuggestion(animal, s));
+        QVERIFY(doc.isModified());  // closing now must ask: the suggestion is not saved yet
+        saveProject(doc.contents(), path);
+        doc.markSaved(path);
+        QVERIFY(!doc.isModified());
+
+        QStringList warnings;
+        ProjectContents c = loadProject(path, cachedResolver(), nullptr, &warnings);
+        QVERIFY2(warnings.isEmpty(), qPrintable(warnings.join(QLatin1Char('\n'))));
+        ProjectDocument again;
+        again.setContents(std::move(c), path);
+        QVERIFY(!again.isModified());
+        const AnnotationSuggestion* back = again.suggestion(animal);
+        QVERIFY(back);
+        QCOMPARE(back->faceSegments, s.faceSegments);
+        QVERIFY(back->annotations.segments == s.annotations.segments);
+        QVERIFY(back->annotations.up == s.annotations.up);
+        QCOMPARE(back->annotations.lbs.has_value(), s.annotations.lbs.has_value());
+        QCOMPARE(back->upConfidence, 0.625);
+        QCOMPARE(back->namingMethod, s.namingMethod);
+        QCOMPARE(back->salient, s.salient);
+        QCOMPARE(back->saliency, s.saliency);
+        QCOMPARE(back->messages, s.messages);
+        QCOMPARE(back->seconds, 12.5);
+        // Not applied: the shape keeps its own annotations until the suggestion is accepted.
+        QVERIFY(again.animal()->annotations.segments == horse.annotations.segments);
+        QVERIFY(again.acceptSuggestion(animal));
+        QVERIFY(again.animal()->annotations.segments == s.annotations.segments);
+        QCOMPARE(again.animal()->faceSegments, s.faceSegments);
+
+        // A damaged suggestion costs only itself: the project opens, with a warning naming
+        // the file and the JSON path.
+        QJsonObject root = readJson(path);
+        QJsonArray shapes = root.value(QStringLiteral("shapes")).toArray();
+        int withSuggestion = -1;
+        for (qsizetype i = 0; i < shapes.size(); ++i)
+            if (shapes.at(i).toObject().contains(QStringLiteral("suggestion"))) withSuggestion = static_cast<int>(i);
+        QVERIFY(withSuggestion >= 0);
+        QJsonObject shape = shapes.at(withSuggestion).toObject();
+        QJsonObject broken = shape.value(QStringLiteral("suggestion")).toObject();
+        broken.insert(QStringLiteral("faceSegments"), QJsonArray{0, 1, 0});  // written for another mesh
+        shape.insert(QStringLiteral("suggestion"), broken);
+        shapes.replace(withSuggestion, shape);
+        root.insert(QStringLiteral("shapes"), shapes);
+        const QString damaged = tmp_.filePath(QStringLiteral("damaged-suggestion.zoomorph"));
+        writeFile(damaged, QJsonDocument(root).toJson());
+        warnings.clear();
+        ProjectContents d = loadProject(damaged, cachedResolver(), nullptr, &warnings);
+        QCOMPARE(warnings.size(), 1);
+        QVERIFY2(warnings[0].contains(QStringLiteral("damaged-suggestion.zoomorph")) &&
+                     warnings[0].contains(QStringLiteral("shapes[%1].suggestion.faceSegments").arg(withSuggestion)),
+                 qPrintable(warnings[0]));
+        QCOMPARE(d.shapes.size(), doc.shapes().size());
+        ProjectDocument third;
+        third.setContents(std::move(d), damaged);
+        QVERIFY(!third.suggestion(animal));
+        QVERIFY(third.animal()->annotations.segments == horse.annotations.segments);
+    }
+
     void designResultIsUndoableAndSavedExactly() {
         ProjectDocument doc;
         openPair(doc);
