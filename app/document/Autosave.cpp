@@ -43,6 +43,8 @@ Autosave::Autosave(ProjectDocument* document, const QString& directory, QObject*
     timer_->start();
     connect(doc_->undoStack(), &QUndoStack::indexChanged, this, &Autosave::documentChanged);
     connect(doc_, &ProjectDocument::contentsReset, this, &Autosave::documentChanged);
+    // A suggested annotation is saved with the project: one that arrives is worth recovering.
+    connect(doc_, &ProjectDocument::suggestionChanged, this, &Autosave::documentChanged);
 }
 
 Autosave::~Autosave() = default;

@@ -833,6 +833,23 @@ private slots:
         third.setContents(std::move(d), damaged);
         QVERIFY(!third.suggestion(animal));
         QVERIFY(third.animal()->annotations.segments == horse.annotations.segments);
+
+        // Autosave writes a suggestion that arrived in a saved project (a crash keeps it).
+        QTemporaryDir dir;
+        ProjectDocument fourth;
+        Autosave autosave(&fourth, dir.path());
+        autosave.setIntervalMs(0);
+        openPair(fourth);
+        fourth.markSaved(path);
+        QVERIFY(autosave.saveNow());
+        QVERIFY(!QFileInfo::exists(autosave.recoveryFile()));  // nothing unsaved
+        QVERIFY(fourth.setSuggestion(fourth.animalId(), s));
+        QVERIFY(autosave.saveNow());
+        QVERIFY(QFileInfo::exists(autosave.recoveryFile()));
+        ProjectDocument recovered;
+        recovered.setContents(loadProject(autosave.recoveryFile(), cachedResolver()), path);
+        QVERIFY(recovered.suggestion(recovered.animalId()));
+        autosave.discard();
     }
 
     void designResultIsUndoableAndSavedExactly() {
