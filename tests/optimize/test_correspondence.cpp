@@ -6,9 +6,14 @@
 #include "library/DefaultLibrary.h"
 #include "optimize/CorrespondenceSearch.h"
 #include "optimize/DesignOptimizer.h"
+#include "io/MeshIO.h"
 #include "shape/Annotations.h"
+#include "shape/SidecarFiles.h"
+#include "TestData.h"
 
 #include <QtTest>
+
+#include <Eigen/Geometry>
 
 #include <map>
 
@@ -101,6 +106,71 @@ private slots:
             const int middle = segmentByName(s, name == "horse" ? "torso" : "seat");
             QCOMPARE(sym.mirrorOf(middle), middle);
         }
+    }
+
+    void aWalkingPoseKeepsTheLegsMirrored() {
+        // The default horse with its legs swung as in a walk: each left leg 25° forward and
+        // its right mirror 25° back, about the hip. The legs' centroids are then 2 × 0.1 of
+        // the diagonal from mirror images, but where they meet the torso is not: the
+        // junction test must still pair left with right. Real benchmark animals are posed
+        // like this (horse 387), and the centroid test found them asymmetric.
+        Shape horse = makeDefaultShape("horse");
+        const double diagonal = horse.mesh.bounds().diagonal().norm();
+        const int torso = segmentByName(horse, "torso");
+        auto before = segmentPoints(horse.mesh, horse.faceSegments, horse.name);
+        const BilateralSymmetry rest = detectBilateralSymmetry(before, 1, diagonal);
+        QCOMPARE(rest.normalAxis, 0);
+        std::vector<int> vertexSegment(horse.mesh.vertexCount(), -1);  // −1: on a boundary
+        for (int f = 0; f < horse.mesh.faceCount(); ++f)
+            for (int v : horse.mesh.faces[f]) {
+                int& s = vertexSegment[v];
+                s = (s == -1 || s == horse.faceSegments[f]) ? horse.faceSegments[f] : -2;
+            }
+        for (const auto& [left, sign] : std::vector<std::pair<std::string, double>>{{"leg-front-left", 1}, {"leg-front-right", -1},
+                                                                                  {"leg-back-left", 1}, {"leg-back-right", -1}}) {
+            const int id = segmentByName(horse, left);
+            const SegmentPoints& leg = *std::find_if(before.begin(), before.end(), [&](const SegmentPoints& s) { return s.id == id; });
+            QVERIFY(leg.hasJunction);
+            // Swing about the lateral axis (the mirror plane's normal, x) through the hip.
+            const Eigen::Matrix3d R = Eigen::AngleAxisd(sign * 25.0 * std::numbers::pi / 180, Vec3::UnitX()).toRotationMatrix();
+            for (int v : leg.vertices)
+                if (vertexSegment[v] == id) horse.mesh.vertices[v] = leg.junction + R * (horse.mesh.vertices[v] - leg.junction);
+        }
+        const auto posed = segmentPoints(horse.mesh, horse.faceSegments, horse.name);
+        auto find = [&](const std::string& name) {
+            const int id = segmentByName(horse, name);
+            return *std::find_if(posed.begin(), posed.end(), [&](const SegmentPoints& s) { return s.id == id; });
+        };
+        Vec3 reflected = find("leg-front-left").centroid;
+        reflected.x() = 2 * rest.planeOffset - reflected.x();
+        const double centroidGap = (reflected - find("leg-front-right").centroid).norm() / diagonal;
+        qInfo("posed front legs: centroids %.3f diagonals from mirror images (tolerance 0.06)", centroidGap);
+        QVERIFY2(centroidGap > 0.1, "the pose must defeat a centroid test");
+        const BilateralSymmetry sym = detectBilateralSymmetry(posed, 1, diagonal);
+        QVERIFY(sym.symmetric());
+        QCOMPARE(sym.normalAxis, 0);
+        QCOMPARE(sym.mirrorOf(segmentByName(horse, "leg-front-left")), segmentByName(horse, "leg-front-right"));
+        QCOMPARE(sym.mirrorOf(segmentByName(horse, "leg-back-left")), segmentByName(horse, "leg-back-right"));
+        QCOMPARE(sym.mirrorOf(torso), torso);
+    }
+
+    void aSittingTeddyIsMirroredLeftToRight() {
+        // Benchmark teddy 163 (annotator 0) sits with its arms posed differently. It is thin
+        // front to back, so every segment lies within tolerance of that plane and "mirrors
+        // itself" there, covering more area than the left-right plane, which pairs the ears
+        // and the legs. The plane that pairs segments must win.
+        ZM_REQUIRE_SHARED_DATA();
+        const TriangleMesh mesh = readMesh(zmtest::sharedPath("benchmark/163.off"));
+        const std::vector<int> seg = readSegmentation(zmtest::sharedPath("benchmark/163_0.seg"));
+        const auto segments = segmentPoints(mesh, seg, "163.off");
+        const BilateralSymmetry sym = detectBilateralSymmetry(segments, 1, mesh.bounds().diagonal().norm());
+        qInfo("teddy 163: normal axis %d, coverage %.3f, %zu mirrored", sym.normalAxis, sym.coverage, sym.mirror.size());
+        QVERIFY(sym.symmetric());
+        QCOMPARE(sym.normalAxis, 0);
+        // Segments 1, 2 are the ears and 5, 6 the legs in 163_0.seg (tests/quality/pairs/teddy-163.shape.json).
+        QCOMPARE(sym.mirrorOf(1), 2);
+        QCOMPARE(sym.mirrorOf(5), 6);
+        QCOMPARE(sym.mirrorOf(0), 0);  // the body
     }
 
     void findsThePlantedCorrespondence() {

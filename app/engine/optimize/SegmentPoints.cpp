@@ -2,7 +2,10 @@
 
 #include "core/Error.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <map>
+#include <unordered_map>
 
 namespace zm {
 
@@ -25,6 +28,24 @@ std::vector<SegmentPoints> segmentPoints(const TriangleMesh& mesh, const std::ve
         s.centroid += area * (a + b + c) / 3.0;
         for (int v : face) seen[v] = 1;
     }
+    // Junctions: every edge whose two faces lie in different segments counts for both.
+    std::unordered_map<std::uint64_t, int> firstFace;
+    firstFace.reserve(static_cast<std::size_t>(mesh.faceCount()) * 2);
+    std::map<int, std::pair<Vec3, double>> junctionSums;  // segment → (Σ length · midpoint, Σ length)
+    for (int f = 0; f < mesh.faceCount(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
+            const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+            const auto [it, inserted] = firstFace.try_emplace(key, f);
+            if (inserted || faceSegments[it->second] == faceSegments[f]) continue;
+            const double length = (mesh.vertices[a] - mesh.vertices[b]).norm();
+            const Vec3 mid = 0.5 * (mesh.vertices[a] + mesh.vertices[b]);
+            for (int s : {faceSegments[it->second], faceSegments[f]}) {
+                auto& [sum, total] = junctionSums.try_emplace(s, Vec3::Zero(), 0.0).first->second;
+                sum += length * mid;
+                total += length;
+            }
+        }
     std::vector<SegmentPoints> out;
     for (auto& [id, s] : byId) {
         if (s.area > 0) s.centroid /= s.area;
@@ -32,6 +53,11 @@ std::vector<SegmentPoints> segmentPoints(const TriangleMesh& mesh, const std::ve
         for (int v = 0; v < mesh.vertexCount(); ++v)
             if (seen[v]) s.vertices.push_back(v);
         if (!(s.area > 0)) s.centroid = mesh.vertices[s.vertices.front()];
+        s.junction = s.centroid;
+        if (auto j = junctionSums.find(id); j != junctionSums.end() && j->second.second > 0) {
+            s.junction = j->second.first / j->second.second;
+            s.hasJunction = true;
+        }
         out.push_back(std::move(s));
     }
     return out;

@@ -1,7 +1,8 @@
 #pragma once
-// The vertices of each segment of a segmented mesh, with the area-weighted centroid and
-// the area: the raw material of segment symmetry (SegmentSymmetry.h) and segment
-// alignment (SegmentAlignment.h) in the correspondence search (Section 7.1).
+// The vertices of each segment of a segmented mesh, with the area-weighted centroid, the
+// area and the junction (where the segment meets the others): the raw material of segment
+// symmetry (SegmentSymmetry.h) and segment alignment (SegmentAlignment.h) in the
+// correspondence search (Section 7.1).
 #include "geometry/TriangleMesh.h"
 
 #include <vector>
@@ -13,6 +14,13 @@ struct SegmentPoints {
     std::vector<int> vertices;  ///< vertex indices touched by the segment's faces, ascending
     Vec3 centroid = Vec3::Zero();
     double area = 0;
+    /// The length-weighted mean of the midpoints of the edges the segment shares with other
+    /// segments: where a limb attaches to the body. Unlike the centroid it hardly moves when
+    /// the limb is posed (a walking horse's legs swing about their hips), which is why the
+    /// symmetry test compares junctions. Equal to the centroid when the segment shares no
+    /// edge (a separate component, the only segment).
+    Vec3 junction = Vec3::Zero();
+    bool hasJunction = false;
 };
 
 /// One entry per segment id present in faceSegments, ascending by id. Throws InputError

@@ -36,12 +36,12 @@ BilateralSymmetry tryAxis(const std::vector<SegmentPoints>& segments, int axis, 
     const int n = static_cast<int>(segments.size());
     std::vector<int> nearest(n, -1);
     for (int i = 0; i < n; ++i) {
-        const Vec3 r = reflect(segments[i].centroid);
+        const Vec3 r = reflect(segments[i].junction);
         double best = tolerance;
         for (int j = 0; j < n; ++j) {
             const double ratio = segments[i].area / std::max(segments[j].area, 1e-300);
             if (ratio > 1.6 || ratio < 1 / 1.6) continue;
-            const double d = (r - segments[j].centroid).norm();
+            const double d = (r - segments[j].junction).norm();
             if (d < best) best = d, nearest[i] = j;
         }
     }
@@ -59,20 +59,26 @@ BilateralSymmetry tryAxis(const std::vector<SegmentPoints>& segments, int axis, 
 
 BilateralSymmetry detectBilateralSymmetry(const std::vector<SegmentPoints>& segments, int upAxis, double diagonal,
                                           double tolerance, double minCoverage) {
+    // Area of the segments mirrored onto a segment other than themselves.
+    auto pairedArea = [&](const BilateralSymmetry& b) {
+        double area = 0;
+        for (const SegmentPoints& s : segments)
+            if (int m = b.mirrorOf(s.id); m >= 0 && m != s.id) area += s.area;
+        return area;
+    };
     BilateralSymmetry best;
     best.normalAxis = -1;
+    double bestPaired = 0;
     for (int axis = 0; axis < 3; ++axis) {
         if (axis == upAxis) continue;
         BilateralSymmetry s = tryAxis(segments, axis, tolerance * diagonal);
-        // Prefer the axis that pairs distinct segments when coverage ties (a shape whose
-        // segments all sit on both candidate planes is symmetric about either).
-        auto pairs = [](const BilateralSymmetry& b) {
-            int k = 0;
-            for (const auto& [a, m] : b.mirror) k += a != m;
-            return k;
-        };
-        if (s.coverage > best.coverage + 1e-9 || (std::abs(s.coverage - best.coverage) <= 1e-9 && pairs(s) > pairs(best)))
-            best = std::move(s);
+        const double paired = pairedArea(s);
+        const bool qualifies = s.coverage >= minCoverage, bestQualifies = best.coverage >= minCoverage;
+        bool better;
+        if (qualifies != bestQualifies) better = qualifies;
+        else if (qualifies && std::abs(paired - bestPaired) > 1e-9 * (paired + bestPaired)) better = paired > bestPaired;
+        else better = s.coverage > best.coverage + 1e-9;
+        if (better) best = std::move(s), bestPaired = paired;
     }
     if (best.coverage < minCoverage) {
         BilateralSymmetry none;

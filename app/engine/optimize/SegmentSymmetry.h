@@ -4,12 +4,17 @@
 //
 // The mirror plane is taken perpendicular to one of the two horizontal axes (the shapes
 // are upright, and designers model them facing along an axis), through the area-weighted
-// centroid. Segment s mirrors to t when s's reflected centroid lies within `tolerance`
-// (a fraction of the shape's bounding-box diagonal) of t's centroid, t is the nearest
-// such segment and vice versa, and their areas differ by less than a factor 1.6. A
-// segment mirroring to itself lies on the plane (a torso, a seat). The axis whose
-// mirrored segments cover the most area wins; the shape counts as symmetric when at
-// least `minCoverage` of its area has a mirror.
+// centroid. Segment s mirrors to t when s's reflected junction (SegmentPoints.h: where it
+// meets the rest of the shape) lies within `tolerance` (a fraction of the shape's
+// bounding-box diagonal) of t's junction, t is the nearest such segment and vice versa,
+// and their areas differ by less than a factor 1.6. Junctions, not centroids, because a
+// real animal is posed: a walking horse's left legs swing forward and its right legs back,
+// so their centroids are far from mirror images while their hips are not. A segment
+// mirroring to itself lies on the plane (a torso, a seat). The shape counts as symmetric
+// about an axis when at least `minCoverage` of its area has a mirror; of the axes that
+// qualify, the one whose distinct mirror pairs cover the most area wins (a sitting teddy is
+// also thin front to back, so every part lies within tolerance of that plane and mirrors
+// itself: a plane that pairs nothing is the weaker reading), then the one covering most.
 #include "optimize/SegmentPoints.h"
 
 #include <map>

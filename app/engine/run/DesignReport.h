@@ -41,6 +41,9 @@ struct SymmetryReport {
     bool symmetric = false;
     int normalAxis = -1;
     double coverage = 0;
+    /// The segments mirrored onto another one, by name, each pair once (lower id first):
+    /// the pairs the search keeps together (optimize/SegmentSymmetry.h).
+    std::vector<std::pair<std::string, std::string>> mirrors;
 };
 
 /// Summary of the correspondence search (Section 7.1).

@@ -30,11 +30,16 @@ json symmetryJson(const SymmetryReport& s) {
     o["symmetric"] = s.symmetric;
     o["normalAxis"] = s.normalAxis;
     o["coverage"] = s.coverage;
+    o["mirrors"] = json::array();
+    for (const auto& [a, b] : s.mirrors) o["mirrors"].push_back(json::array({a, b}));
     return o;
 }
 
 SymmetryReport symmetryFrom(const json& j) {
-    return {j.at("symmetric").get<bool>(), j.at("normalAxis").get<int>(), j.at("coverage").get<double>()};
+    SymmetryReport s{j.at("symmetric").get<bool>(), j.at("normalAxis").get<int>(), j.at("coverage").get<double>(), {}};
+    if (j.contains("mirrors"))  // absent in reports written before session 17
+        for (const json& pair : j.at("mirrors")) s.mirrors.emplace_back(pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
+    return s;
 }
 
 json nodeJson(const SearchNodeReport& n) {

@@ -8,7 +8,13 @@
 namespace zm {
 
 namespace {
-SymmetryReport symmetryReport(const BilateralSymmetry& s) { return {s.symmetric(), s.normalAxis, s.coverage}; }
+SymmetryReport symmetryReport(const BilateralSymmetry& s, const Shape& shape) {
+    SymmetryReport o{s.symmetric(), s.normalAxis, s.coverage, {}};
+    if (s.symmetric())
+        for (const auto& [a, m] : s.mirror)
+            if (a < m) o.mirrors.emplace_back(segmentName(shape, a), segmentName(shape, m));
+    return o;
+}
 
 SearchNodeReport nodeReport(const CorrespondenceSearchResult& r, int index, const DesignProblem& problem,
                             const EnergyWeights& weights) {
@@ -47,8 +53,8 @@ SearchReport summariseSearch(const CorrespondenceSearchResult& r, const DesignPr
     s.deformationNormalizer = r.deformationNormalizer;
     s.deformationNormalizerSample = static_cast<int>(r.normalizerSample.size());
     s.turns = r.turns;
-    s.animalSymmetry = symmetryReport(r.animalSymmetry);
-    s.baseSymmetry = symmetryReport(r.baseSymmetry);
+    s.animalSymmetry = symmetryReport(r.animalSymmetry, problem.animal());
+    s.baseSymmetry = symmetryReport(r.baseSymmetry, problem.base());
     std::vector<int> order(r.nodes.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return r.nodes[a].total(weights) < r.nodes[b].total(weights); });
