@@ -160,7 +160,7 @@ QString ProjectDocument::nextId() {
 // ---- edits
 
 QString ProjectDocument::addShape(const ShapeSource& source, zm::Shape shape) {
-    ProjectShape p{nextId(), source, std::make_shared<zm::Shape>(std::move(shape)), false, false};
+    ProjectShape p{nextId(), source, std::make_shared<zm::Shape>(std::move(shape)), false, false, {}};
     const QString id = p.id;
     undo_->push(new AddShapeCommand(this, std::move(p)));
     return id;
@@ -177,7 +177,7 @@ QString ProjectDocument::openShape(const ShapeSource& source, zm::Shape shape, O
                                                                 : tr("Choose %1 as the animal").arg(name));
     if (id.isEmpty()) {
         id = nextId();
-        new AddShapeCommand(this, ProjectShape{id, source, std::make_shared<zm::Shape>(std::move(shape)), false, false}, macro);
+        new AddShapeCommand(this, ProjectShape{id, source, std::make_shared<zm::Shape>(std::move(shape)), false, false, {}}, macro);
     }
     // The selection command reads the old id now, the new shape's name at redo time.
     new SelectShapeCommand(this, slot, id, macro);

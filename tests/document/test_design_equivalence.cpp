@@ -110,9 +110,9 @@ private slots:
         // The project file stores that report as it is: reopened, it reads back the same.
         ProjectContents project;
         project.shapes.push_back({QStringLiteral("chair-id"), ShapeSource::library(QStringLiteral("chair")),
-                                  std::make_shared<Shape>(r.base), false});
+                                  std::make_shared<Shape>(r.base), false, false, {}});
         project.shapes.push_back({QStringLiteral("horse-id"), ShapeSource::library(QStringLiteral("horse")),
-                                  std::make_shared<Shape>(r.animal), false});
+                                  std::make_shared<Shape>(r.animal), false, false, {}});
         project.baseId = r.baseId;
         project.animalId = r.animalId;
         project.result = out.result;

@@ -93,6 +93,42 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(InputError, alignSegment({}, target));
     }
 
+    void aLimbIsLaidAlongAnElongatedBaseSegment() {
+        // A "tentacle" lying along +x, attached to its body at x = 0, aligned onto a "chair
+        // leg" standing along y from the floor (y = 0) up to the seat (y = 1), where it
+        // attaches: the tentacle must hang down the leg, root at the seat, tip on the floor.
+        std::vector<Vec3> tentacle, leg;
+        for (int i = 0; i <= 40; ++i)
+            for (int k = 0; k < 8; ++k) {
+                const double a = k * std::numbers::pi / 4;
+                tentacle.emplace_back(0.025 * i, 0.04 * std::cos(a), 0.04 * std::sin(a));
+                leg.emplace_back(2 + 0.03 * std::cos(a), 0.025 * i, 0.03 * std::sin(a));
+            }
+        const Vec3 root(0, 0, 0), seat(2, 1, 0);
+        AlignmentOptions o;
+        o.maxAnisotropy = 1.0;
+        o.rotateLimbs = true;
+        const SegmentAlignment hung = alignSegment(tentacle, leg, o, {&root, &seat});
+        QVERIFY(hung.map.rotated);
+        const Vec3 mappedRoot = hung.map.apply(root), mappedTip = hung.map.apply(Vec3(1, 0, 0));
+        qInfo("root -> (%.3f %.3f %.3f), tip -> (%.3f %.3f %.3f), rms %.4f", mappedRoot.x(), mappedRoot.y(), mappedRoot.z(),
+              mappedTip.x(), mappedTip.y(), mappedTip.z(), hung.rms);
+        // Along the leg (x = 2, z = 0), root above tip, spanning most of it.
+        for (const Vec3& p : {mappedRoot, mappedTip}) QVERIFY(std::hypot(p.x() - 2, p.z()) < 0.02);
+        QVERIFY(mappedRoot.y() - mappedTip.y() > 0.6);
+        QVERIFY(mappedRoot.y() > 0.8 && mappedTip.y() < 0.2);
+        QVERIFY(hung.rms < 0.05);
+        // Without the rotation the tentacle lies across the leg, far from most of it.
+        o.rotateLimbs = false;
+        const SegmentAlignment across = alignSegment(tentacle, leg, o, {&root, &seat});
+        QVERIFY(!across.map.rotated);
+        QVERIFY(across.rms > 4 * hung.rms);
+        // A segment attached at its middle (a torso) is not turned: that would tip the animal.
+        o.rotateLimbs = true;
+        const Vec3 middle(0.5, 0, 0);
+        QVERIFY(!alignSegment(tentacle, leg, o, {&middle, &seat}).map.rotated);
+    }
+
     void defaultShapesAreBilaterallySymmetric() {
         for (const std::string name : {"horse", "chair"}) {
             const Shape s = makeDefaultShape(name);
@@ -105,6 +141,20 @@ private slots:
             QCOMPARE(sym.mirrorOf(fr), fl);
             const int middle = segmentByName(s, name == "horse" ? "torso" : "seat");
             QCOMPARE(sym.mirrorOf(middle), middle);
+        }
+    }
+
+    void everyDefaultShapeIsSymmetric() {
+        // The default library is modelled symmetric: every shape must be found so, with all
+        // its area mirrored. The vase's body and inside meet only each other, along the rim,
+        // so their junctions coincide; the centroid breaks that tie (each mirrors itself).
+        for (const std::string& name : defaultLibraryNames()) {
+            const Shape s = makeDefaultShape(name);
+            const BilateralSymmetry sym = detectBilateralSymmetry(segmentPoints(s.mesh, s.faceSegments, s.name), s.annotations.up.axis,
+                                                                  s.mesh.bounds().diagonal().norm());
+            qInfo("%s: normal axis %d, coverage %.3f", name.c_str(), sym.normalAxis, sym.coverage);
+            QVERIFY2(sym.symmetric(), name.c_str());
+            QVERIFY2(sym.coverage > 0.999, name.c_str());
         }
     }
 
@@ -690,7 +740,7 @@ private slots:
             n.pairs = std::move(pairs);
             n.depth = n.pairs.empty() ? 0 : 1;
             n.placement = placement;
-            n.terms = {{"animal-deformation", "", 1, deformation}, {"coincidence", "", 1, coincidence}};
+            n.terms = {{"animal-deformation", "", 1, deformation, false, "", false}, {"coincidence", "", 1, coincidence, false, "", false}};
             return n;
         };
         CorrespondenceSearchResult r;

@@ -179,7 +179,10 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
                 std::vector<Vec3> source, target;
                 for (int v : sa->vertices) source.push_back(turned(animal.mesh.vertices[v], turn));
                 for (int v : onB) target.push_back(base.mesh.vertices[v]);
-                SegmentAlignment aligned = alignSegment(source, target, options_.alignment);
+                // Where a and b attach to their shapes, for laying a limb along b (SegmentAlignment.h).
+                const Vec3 sourceJunction = turned(sa->junction, turn);
+                const AlignmentAnchors anchors{sa->hasJunction ? &sourceJunction : nullptr, sb->hasJunction ? &sb->junction : nullptr};
+                SegmentAlignment aligned = alignSegment(source, target, options_.alignment, anchors);
                 if (options_.clearRestrictedZones) {
                     // Meet b on its free side (AlignmentClearance.h).
                     std::vector<Vec3> moved;

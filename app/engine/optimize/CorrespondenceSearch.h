@@ -149,7 +149,9 @@ struct CorrespondenceSearchOptions {
     std::vector<int> excludedBaseSegments;  ///< never paired (taken by another animal)
     /// Pose constraints (Section 9): handles held at these positions in every φ(c).
     std::map<int, Vec3> pinnedHandles;
-    AlignmentOptions alignment{12, 200, 1.0, 0.5, 2.0};  ///< nearly similarity maps: see SegmentAlignment.h
+    /// Nearly similarity maps, with limbs laid along elongated base segments: see SegmentAlignment.h.
+    AlignmentOptions alignment{.iterations = 12, .maxPoints = 200, .maxAnisotropy = 1.0, .minScale = 0.5, .maxScale = 2.0,
+                               .rotateLimbs = true};
 };
 
 struct CorrespondenceSearchResult {

@@ -2,11 +2,13 @@
 
 #include "core/Error.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace zm {
 namespace {
@@ -40,13 +42,59 @@ Vec3 limitScales(Vec3 s, const AlignmentOptions& o) {
     return s;
 }
 
+struct PrincipalAxis {
+    Vec3 centroid = Vec3::Zero();
+    Vec3 axis = Vec3::UnitX();  ///< unit, the direction of largest variance
+    double major = 0, second = 0;  ///< the two largest principal standard deviations
+    bool elongated(double ratio) const { return major > ratio * second && major > 0; }
+};
+
+PrincipalAxis principalAxis(const std::vector<Vec3>& points) {
+    PrincipalAxis a;
+    for (const Vec3& p : points) a.centroid += p;
+    a.centroid /= static_cast<double>(points.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const Vec3& p : points) cov += (p - a.centroid) * (p - a.centroid).transpose();
+    cov /= static_cast<double>(points.size());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending eigenvalues
+    a.axis = eig.eigenvectors().col(2).normalized();
+    a.major = std::sqrt(std::max(eig.eigenvalues()[2], 0.0));
+    a.second = std::sqrt(std::max(eig.eigenvalues()[1], 0.0));
+    return a;
+}
+
+/// The limb rotation of the header comment, or nullopt to keep the identity.
+std::optional<Eigen::Matrix3d> limbRotation(const std::vector<Vec3>& source, const std::vector<Vec3>& target,
+                                            const AlignmentOptions& o, const AlignmentAnchors& anchors) {
+    if (!o.rotateLimbs || !anchors.source) return std::nullopt;
+    const PrincipalAxis s = principalAxis(source), t = principalAxis(target);
+    if (!s.elongated(o.elongation) || !t.elongated(o.elongation)) return std::nullopt;
+    const double along = s.axis.dot(*anchors.source - s.centroid);
+    if (std::abs(along) < o.limbOffset * s.major) return std::nullopt;  // attached at its middle: not a limb
+    const Vec3 fromRoot = along > 0 ? Vec3(-s.axis) : s.axis;           // junction → free end
+    Vec3 onTarget = t.axis;
+    double targetAlong = anchors.target ? t.axis.dot(*anchors.target - t.centroid) : 0.0;
+    if (std::abs(targetAlong) >= o.limbOffset * t.major)
+        onTarget = targetAlong > 0 ? Vec3(-t.axis) : t.axis;  // away from where b attaches
+    else if (onTarget.dot(fromRoot) < 0)
+        onTarget = -onTarget;  // b attaches at its middle or alone: the smaller turn
+    return Eigen::Quaterniond::FromTwoVectors(fromRoot, onTarget).toRotationMatrix();
+}
+
 }  // namespace
 
 SegmentAlignment alignSegment(const std::vector<Vec3>& sourceIn, const std::vector<Vec3>& targetIn,
-                              const AlignmentOptions& options) {
+                              const AlignmentOptions& options, const AlignmentAnchors& anchors) {
     if (sourceIn.empty() || targetIn.empty()) throw InputError("", "cannot align an empty segment");
-    const std::vector<Vec3> source = subsample(sourceIn, options.maxPoints);
     const std::vector<Vec3> target = subsample(targetIn, options.maxPoints);
+    std::vector<Vec3> source = subsample(sourceIn, options.maxPoints);
+    AxisAffineMap map;
+    if (const auto R = limbRotation(source, target, options, anchors)) {
+        map.rotated = true;
+        map.rotation = *R;
+        map.pivot = principalAxis(source).centroid;
+        for (Vec3& p : source) p = map.rotate(p);  // the ICP below fits s, t to the rotated points
+    }
     Eigen::AlignedBox3d sb, tb;
     for (const Vec3& p : source) sb.extend(p);
     for (const Vec3& p : target) tb.extend(p);
@@ -59,14 +107,13 @@ SegmentAlignment alignSegment(const std::vector<Vec3>& sourceIn, const std::vect
         if (se[k] > 1e-12 && te[k] > 1e-12) sum += te[k] / se[k], ++counted;
     const double fallback = counted ? sum / counted : 1.0;
     for (int k = 0; k < 3; ++k) s[k] = se[k] > 1e-12 && te[k] > 1e-12 ? te[k] / se[k] : fallback;
-    AxisAffineMap map;
     map.scale = limitScales(s, options);
     map.shift = tb.center() - map.scale.cwiseProduct(sb.center());
 
     std::vector<Vec3> moved(source.size());
     std::vector<std::pair<Vec3, Vec3>> pairs;  // (source point, target point)
     for (int it = 0; it < options.iterations; ++it) {
-        for (std::size_t i = 0; i < source.size(); ++i) moved[i] = map.apply(source[i]);
+        for (std::size_t i = 0; i < source.size(); ++i) moved[i] = map.scale.cwiseProduct(source[i]) + map.shift;  // source is already rotated
         pairs.clear();
         for (std::size_t i = 0; i < source.size(); ++i) pairs.emplace_back(source[i], target[nearestIndex(moved[i], target)]);
         for (const Vec3& q : target) pairs.emplace_back(source[nearestIndex(q, moved)], q);
@@ -93,7 +140,7 @@ SegmentAlignment alignSegment(const std::vector<Vec3>& sourceIn, const std::vect
     SegmentAlignment out;
     out.map = map;
     double sq = 0;
-    for (std::size_t i = 0; i < source.size(); ++i) moved[i] = map.apply(source[i]);
+    for (std::size_t i = 0; i < source.size(); ++i) moved[i] = map.scale.cwiseProduct(source[i]) + map.shift;  // source is already rotated
     for (const Vec3& m : moved) sq += (target[nearestIndex(m, target)] - m).squaredNorm();
     for (const Vec3& q : target) sq += (moved[nearestIndex(q, moved)] - q).squaredNorm();
     out.rms = std::sqrt(sq / (moved.size() + target.size()));

@@ -32,17 +32,21 @@ BilateralSymmetry tryAxis(const std::vector<SegmentPoints>& segments, int axis, 
         p[axis] = 2 * sym.planeOffset - p[axis];
         return p;
     };
-    // Nearest acceptable partner of every segment.
+    // Nearest acceptable partner of every segment, by junction. Two segments that meet only
+    // each other (a vase's body and its inside, along the rim) have the same junction: such
+    // ties (within 1 % of the tolerance) go to the nearer reflected centroid.
     const int n = static_cast<int>(segments.size());
     std::vector<int> nearest(n, -1);
+    const double tie = 0.01 * tolerance;
     for (int i = 0; i < n; ++i) {
-        const Vec3 r = reflect(segments[i].junction);
-        double best = tolerance;
+        const Vec3 r = reflect(segments[i].junction), rc = reflect(segments[i].centroid);
+        double best = tolerance, bestCentroid = std::numeric_limits<double>::infinity();
         for (int j = 0; j < n; ++j) {
             const double ratio = segments[i].area / std::max(segments[j].area, 1e-300);
             if (ratio > 1.6 || ratio < 1 / 1.6) continue;
-            const double d = (r - segments[j].junction).norm();
-            if (d < best) best = d, nearest[i] = j;
+            const double d = (r - segments[j].junction).norm(), dc = (rc - segments[j].centroid).norm();
+            const bool tied = nearest[i] >= 0 && std::abs(d - best) <= tie;
+            if (tied ? dc < bestCentroid : d < best) best = std::min(best, d), bestCentroid = dc, nearest[i] = j;
         }
     }
     double covered = 0;

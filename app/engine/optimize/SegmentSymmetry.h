@@ -7,7 +7,8 @@
 // centroid. Segment s mirrors to t when s's reflected junction (SegmentPoints.h: where it
 // meets the rest of the shape) lies within `tolerance` (a fraction of the shape's
 // bounding-box diagonal) of t's junction, t is the nearest such segment and vice versa,
-// and their areas differ by less than a factor 1.6. Junctions, not centroids, because a
+// and their areas differ by less than a factor 1.6 (equal junctions — two segments that
+// meet only each other — are told apart by their reflected centroids). Junctions, not centroids, because a
 // real animal is posed: a walking horse's left legs swing forward and its right legs back,
 // so their centroids are far from mirror images while their hips are not. A segment
 // mirroring to itself lies on the plane (a torso, a seat). The shape counts as symmetric
