@@ -2493,8 +2493,8 @@ Die Form bleibt, wie sie war: Segmentieren und beschriften Sie sie von Hand, ode
         <translation>Ansicht</translation>
     </message>
     <message>
-        <source>Bring this dock to the front: library, labels, design, undo, log or monitor.</source>
-        <translation>Dieses Dock nach vorn holen: library, labels, design, undo, log oder monitor.</translation>
+        <source>Bring this dock to the front: %1.</source>
+        <translation>Dieses Dock nach vorn holen: %1.</translation>
     </message>
     <message>
         <source>Evaluate the energy of the base and animal after opening.</source>
@@ -2553,8 +2553,8 @@ Die Form bleibt, wie sie war: Segmentieren und beschriften Sie sie von Hand, ode
         <translation>--view muss front, side, top oder iso sein</translation>
     </message>
     <message>
-        <source>--dock must be library, labels, design, undo, log or monitor</source>
-        <translation>--dock muss library, labels, design, undo, log oder monitor sein</translation>
+        <source>--dock must be one of %1</source>
+        <translation>--dock muss eines von %1 sein</translation>
     </message>
     <message>
         <source>After --design: base-shape control with this base stiffness w_df^b (0 to 10).</source>

@@ -2484,8 +2484,8 @@ The shape stays as it was: segment and label it by hand, or choose other setting
         <translation>视图</translation>
     </message>
     <message>
-        <source>Bring this dock to the front: library, labels, design, undo, log or monitor.</source>
-        <translation>将此停靠窗口置于前端：library、labels、design、undo、log 或 monitor。</translation>
+        <source>Bring this dock to the front: %1.</source>
+        <translation>将此停靠窗口置于前端：%1。</translation>
     </message>
     <message>
         <source>Evaluate the energy of the base and animal after opening.</source>
@@ -2544,8 +2544,8 @@ The shape stays as it was: segment and label it by hand, or choose other setting
         <translation>--view 必须是 front、side、top 或 iso</translation>
     </message>
     <message>
-        <source>--dock must be library, labels, design, undo, log or monitor</source>
-        <translation>--dock 必须是 library、labels、design、undo、log 或 monitor</translation>
+        <source>--dock must be one of %1</source>
+        <translation>--dock 必须是以下之一：%1</translation>
     </message>
     <message>
         <source>After --design: base-shape control with this base stiffness w_df^b (0 to 10).</source>

@@ -2,6 +2,7 @@
 
 #include "gui/BatchDock.h"
 #include "gui/DesignDock.h"
+#include "gui/DockTable.h"
 #include "gui/GashOverlay.h"
 #include "gui/LabelsDock.h"
 #include "gui/LibraryDock.h"
@@ -211,23 +212,35 @@ void MainWindow::createDocks() {
                                .arg(QString::fromStdString(s->name)));
     });
 
-    addDockWidget(Qt::LeftDockWidgetArea, library_);
-    addDockWidget(Qt::LeftDockWidgetArea, batch_);
-    tabifyDockWidget(library_, batch_);
-    batch_->hide();  // shown by File ▸ Open Batch
-    library_->raise();
-    addDockWidget(Qt::RightDockWidgetArea, design_);
-    addDockWidget(Qt::RightDockWidgetArea, labels_);
-    tabifyDockWidget(design_, labels_);
-    design_->raise();
-    addDockWidget(Qt::BottomDockWidgetArea, log_);
-    addDockWidget(Qt::BottomDockWidgetArea, undoDock_);
-    tabifyDockWidget(log_, undoDock_);
-    addDockWidget(Qt::BottomDockWidgetArea, monitor_);
-    tabifyDockWidget(undoDock_, monitor_);
-    log_->raise();
+    placeDocks({{QStringLiteral("library"), library_}, {QStringLiteral("batch"), batch_}, {QStringLiteral("design"), design_},
+                {QStringLiteral("labels"), labels_}, {QStringLiteral("log"), log_}, {QStringLiteral("undo"), undoDock_},
+                {QStringLiteral("monitor"), monitor_}});
     resizeDocks({library_, design_}, {330, 420}, Qt::Horizontal);
     resizeDocks({log_}, {150}, Qt::Vertical);
+}
+
+void MainWindow::placeDocks(const QHash<QString, QDockWidget*>& built) {
+    // Every row of the dock table has its dock, and nothing else is placed (DockTable.h).
+    Q_ASSERT(built.size() == static_cast<qsizetype>(studioDocks().size()));
+    for (const DockSpec& spec : studioDocks()) {
+        QDockWidget* d = built.value(spec.id);
+        Q_ASSERT(d && d->objectName() == spec.id + QLatin1String("Dock"));  // saved layouts find docks by this name
+        docks_.append(d);
+        if (spec.tabbedWith.isEmpty()) addDockWidget(spec.area, d);
+        else tabifyDockWidget(dock(spec.tabbedWith), d);
+        if (spec.startsHidden) d->hide();
+    }
+    raiseFrontDocks();
+}
+
+void MainWindow::raiseFrontDocks() {
+    for (const DockSpec& spec : studioDocks())
+        if (spec.inFront) dock(spec.id)->raise();
+}
+
+QDockWidget* MainWindow::dock(const QString& id) const {
+    const qsizetype i = studioDockIds().indexOf(id);
+    return i >= 0 && i < docks_.size() ? docks_[i] : nullptr;
 }
 
 QAction* MainWindow::addAction(QMenu* menu, const QString& name, const QString& text, const QKeySequence& shortcut,
@@ -359,10 +372,7 @@ void MainWindow::createMenus() {
     gash->setStatusTip(tr("Over the design result: the curves where the base surface cuts the animal, in red"));
     view->addSeparator();
     QMenu* docks = view->addMenu(tr("&Docks"));
-    for (QDockWidget* d : {static_cast<QDockWidget*>(library_), static_cast<QDockWidget*>(labels_),
-                           static_cast<QDockWidget*>(design_), undoDock_, static_cast<QDockWidget*>(log_),
-                           static_cast<QDockWidget*>(monitor_), static_cast<QDockWidget*>(batch_)})
-        docks->addAction(d->toggleViewAction());
+    for (QDockWidget* d : docks_) docks->addAction(d->toggleViewAction());
     connect(addAction(view, QStringLiteral("actionResetLayout"), tr("Reset &Layout"), {}), &QAction::triggered, this,
             &MainWindow::resetLayout);
 
@@ -710,14 +720,7 @@ void MainWindow::setColorMode(render::SceneColorMode mode) {
 void MainWindow::setStandardView(render::StandardView view) { viewport_->setStandardView(view); }
 
 void MainWindow::raiseDock(const QString& name) {
-    QDockWidget* d = nullptr;
-    if (name == QLatin1String("library")) d = library_;
-    else if (name == QLatin1String("labels")) d = labels_;
-    else if (name == QLatin1String("design")) d = design_;
-    else if (name == QLatin1String("undo")) d = undoDock_;
-    else if (name == QLatin1String("log")) d = log_;
-    else if (name == QLatin1String("monitor")) d = monitor_;
-    else if (name == QLatin1String("batch")) d = batch_;
+    QDockWidget* d = dock(name);
     if (!d) return;
     d->show();
     d->raise();
@@ -725,12 +728,11 @@ void MainWindow::raiseDock(const QString& name) {
 
 void MainWindow::resetLayout() {
     restoreState(defaultState_);
-    for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    for (QDockWidget* d : docks_) {
         d->setFloating(false);
-        d->show();
+        if (!findStudioDock(d->objectName().chopped(4))->startsHidden) d->show();
     }
-    design_->raise();
-    log_->raise();
+    raiseFrontDocks();
 }
 
 // ---- recovery

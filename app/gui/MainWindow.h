@@ -8,6 +8,8 @@
 #include "render/SceneTypes.h"
 
 #include <QFutureWatcher>
+#include <QHash>
+#include <QList>
 #include <QMainWindow>
 #include <QPointer>
 
@@ -104,7 +106,7 @@ public:
 
     void setColorMode(render::SceneColorMode mode);
     void setStandardView(render::StandardView view);
-    /// "library", "labels", "design", "undo", "log", "monitor", "batch".
+    /// Shows and raises the dock with this dock-table id (DockTable.h); unknown ids are ignored.
     void raiseDock(const QString& name);
     void resetLayout();
 
@@ -130,6 +132,10 @@ protected:
 
 private:
     void createDocks();
+    /// Places the docks as the dock table says (DockTable.h); `built` maps each id to its dock.
+    void placeDocks(const QHash<QString, QDockWidget*>& built);
+    void raiseFrontDocks();
+    QDockWidget* dock(const QString& id) const;  ///< by dock-table id; nullptr when unknown
     void createActions();
     void createMenus();
     void createStatusBar();
@@ -171,6 +177,7 @@ private:
     QActionGroup* colorModes_ = nullptr;
     QLabel* selectionLabel_ = nullptr;
     QByteArray defaultState_;
+    QList<QDockWidget*> docks_;  ///< in dock-table order
     QString lastError_;
     int importsRunning_ = 0;
 };

@@ -1,5 +1,7 @@
 #include "gui/StudioOptions.h"
 
+#include "gui/DockTable.h"
+
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QRegularExpression>
@@ -22,7 +24,7 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, in
     const QCommandLineOption size(QStringLiteral("size"), tr("Window size, e.g. 1440x900."), tr("WxH"));
     const QCommandLineOption color(QStringLiteral("color-mode"), tr("Colour mode: segments, vdr, salience or plain."), tr("mode"));
     const QCommandLineOption view(QStringLiteral("view"), tr("Camera: front, side, top or iso."), tr("view"));
-    const QCommandLineOption dock(QStringLiteral("dock"), tr("Bring this dock to the front: library, labels, design, undo, log or monitor."), tr("name"));
+    const QCommandLineOption dock(QStringLiteral("dock"), tr("Bring this dock to the front: %1.").arg(studioDockIds().join(QStringLiteral(", "))), tr("name"));
     const QCommandLineOption evaluate(QStringLiteral("evaluate"), tr("Evaluate the energy of the base and animal after opening."));
     const QCommandLineOption design(QStringLiteral("design"),
                                     tr("Run the design (search, refinement, merge) of the base and animal after opening."));
@@ -104,8 +106,8 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, in
         return failWith(tr("--color-mode must be segments, vdr, salience or plain"));
     if (!o.view.isEmpty() && !QStringList{"front", "side", "top", "iso"}.contains(o.view))
         return failWith(tr("--view must be front, side, top or iso"));
-    if (!o.dock.isEmpty() && !QStringList{"library", "labels", "design", "undo", "log", "monitor"}.contains(o.dock))
-        return failWith(tr("--dock must be library, labels, design, undo, log or monitor"));
+    if (!o.dock.isEmpty() && !findStudioDock(o.dock))
+        return failWith(tr("--dock must be one of %1").arg(studioDockIds().join(QStringLiteral(", "))));
     return o;
 }
 

@@ -29,7 +29,7 @@ struct StudioOptions {
     QSize size;            ///< window size (screenshots default to 1440x900)
     QString colorMode;     ///< segments | vdr | salience | plain
     QString view;          ///< front | side | top | iso
-    QString dock;          ///< library | labels | design | undo | log | monitor: raise this dock's tab
+    QString dock;          ///< a dock-table id (DockTable.h): raise this dock's tab
     bool evaluate = false; ///< evaluate the energy after opening
     bool design = false;   ///< run the design after opening
     int generations = -1;  ///< refinement generations for the design (-1: the dock's default)

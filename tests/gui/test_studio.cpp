@@ -7,7 +7,10 @@
 // layout is restored; autosave recovery; and `zoomorph-studio --screenshot` writes a PNG
 // of the requested size (also without OpenGL, and on the offscreen platform).
 #include "../support/StudioTestMain.h"
+#include "gui/BatchDock.h"
 #include "gui/DesignDock.h"
+#include "gui/DockTable.h"
+#include "gui/StudioOptions.h"
 #include "gui/TermParameterPanel.h"
 #include "gui/LabelsDock.h"
 #include "gui/LibraryDock.h"
@@ -38,6 +41,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMenu>
 #include <QCheckBox>
 #include <QElapsedTimer>
 #include <QLineEdit>
@@ -784,6 +788,33 @@ private slots:
         w_->resetLayout();
         QVERIFY(!w_->logDock()->isFloating());
         QVERIFY(w_->undoDock()->isVisibleTo(w_.get()));
+    }
+
+    void everyDockOfTheTableIsPlacedListedAndRaised() {
+        // One table (DockTable.h) feeds the docks, the Docks menu, raiseDock and --dock.
+        QMenu* docksMenu = nullptr;
+        for (QMenu* m : w_->findChildren<QMenu*>())
+            if (m->title() == MainWindow::tr("&Docks")) docksMenu = m;
+        QVERIFY(docksMenu);
+        QCOMPARE(docksMenu->actions().size(), static_cast<qsizetype>(studioDocks().size()));
+        for (const DockSpec& spec : studioDocks()) {
+            auto* d = w_->findChild<QDockWidget*>(spec.id + QStringLiteral("Dock"));
+            QVERIFY2(d, qPrintable(spec.id));
+            QCOMPARE(w_->dockWidgetArea(d), spec.area);
+            QVERIFY2(docksMenu->actions().contains(d->toggleViewAction()), qPrintable(spec.id));
+            d->hide();
+            w_->raiseDock(spec.id);
+            QVERIFY2(d->isVisibleTo(w_.get()), qPrintable(spec.id));
+            int exitCode = -1;
+            QVERIFY2(parseStudioOptions({QStringLiteral("zoomorph-studio"), QStringLiteral("--dock"), spec.id}, &exitCode),
+                     qPrintable(spec.id));
+        }
+        int exitCode = -1;
+        QVERIFY(!parseStudioOptions({QStringLiteral("zoomorph-studio"), QStringLiteral("--dock"), QStringLiteral("nowhere")}, &exitCode));
+        QVERIFY(exitCode != 0);
+        w_->resetLayout();
+        QVERIFY(!w_->batchDock()->isVisibleTo(w_.get()));  // starts hidden: Reset Layout hides it again
+        QVERIFY(w_->designDock()->isVisibleTo(w_.get()));
     }
 
     void autosaveIsRecoveredAfterACrash() {
