@@ -129,6 +129,35 @@ private slots:
         QVERIFY(!alignSegment(tentacle, leg, o, {&middle, &seat}).map.rotated);
     }
 
+    void alignLimbsTurnsTentaclesOntoFreeLegsOnly() {
+        // The search's option (`--align-limbs`): with it, a tentacle paired with the rocking
+        // chair's leg is laid along the leg; without it, and onto the chair's rocker even with
+        // it (elongated too, but Finite Restricted: the tentacle cannot take its place), the
+        // local transform keeps the identity rotation.
+        const Shape octopus = makeDefaultShape("octopus");
+        const Shape base = makeDefaultShape("rocking-chair");
+        DesignProblem problem(base, octopus, smallProxies());
+        EvaluatorPool pool(problem, host_, 1);
+        const int tentacle = segmentByName(octopus, "tentacle-1");
+        for (const std::string partName : {"leg-front-left", "rocker-left"}) {
+            const int part = segmentByName(base, partName);
+            QVERIFY(tentacle >= 0 && part >= 0);
+            for (bool align : {false, true}) {
+                CorrespondenceSearchOptions o;
+                o.alignment.rotateLimbs = align;
+                CorrespondenceSearch search(problem, pool, o);
+                int rotated = 0, seen = 0;
+                for (int turn : search.turns())
+                    for (const auto& group : search.pairGroups(turn))
+                        for (const auto& [a, b] : group)
+                            if (a == tentacle && b == part) ++seen, rotated += search.alignment(turn, a, b).map.rotated;
+                qInfo("%s, align limbs %d: %d of %d tentacle-1 alignments rotated", partName.c_str(), align, rotated, seen);
+                QVERIFY(seen > 0);
+                QCOMPARE(rotated, align && partName == "leg-front-left" ? seen : 0);
+            }
+        }
+    }
+
     void defaultShapesAreBilaterallySymmetric() {
         for (const std::string name : {"horse", "chair"}) {
             const Shape s = makeDefaultShape(name);

@@ -112,6 +112,26 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
     }
 
     const ZoneField restZones(base.mesh, problem.baseProxyLabels());
+    // A limb is laid along a base segment (SegmentAlignment.h) only where it can take the
+    // segment's place: one mostly free. Along a mug's inside (Infinite Restricted) or a
+    // tricycle's wheel (Finite Restricted) it would be carved away or buried, and the
+    // unrotated alignment, which the clearance moves to the free side, is the better start.
+    std::map<int, double> freeAreaFraction;
+    {
+        const std::vector<VdrLabel>& labels = problem.baseProxyLabels();
+        std::map<int, double> freeArea, area;
+        for (int f = 0; f < base.mesh.faceCount(); ++f) {
+            const auto& face = base.mesh.faces[f];
+            const double a = 0.5 * (base.mesh.vertices[face[1]] - base.mesh.vertices[face[0]])
+                                       .cross(base.mesh.vertices[face[2]] - base.mesh.vertices[face[0]])
+                                       .norm();
+            area[base.faceSegments[f]] += a;
+            if (f < static_cast<int>(labels.size()) && labels[f].zone == VdrLabel::Zone::Free) freeArea[base.faceSegments[f]] += a;
+        }
+        for (const auto& [id, total] : area) freeAreaFraction[id] = total > 0 ? freeArea[id] / total : 0.0;
+    }
+    AlignmentOptions fixedAlignment = options_.alignment;
+    fixedAlignment.rotateLimbs = false;
     // Pair groups per turn (see the header).
     for (int turn : turns_) {
         std::vector<Pairs>& groups = groups_[turn];
@@ -182,7 +202,8 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
                 // Where a and b attach to their shapes, for laying a limb along b (SegmentAlignment.h).
                 const Vec3 sourceJunction = turned(sa->junction, turn);
                 const AlignmentAnchors anchors{sa->hasJunction ? &sourceJunction : nullptr, sb->hasJunction ? &sb->junction : nullptr};
-                SegmentAlignment aligned = alignSegment(source, target, options_.alignment, anchors);
+                const bool alongFreePart = freeAreaFraction[b] >= 0.5;
+                SegmentAlignment aligned = alignSegment(source, target, alongFreePart ? options_.alignment : fixedAlignment, anchors);
                 if (options_.clearRestrictedZones) {
                     // Meet b on its free side (AlignmentClearance.h).
                     std::vector<Vec3> moved;

@@ -149,9 +149,11 @@ struct CorrespondenceSearchOptions {
     std::vector<int> excludedBaseSegments;  ///< never paired (taken by another animal)
     /// Pose constraints (Section 9): handles held at these positions in every φ(c).
     std::map<int, Vec3> pinnedHandles;
-    /// Nearly similarity maps, with limbs laid along elongated base segments: see SegmentAlignment.h.
+    /// Nearly similarity maps. With rotateLimbs (`--align-limbs`), limbs are laid along
+    /// elongated base segments that are mostly free (at least half their area; not a mug's
+    /// inside or a wheel): see SegmentAlignment.h.
     AlignmentOptions alignment{.iterations = 12, .maxPoints = 200, .maxAnisotropy = 1.0, .minScale = 0.5, .maxScale = 2.0,
-                               .rotateLimbs = true};
+                               .rotateLimbs = false};
 };
 
 struct CorrespondenceSearchResult {

@@ -75,6 +75,7 @@ CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::func
     o.branching = options_.searchBranching;
     o.deformationSampleDescents = options_.searchDescents;
     o.placementsCompete = options_.placementsCompete;
+    o.alignment.rotateLimbs = options_.alignLimbs;
     o.weights = options_.weights;
     o.excludedBaseSegments = options_.excludedBaseSegments;
     o.pinnedHandles = options_.pinnedHandles;

@@ -61,6 +61,10 @@ struct OptimizerOptions {
     int searchMaxDepth = 4;
     int searchBranching = 8;  ///< CorrespondenceSearchOptions::branching (0: every group)
     int searchDescents = 0;  ///< CorrespondenceSearchOptions::deformationSampleDescents (0: D_m over the visited nodes)
+    /// AlignmentOptions::rotateLimbs of the search's local transforms (SegmentAlignment.h): off by
+    /// default, because on the design-quality suite it made some designs (an octopus stool on its
+    /// tentacles, a dolphin mug whose tail is the handle) and lost others (docs/results.md, session 17).
+    bool alignLimbs = false;
     bool placementRoots = true;  ///< score the rigid placements alongside the tree
     /// CorrespondenceSearchOptions::placementsCompete: by default the placements are only
     /// the fallback when no correspondence is feasible.
