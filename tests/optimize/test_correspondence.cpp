@@ -11,6 +11,7 @@
 #include "shape/SidecarFiles.h"
 #include "TestData.h"
 
+#include <QFile>
 #include <QtTest>
 
 #include <Eigen/Geometry>
@@ -171,6 +172,39 @@ private slots:
             const int middle = segmentByName(s, name == "horse" ? "torso" : "seat");
             QCOMPARE(sym.mirrorOf(middle), middle);
         }
+    }
+
+    void benchmarkAnimalsArePoseTolerantlySymmetric() {
+        // Every benchmark animal whose up axis the manifest gives (ants 81–90, teddies
+        // 161–170, fourlegs 381–390 present; annotator 0). The centroid test found 18 of these
+        // 25 symmetric (docs/results.md, session 17); the junction test must find at least 24,
+        // with the walking horse 387 and the sitting teddies 163–167 among them, each with two
+        // mirror pairs (167: one).
+        ZM_REQUIRE_SHARED_DATA();
+        QFile manifest(QString::fromStdString(zmtest::sharedPath(QStringLiteral("benchmark/manifest.csv"))));
+        QVERIFY(manifest.open(QIODevice::ReadOnly | QIODevice::Text));
+        int animals = 0, symmetric = 0;
+        QStringList asymmetric;
+        for (const QByteArray& line : manifest.readAll().split('\n')) {
+            const QList<QByteArray> f = line.trimmed().split(',');
+            if (f.size() != 4 || f[2] != "animal" || (f[3] != "x" && f[3] != "y" && f[3] != "z")) continue;
+            const QString id = QString::fromLatin1(f[0]);
+            const TriangleMesh mesh = readMesh(zmtest::sharedPath(QStringLiteral("benchmark/%1.off").arg(id)));
+            const std::vector<int> seg = readSegmentation(zmtest::sharedPath(QStringLiteral("benchmark/%1_0.seg").arg(id)));
+            const BilateralSymmetry sym = detectBilateralSymmetry(segmentPoints(mesh, seg, id.toStdString()), f[3][0] - 'x',
+                                                                  mesh.bounds().diagonal().norm());
+            ++animals;
+            if (sym.symmetric()) ++symmetric;
+            else asymmetric << id;
+            if (id == QLatin1String("387") || (id.toInt() >= 163 && id.toInt() <= 167)) {
+                int distinct = 0;  // segments mirrored onto another one (2 per mirror pair)
+                for (const auto& [s, m] : sym.mirror) distinct += s != m;
+                QVERIFY2(sym.symmetric() && distinct >= (id == QLatin1String("167") ? 2 : 4), qPrintable(id));
+            }
+        }
+        qInfo("%d of %d benchmark animals symmetric; not: %s", symmetric, animals, qPrintable(asymmetric.join(QLatin1Char(' '))));
+        QVERIFY(animals >= 20);
+        QVERIFY(symmetric >= animals - 1);
     }
 
     void everyDefaultShapeIsSymmetric() {
