@@ -68,7 +68,7 @@ void markWritingOutputs() {
 void declareDesignOptions(ArgParser& p) {
     p.option("base").option("animal", true).option("weights").option("seed").option("threads").option("generations")
         .option("proxy-faces").option("plugin-path", true).option("base-seg").option("animal-seg").option("base-annotations").option("animal-annotations").option("refine-step").option("refine-step-per-bone")
-        .option("search-nodes").option("search-seconds").option("search-depth").option("search-branching").option("search-descents").flag("placements-compete").flag("align-limbs").option("pose").option("terms")
+        .option("search-nodes").option("search-seconds").option("search-depth").option("search-branching").option("search-descents").flag("placements-compete").option("limb-alignment").option("pose").option("terms")
         .option("param", true)
         .option("correspondence").option("animal-scale-range");
 }
@@ -86,7 +86,13 @@ OptimizerOptions optimizerOptionsFrom(const ArgParser& p, const PluginHost& host
     o.searchBranching = static_cast<int>(p.number("search-branching", o.searchBranching, 0, 1e6));
     o.searchDescents = static_cast<int>(p.number("search-descents", o.searchDescents, 0, 4096));
     o.placementsCompete = p.has("placements-compete");
-    o.alignLimbs = p.has("align-limbs");
+    if (p.has("limb-alignment")) {
+        const std::string v = p.value("limb-alignment");
+        if (v == "off") o.limbAlignment = OptimizerOptions::LimbAlignment::Off;
+        else if (v == "on") o.limbAlignment = OptimizerOptions::LimbAlignment::On;
+        else if (v == "best") o.limbAlignment = OptimizerOptions::LimbAlignment::Best;
+        else throw UsageError("", "--limb-alignment expects off, on or best (got \"" + v + "\")");
+    }
     if (p.has("animal-scale-range")) {
         // MIN,MAX of σ: the animal's scale relative to its placement (its diagonal equal to the base's).
         const std::string v = p.value("animal-scale-range");

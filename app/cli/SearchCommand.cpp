@@ -21,7 +21,7 @@ int runSearch(const Args& args) {
     p.parse(args);
     if (!p.has("base") || !p.has("animal") || !p.has("output") || !p.positionals().empty())
         throw UsageError("", "usage: zoomorph search --base SHAPE --animal SHAPE -o PHI.json [--report R.json] [--weights T=W,...] "
-                             "[--search-nodes N] [--search-seconds S] [--search-depth D] [--search-branching B] [--search-descents N] [--placements-compete] [--align-limbs] [--no-placements] [--top K] [--node N]");
+                             "[--search-nodes N] [--search-seconds S] [--search-depth D] [--search-branching B] [--search-descents N] [--placements-compete] [--limb-alignment off|on|best] [--no-placements] [--top K] [--node N]");
     const int top = static_cast<int>(p.number("top", 10, 0, 1e6));
     installInterruptHandler("search");
     DesignSetup setup = prepareDesign(p);

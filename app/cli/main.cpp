@@ -19,7 +19,7 @@ commands:
          [--weights TERM=W,...] [--seed N] [--voxel SIZE] [--generations N] [--remove-base-segment ID]
          [--start PHI.json] [--search-nodes N] [--search-seconds S] [--search-descents N] [--smooth] [--no-auto-remove] [--keep-voids]
          [--terms +stability] [--param TERM.NAME=VALUE] [--pose PHI.json]
-         [--correspondence ANIMAL=BASE,...] [--placements-compete] [--align-limbs] [--animal-scale-range MIN,MAX]
+         [--correspondence ANIMAL=BASE,...] [--placements-compete] [--limb-alignment off|on|best] [--animal-scale-range MIN,MAX]
         the main job: search, refinement, removals and volumetric merge, end to end
   search --base SHAPE --animal SHAPE -o PHI.json [--report R.json] [--weights TERM=W,...] [--search-nodes N]
         the correspondence tree search (Section 7.1): the best configuration and its correspondence

@@ -131,7 +131,7 @@ private slots:
     }
 
     void alignLimbsTurnsTentaclesOntoFreeLegsOnly() {
-        // The search's option (`--align-limbs`): with it, a tentacle paired with the rocking
+        // The search's option (`--limb-alignment on`): with it, a tentacle paired with the rocking
         // chair's leg is laid along the leg; without it, and onto the chair's rocker even with
         // it (elongated too, but Finite Restricted: the tentacle cannot take its place), the
         // local transform keeps the identity rotation.

@@ -72,6 +72,33 @@ private slots:
         for (double s : unbounded) QCOMPARE(s, global);
     }
 
+    void bestLimbAlignmentKeepsTheLowerOfBothSearches() {
+        // LimbAlignment::Best (the default) runs the correspondence search with and without
+        // limbs laid along the base's parts and keeps the φ̂ of lower total.
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        po.deformerParameters["warm-start"] = 0;
+        const DesignProblem problem(makeDefaultShape("stool"), makeDefaultShape("octopus"), po);
+        auto search = [&](OptimizerOptions::LimbAlignment mode) {
+            OptimizerOptions o;
+            o.limbAlignment = mode;
+            o.searchNodeBudget = 60;
+            DesignOptimizer optimizer(problem, host_, o);
+            return optimizer.searchCorrespondence({}, nullptr);
+        };
+        const CorrespondenceSearchResult off = search(OptimizerOptions::LimbAlignment::Off);
+        const CorrespondenceSearchResult on = search(OptimizerOptions::LimbAlignment::On);
+        const CorrespondenceSearchResult best = search(OptimizerOptions::LimbAlignment::Best);
+        QVERIFY(off.best >= 0 && on.best >= 0 && best.best >= 0);
+        QVERIFY(!off.limbsAligned && on.limbsAligned);
+        const double eOff = off.bestNode().total({}), eOn = on.bestNode().total({}), eBest = best.bestNode().total({});
+        qInfo("stool + octopus, phi-hat total: limbs as they are %.4f, laid along %.4f, best %.4f (laid along: %d)", eOff, eOn,
+              eBest, best.limbsAligned);
+        QCOMPARE(eBest, std::min(eOff, eOn));
+        QCOMPARE(best.limbsAligned, eOn < eOff);
+        QCOMPARE(best.bestNode().pairs, (eOn < eOff ? on : off).bestNode().pairs);
+    }
+
     void boundedStepsKeepTheOctopusFeasible() {
         ProblemOptions po;
         po.baseProxyFaces = po.animalProxyFaces = 1500;

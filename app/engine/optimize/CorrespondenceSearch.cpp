@@ -452,6 +452,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     r.baseSymmetry = baseSymmetry_;
     r.turns = turns_;
     r.placementsCompete = options_.placementsCompete;
+    r.limbsAligned = options_.alignment.rotateLimbs;
     std::set<std::pair<int, Pairs>> seen;
     int budget = options_.nodeBudget;  // grows past level 1 by minDeepNodes (header)
     auto checkCancel = [&] {

@@ -149,7 +149,7 @@ struct CorrespondenceSearchOptions {
     std::vector<int> excludedBaseSegments;  ///< never paired (taken by another animal)
     /// Pose constraints (Section 9): handles held at these positions in every φ(c).
     std::map<int, Vec3> pinnedHandles;
-    /// Nearly similarity maps. With rotateLimbs (`--align-limbs`), limbs are laid along
+    /// Nearly similarity maps. With rotateLimbs (`--limb-alignment on`), limbs are laid along
     /// elongated base segments that are mostly free (at least half their area; not a mug's
     /// inside or a wheel): see SegmentAlignment.h.
     AlignmentOptions alignment{.iterations = 12, .maxPoints = 200, .maxAnisotropy = 1.0, .minScale = 0.5, .maxScale = 2.0,
@@ -172,6 +172,7 @@ struct CorrespondenceSearchResult {
     BilateralSymmetry animalSymmetry, baseSymmetry;
     std::vector<int> turns;            ///< the root turns
     bool placementsCompete = false;    ///< the selection rule the search ran with (selectBestNode)
+    bool limbsAligned = false;         ///< the local transforms laid limbs along base parts (AlignmentOptions::rotateLimbs)
     const CorrespondenceNode& bestNode() const { return nodes.at(best); }
 };
 

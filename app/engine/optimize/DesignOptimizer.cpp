@@ -75,19 +75,32 @@ CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::func
     o.branching = options_.searchBranching;
     o.deformationSampleDescents = options_.searchDescents;
     o.placementsCompete = options_.placementsCompete;
-    o.alignment.rotateLimbs = options_.alignLimbs;
     o.weights = options_.weights;
     o.excludedBaseSegments = options_.excludedBaseSegments;
     o.pinnedHandles = options_.pinnedHandles;
     o.seedCorrespondences = options_.seedCorrespondences;
     o.minGlobalScale = options_.minAnimalScale;
     o.maxGlobalScale = options_.maxAnimalScale;
-    CorrespondenceSearch search(problem_, pool_, o);
-    return search.run(options_.placementRoots ? placementCandidates() : std::vector<Configuration>{},
-                      [&](const SearchProgress& s) {
-                          if (progress) progress({"search", s.nodes, s.budget, s.bestEnergy});
-                      },
-                      cancel);
+    const std::vector<Configuration> roots = options_.placementRoots ? placementCandidates() : std::vector<Configuration>{};
+    auto runWith = [&](bool rotateLimbs) {
+        o.alignment.rotateLimbs = rotateLimbs;
+        CorrespondenceSearch search(problem_, pool_, o);
+        return search.run(roots,
+                          [&](const SearchProgress& s) {
+                              if (progress) progress({"search", s.nodes, s.budget, s.bestEnergy});
+                          },
+                          cancel);
+    };
+    if (options_.limbAlignment != OptimizerOptions::LimbAlignment::Best)
+        return runWith(options_.limbAlignment == OptimizerOptions::LimbAlignment::On);
+    // Both alignments; the lower total of φ̂ wins (a node with a correspondence before none, as
+    // selectBestNode would; a search with no feasible node loses).
+    CorrespondenceSearchResult plain = runWith(false), aligned = runWith(true);
+    auto rank = [&](const CorrespondenceSearchResult& r) {
+        if (r.best < 0) return std::make_pair(2, 0.0);
+        return std::make_pair(r.bestNode().pairs.empty() ? 1 : 0, r.bestNode().total(o.weights));
+    };
+    return rank(aligned) < rank(plain) ? aligned : plain;
 }
 
 std::vector<double> DesignOptimizer::handleSteps(const Configuration& start, double handleStep) const {

@@ -61,10 +61,13 @@ struct OptimizerOptions {
     int searchMaxDepth = 4;
     int searchBranching = 8;  ///< CorrespondenceSearchOptions::branching (0: every group)
     int searchDescents = 0;  ///< CorrespondenceSearchOptions::deformationSampleDescents (0: D_m over the visited nodes)
-    /// AlignmentOptions::rotateLimbs of the search's local transforms (SegmentAlignment.h): off by
-    /// default, because on the design-quality suite it made some designs (an octopus stool on its
-    /// tentacles, a dolphin mug whose tail is the handle) and lost others (docs/results.md, session 17).
-    bool alignLimbs = false;
+    /// AlignmentOptions::rotateLimbs of the search's local transforms (SegmentAlignment.h). The
+    /// rotation makes some designs (an octopus stool on its tentacles, a dolphin mug whose tail
+    /// is the handle) and loses others (a cow wrapped round a mug); on the design-quality suite
+    /// the energy told them apart (docs/results.md, session 17), so by default the search runs
+    /// both ways and keeps the φ̂ of lower total, each under its own D_m.
+    enum class LimbAlignment { Off, On, Best };
+    LimbAlignment limbAlignment = LimbAlignment::Best;
     bool placementRoots = true;  ///< score the rigid placements alongside the tree
     /// CorrespondenceSearchOptions::placementsCompete: by default the placements are only
     /// the fallback when no correspondence is feasible.

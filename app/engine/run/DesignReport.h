@@ -58,6 +58,8 @@ struct SearchReport {
     /// over every visited node; CorrespondenceSearchOptions::deformationSampleDescents).
     int deformationNormalizerSample = 0;
     std::vector<int> turns;
+    /// The search whose φ̂ was kept laid limbs along the base's parts (OptimizerOptions::limbAlignment).
+    bool limbsAligned = false;
     SymmetryReport animalSymmetry, baseSymmetry;
     std::vector<SearchNodeReport> best;  ///< the lowest-energy nodes, best first
 };

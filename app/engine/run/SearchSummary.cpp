@@ -53,6 +53,7 @@ SearchReport summariseSearch(const CorrespondenceSearchResult& r, const DesignPr
     s.deformationNormalizer = r.deformationNormalizer;
     s.deformationNormalizerSample = static_cast<int>(r.normalizerSample.size());
     s.turns = r.turns;
+    s.limbsAligned = r.limbsAligned;
     s.animalSymmetry = symmetryReport(r.animalSymmetry, problem.animal());
     s.baseSymmetry = symmetryReport(r.baseSymmetry, problem.base());
     std::vector<int> order(r.nodes.size());
