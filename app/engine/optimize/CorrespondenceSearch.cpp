@@ -121,10 +121,7 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
         const std::vector<VdrLabel>& labels = problem.baseProxyLabels();
         std::map<int, double> freeArea, area;
         for (int f = 0; f < base.mesh.faceCount(); ++f) {
-            const auto& face = base.mesh.faces[f];
-            const double a = 0.5 * (base.mesh.vertices[face[1]] - base.mesh.vertices[face[0]])
-                                       .cross(base.mesh.vertices[face[2]] - base.mesh.vertices[face[0]])
-                                       .norm();
+            const double a = base.mesh.faceArea(f);
             area[base.faceSegments[f]] += a;
             if (f < static_cast<int>(labels.size()) && labels[f].zone == VdrLabel::Zone::Free) freeArea[base.faceSegments[f]] += a;
         }
