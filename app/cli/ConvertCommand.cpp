@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void applyOrientationOptions(const ArgParser& p, Shape& shape) {
+void applyOrientationOptions(const ArgParser& p, const LoadedShape& loaded, Shape& shape) {
     for (const std::string& r : p.values("rotate")) rotateShape(shape, parseRotation(r));
     if (p.has("up")) {
         UpAxis up;
@@ -27,6 +27,9 @@ void applyOrientationOptions(const ArgParser& p, Shape& shape) {
         }
         makeUpright(shape, up);
     }
+    if (p.has("rotate") || p.has("up"))
+        if (const std::string caveat = rotationCaveat(shape); !caveat.empty())
+            std::cerr << "warning: " << (loaded.annotationsPath.empty() ? loaded.meshPath : loaded.annotationsPath) << ": " << caveat << "\n";
 }
 
 int writeConverted(const ArgParser& p, Shape& shape, const std::string& out) {
@@ -56,7 +59,7 @@ int runConvert(const Args& args) {
     if (p.positionals().size() != 2)
         throw UsageError("", "usage: zoomorph convert IN OUT [--seg FILE] [--up AXIS] [--rotate AXIS:DEG] [--ascii] [--mesh-only]");
     LoadedShape loaded = resolveShapeArgument(p.positionals()[0], {p.value("seg"), p.value("annotations")});
-    applyOrientationOptions(p, loaded.shape);
+    applyOrientationOptions(p, loaded, loaded.shape);
     return writeConverted(p, loaded.shape, p.positionals()[1]);
 }
 
@@ -67,7 +70,7 @@ int runReorient(const Args& args) {
     if (p.positionals().size() != 1 || (!p.has("up") && !p.has("rotate")))
         throw UsageError("", "usage: zoomorph reorient SHAPE --up AXIS|--rotate AXIS:DEG [-o OUT]");
     LoadedShape loaded = resolveShapeArgument(p.positionals()[0], {p.value("seg"), p.value("annotations")});
-    applyOrientationOptions(p, loaded.shape);
+    applyOrientationOptions(p, loaded, loaded.shape);
     const std::string out = p.value("output", loaded.meshPath);
     if (out.rfind("default:", 0) == 0) throw UsageError("", "give -o OUT to save a default-library shape");
     return writeConverted(p, loaded.shape, out);

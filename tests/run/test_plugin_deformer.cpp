@@ -129,6 +129,35 @@ private slots:
                  qPrintable(err));
     }
 
+    void reorientNamesThePluginBlockItCannotRotate() {
+        // `zoomorph reorient` rotates the mesh and any skeleton; an opaque plugin block (its
+        // axes, positions) it cannot rotate: it is written back unchanged and named in a
+        // warning on the annotation file, the command still succeeding.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        for (const char* ext : {".ply", ".seg", ".shape.json"})
+            QVERIFY(QFile::copy(QString::fromStdString(std::string(ZM_SOURCE_ROOT) + "/plugins/example-bend/shapes/dolphin-bend" + ext),
+                                dir.filePath(QString("dolphin-bend") + ext)));
+        QProcess p;
+        p.start(ZM_ZOOMORPH, {"reorient", dir.filePath("dolphin-bend.ply"), "--rotate", "y:90", "-o", dir.filePath("turned.ply")});
+        QVERIFY(p.waitForFinished(60000));
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        QVERIFY2(p.exitCode() == 0, qPrintable(err));
+        QVERIFY2(err.contains("warning: ") && err.contains(dir.filePath("dolphin-bend.shape.json")) && err.contains("\"bend\" deformer block"),
+                 qPrintable(err));
+        const Shape before = loadShape(dir.filePath("dolphin-bend.ply").toStdString()).shape;
+        const Shape after = loadShape(dir.filePath("turned.ply").toStdString()).shape;
+        QVERIFY(after.annotations.pluginDeformer.has_value());
+        QCOMPARE(after.annotations.pluginDeformer->json, before.annotations.pluginDeformer->json);
+        QVERIFY((after.mesh.vertices[0] - before.mesh.vertices[0]).norm() > 1e-6);  // the mesh did turn
+        // A shape without a plugin block gets no warning.
+        QProcess q;
+        q.start(ZM_ZOOMORPH, {"reorient", "horse", "--rotate", "y:90", "-o", dir.filePath("horse.ply")});
+        QVERIFY(q.waitForFinished(60000));
+        const QString qerr = QString::fromUtf8(q.readAllStandardError());
+        QVERIFY2(q.exitCode() == 0 && !qerr.contains("warning"), qPrintable(qerr));
+    }
+
     void deformerIsChosenByTypeAndCountsItsHandles() {
         const Shape mug = makeDefaultShape("mug");
         for (int handles : {5, 7}) {

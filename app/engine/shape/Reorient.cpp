@@ -32,6 +32,12 @@ void makeUpright(Shape& shape, const UpAxis& currentUp) {
     shape.annotations.up = UpAxis{1, 1};
 }
 
+std::string rotationCaveat(const Shape& shape) {
+    if (!shape.annotations.pluginDeformer) return {};
+    return "the \"" + shape.annotations.pluginDeformer->type +
+           "\" deformer block is written back as it was: axes or positions in it are not rotated with the mesh; check it";
+}
+
 Eigen::Matrix3d parseRotation(const std::string& text) {
     if (auto gt = text.find('>'); gt != std::string::npos)
         return rotationBetweenAxes(UpAxis::parse(text.substr(0, gt)), UpAxis::parse(text.substr(gt + 1)));

@@ -18,6 +18,11 @@ void rotateShape(Shape& shape, const Eigen::Matrix3d& rotation);
 /// Rotates so that the axis `currentUp` becomes +y, and records "+y" as the up axis.
 void makeUpright(Shape& shape, const UpAxis& currentUp);
 
+/// What a rotation of `shape` leaves as it was and the user should check, or empty. A plugin
+/// deformer's block (PluginDeformerSpec) is opaque to the engine: an axis or a position in it
+/// is not rotated with the mesh (SDK 1.3 has no hook for that), so it is named here.
+std::string rotationCaveat(const Shape& shape);
+
 /// Parses a rotation given as "AXIS:DEGREES" (e.g. "x:90") or "FROM>TO" (e.g. "+z>+y").
 Eigen::Matrix3d parseRotation(const std::string& text);
 
