@@ -3,7 +3,8 @@
 //  * the legs of the default horse, dog and cow (hand segmentation, their own skeleton) get
 //    the library's own names — front/back and left/right — and the head is found;
 //  * a real standing horse (benchmark 382, raw: SDF segmentation, MCF skeleton, estimated
-//    up) gets all four leg names and a salient head from annotateShape;
+//    up) gets all four leg names and a salient head from annotateShape, and a walking one
+//    (387, whose feet all lie right of its centroid) a left and a right leg at each end;
 //  * labels transferred onto the default chair from the other chairs agree with its hand
 //    labels on most of the surface; leave-one-out over every default base is measured;
 //  * a raw benchmark chair annotated as a base is a complete, consistent shape.
@@ -14,6 +15,7 @@
 #include "annotate/SegmentNaming.h"
 #include "library/DefaultLibrary.h"
 #include "shape/ShapeIO.h"
+#include "shape/SidecarFiles.h"
 
 #include <QtTest>
 #include <QProcess>
@@ -126,6 +128,32 @@ private slots:
         int salient = 0;
         for (const auto& [id, info] : l.shape.annotations.segments) salient += info.salient;
         QCOMPARE(salient, 1);
+    }
+
+    void realWalkingHorseHasALeftAndARightLegAtEachEnd() {
+        // Benchmark horse 387 walks: its feet lie right of the body's centroid, and with the
+        // absolute side every leg of its human segmentation (annotator 0) was named "-right"
+        // (front-right twice, back-right three times with the torso; session 18). Left and
+        // right are now decided within each front or back pair. Its own segmentation is kept
+        // (the SDF one merges a hind leg with the hips, a segmentation matter).
+        ZM_REQUIRE_SHARED_DATA();
+        LoadedShape l = loadShape(zmtest::sharedPath("benchmark/387.off"));
+        l.shape.faceSegments = readSegmentation(zmtest::sharedPath("benchmark/387_0.seg"));
+        l.shape.annotations = ShapeAnnotations{};
+        l.shape.annotations.role = ShapeRole::Animal;
+        AnnotateOptions o;
+        o.segment = false;
+        const AnnotateReport r = annotateShape(l.shape, o);
+        const std::set<std::string> names = namesOf(l.shape);
+        QString all;
+        for (const std::string& n : names) all += QString::fromStdString(n) + QLatin1Char(' ');
+        qInfo("387: up %s, %d segments, %s: %s", r.up.toString().c_str(), r.segments, r.namingMethod.c_str(), qPrintable(all));
+        QCOMPARE(r.up.toString(), std::string("+y"));
+        QCOMPARE(r.namingMethod, std::string("skeleton"));
+        for (const char* leg : {"leg-front-left", "leg-front-right", "leg-back-left", "leg-back-right", "torso", "head"})
+            QVERIFY2(names.count(leg), leg);
+        for (const std::string& n : names) QVERIFY2(roleWord(n) != "leg" || n.find("-right-") == std::string::npos, n.c_str());
+        for (const std::string& n : names) QVERIFY2(roleWord(n) != "leg" || n.find("-left-") == std::string::npos, n.c_str());
     }
 
     void labelTransferOntoTheDefaultChair() {

@@ -70,6 +70,27 @@ std::string legName(const Vec3& rel, const Frame& fr, bool frontBack) {
     return std::string("leg-") + (rel.dot(fr.forward) >= 0 ? "front-" : "back-") + side;
 }
 
+// The legs' names from where each lies relative to the body (`rel`). Left and right are
+// decided within a front (or back) pair of legs: of two legs on one end, the one further left
+// is the left leg, whatever their signs. A walking animal's two front feet can both lie right
+// of the body's centroid (benchmark horse 387: all four legs were named "-right"), and the
+// absolute sign then names both the same; their order across the body does not change.
+std::map<int, std::string> legNames(const std::map<int, Vec3>& rel, const Frame& fr, bool frontBack) {
+    std::map<int, std::string> names;
+    std::map<std::string, std::vector<int>> ends;  // "leg-front-", "leg-back-" or "leg-"
+    for (const auto& [id, r] : rel) {
+        names[id] = legName(r, fr, frontBack);
+        ends[names[id].substr(0, names[id].rfind('-') + 1)].push_back(id);
+    }
+    for (const auto& [prefix, ids] : ends) {
+        if (ids.size() != 2) continue;
+        const bool firstLeft = rel.at(ids[0]).dot(fr.left) >= rel.at(ids[1]).dot(fr.left);
+        names[ids[0]] = prefix + (firstLeft ? "left" : "right");
+        names[ids[1]] = prefix + (firstLeft ? "right" : "left");
+    }
+    return names;
+}
+
 double pointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
     const Vec3 d = b - a;
     const double L2 = d.squaredNorm();
@@ -164,7 +185,9 @@ void nameAnimalBySkeleton(const TriangleMesh& mesh, const std::vector<int>& seg,
     }
     // Legs are placed relative to the surface centroid (the root joint, a branch point, is
     // often at the shoulders or the hips).
-    for (int e : legs) endName[e] = legName(sk.joints[e] - centre, fr, legs.size() >= 4 && head >= 0);
+    std::map<int, Vec3> legEnds;
+    for (int e : legs) legEnds[e] = sk.joints[e] - centre;
+    for (const auto& [e, n] : legNames(legEnds, fr, legs.size() >= 4 && head >= 0)) endName[e] = n;
     // Segments.
     std::map<int, double> headEndDistance;  // head-branch segments: distance to the head end
     for (const auto& [id, areas] : segBoneArea) {
@@ -181,9 +204,9 @@ void nameAnimalBySkeleton(const TriangleMesh& mesh, const std::vector<int>& seg,
             // One leg that ends in several tips (toes, a split hoof) keeps its name; a bone
             // above two different legs is the hips or shoulders — body, not a leg (the
             // benchmark horse's human body segment was called "leg-back-left").
-            std::set<std::string> legNames;
-            for (int e : below) legNames.insert(endName.count(e) ? endName[e] : "leg");
-            name = legNames.size() == 1 ? *legNames.begin() : "torso";
+            std::set<std::string> distinct;
+            for (int e : below) distinct.insert(endName.count(e) ? endName[e] : "leg");
+            name = distinct.size() == 1 ? *distinct.begin() : "torso";
         } else name = "torso";
         if (roleWord(name) == "head" && head >= 0) headEndDistance[id] = (stats.at(id).centroid - sk.joints[head]).norm();
         out.names[id] = name;
@@ -231,7 +254,9 @@ void nameAnimalByPosition(const std::map<int, SegmentStats>& stats, Frame& fr, S
         out.names[head] = "head";
         out.headSegment = head;
     }
-    for (int id : legs) out.names[id] = legName(stats.at(id).centroid - t.centroid, fr, legs.size() >= 4 && head >= 0);
+    std::map<int, Vec3> legPlaces;
+    for (int id : legs) legPlaces[id] = stats.at(id).centroid - t.centroid;
+    for (const auto& [id, n] : legNames(legPlaces, fr, legs.size() >= 4 && head >= 0)) out.names[id] = n;
     for (int id : rest)
         if (id != head) {
             const double d = (stats.at(id).centroid - t.centroid).dot(fr.forward);
