@@ -184,7 +184,7 @@ private slots:
         QFile manifest(QString::fromStdString(zmtest::sharedPath(QStringLiteral("benchmark/manifest.csv"))));
         QVERIFY(manifest.open(QIODevice::ReadOnly | QIODevice::Text));
         int animals = 0, symmetric = 0;
-        QStringList asymmetric;
+        QStringList asymmetric, crossedPairs;
         for (const QByteArray& line : manifest.readAll().split('\n')) {
             const QList<QByteArray> f = line.trimmed().split(',');
             if (f.size() != 4 || f[2] != "animal" || (f[3] != "x" && f[3] != "y" && f[3] != "z")) continue;
@@ -196,6 +196,21 @@ private slots:
             ++animals;
             if (sym.symmetric()) ++symmetric;
             else asymmetric << id;
+            // The two segments of every mirror pair lie on opposite sides (sideOfMirrorPair),
+            // though a posed pair's centroids may both lie on one side of the plane.
+            const auto points = segmentPoints(mesh, seg, id.toStdString());
+            for (const SegmentPoints& p : points) {
+                const int m = sym.mirrorOf(p.id);
+                if (m < 0 || m == p.id) {
+                    QCOMPARE(sideOfMirrorPair(sym, points, p), 0);
+                    continue;
+                }
+                const SegmentPoints& q = *std::find_if(points.begin(), points.end(), [&](const SegmentPoints& t) { return t.id == m; });
+                const int side = sideOfMirrorPair(sym, points, p);
+                QVERIFY2(side != 0 && side == -sideOfMirrorPair(sym, points, q), qPrintable(id));
+                if (p.id < m && (p.centroid[sym.normalAxis] > sym.planeOffset) == (q.centroid[sym.normalAxis] > sym.planeOffset))
+                    crossedPairs << QStringLiteral("%1:%2/%3").arg(id).arg(p.id).arg(m);
+            }
             if (id == QLatin1String("387") || (id.toInt() >= 163 && id.toInt() <= 167)) {
                 int distinct = 0;  // segments mirrored onto another one (2 per mirror pair)
                 for (const auto& [s, m] : sym.mirror) distinct += s != m;
@@ -203,8 +218,37 @@ private slots:
             }
         }
         qInfo("%d of %d benchmark animals symmetric; not: %s", symmetric, animals, qPrintable(asymmetric.join(QLatin1Char(' '))));
+        qInfo("mirror pairs with both centroids on one side of the plane: %s", qPrintable(crossedPairs.join(QLatin1Char(' '))));
         QVERIFY(animals >= 20);
         QVERIFY(symmetric >= animals - 1);
+    }
+
+    void aCrossedPairStaysOnOppositeSides() {
+        // A posed pair of legs whose centroids both lie right of the plane x = 0 (one crosses
+        // under the body): their hips decide, so the search pairs one left and one right.
+        BilateralSymmetry sym;
+        sym.normalAxis = 0;
+        sym.planeOffset = 0;
+        sym.mirror = {{1, 2}, {2, 1}, {3, 3}};
+        SegmentPoints left, right, torso;
+        left.id = 1;
+        left.centroid = Vec3(0.30, 0, 0);
+        left.junction = Vec3(0.10, 0.5, 0);
+        left.hasJunction = true;
+        right.id = 2;
+        right.centroid = Vec3(0.05, 0, 0);
+        right.junction = Vec3(-0.10, 0.5, 0);
+        right.hasJunction = true;
+        torso.id = 3;
+        const std::vector<SegmentPoints> points{left, right, torso};
+        QCOMPARE(sideOfMirrorPair(sym, points, left), 1);
+        QCOMPARE(sideOfMirrorPair(sym, points, right), -1);
+        QCOMPARE(sideOfMirrorPair(sym, points, torso), 0);
+        // Without junctions, the centroids against each other.
+        std::vector<SegmentPoints> bare = points;
+        bare[0].hasJunction = bare[1].hasJunction = false;
+        QCOMPARE(sideOfMirrorPair(sym, bare, bare[0]), 1);
+        QCOMPARE(sideOfMirrorPair(sym, bare, bare[1]), -1);
     }
 
     void everyDefaultShapeIsSymmetric() {

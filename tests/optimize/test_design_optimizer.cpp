@@ -4,6 +4,7 @@
 // feasible, which one step for all handles did not.
 #include "library/DefaultLibrary.h"
 #include "optimize/DesignOptimizer.h"
+#include "optimize/SearchNormalizer.h"
 
 #include <QtTest>
 
@@ -74,29 +75,123 @@ private slots:
 
     void bestLimbAlignmentKeepsTheLowerOfBothSearches() {
         // LimbAlignment::Best (the default) runs the correspondence search with and without
-        // limbs laid along the base's parts and keeps the φ̂ of lower total.
+        // limbs laid along the base's parts, normalises both by one D_m (the median over
+        // both, SearchNormalizer.h) and keeps the φ̂ of lower total.
         ProblemOptions po;
         po.baseProxyFaces = po.animalProxyFaces = 1500;
         po.deformerParameters["warm-start"] = 0;
         const DesignProblem problem(makeDefaultShape("stool"), makeDefaultShape("octopus"), po);
+        std::vector<OptimizerProgress> reported;
         auto search = [&](OptimizerOptions::LimbAlignment mode) {
             OptimizerOptions o;
             o.limbAlignment = mode;
             o.searchNodeBudget = 60;
             DesignOptimizer optimizer(problem, host_, o);
-            return optimizer.searchCorrespondence({}, nullptr);
+            reported.clear();
+            return optimizer.searchCorrespondence([&](const OptimizerProgress& p) { reported.push_back(p); }, nullptr);
         };
-        const CorrespondenceSearchResult off = search(OptimizerOptions::LimbAlignment::Off);
-        const CorrespondenceSearchResult on = search(OptimizerOptions::LimbAlignment::On);
+        CorrespondenceSearchResult off = search(OptimizerOptions::LimbAlignment::Off);
+        CorrespondenceSearchResult on = search(OptimizerOptions::LimbAlignment::On);
         const CorrespondenceSearchResult best = search(OptimizerOptions::LimbAlignment::Best);
         QVERIFY(off.best >= 0 && on.best >= 0 && best.best >= 0);
+        // Both runs count as one search in the progress: one rising count to twice the budget.
+        QVERIFY(!reported.empty());
+        for (std::size_t k = 1; k < reported.size(); ++k) {
+            QVERIFY2(reported[k].step >= reported[k - 1].step, qPrintable(QString("step %1 after %2").arg(reported[k].step).arg(reported[k - 1].step)));
+            QCOMPARE(reported[k].steps, 2 * off.budget);
+        }
+        QCOMPARE(reported.back().step, 2 * off.budget);
         QVERIFY(!off.limbsAligned && on.limbsAligned);
+        const double joint = jointDeformationNormalizer({&off, &on});
+        qInfo("stool + octopus, D_m: limbs as they are %.4f, laid along %.4f, joint %.4f", off.deformationNormalizer,
+              on.deformationNormalizer, joint);
+        QVERIFY(joint > 0);
+        QCOMPARE(best.deformationNormalizer, joint);
+        renormalizeSearch(off, joint, {});
+        renormalizeSearch(on, joint, {});
         const double eOff = off.bestNode().total({}), eOn = on.bestNode().total({}), eBest = best.bestNode().total({});
-        qInfo("stool + octopus, phi-hat total: limbs as they are %.4f, laid along %.4f, best %.4f (laid along: %d)", eOff, eOn,
-              eBest, best.limbsAligned);
+        qInfo("stool + octopus, phi-hat total on the joint D_m: limbs as they are %.4f, laid along %.4f, best %.4f (laid along: %d)",
+              eOff, eOn, eBest, best.limbsAligned);
         QCOMPARE(eBest, std::min(eOff, eOn));
         QCOMPARE(best.limbsAligned, eOn < eOff);
         QCOMPARE(best.bestNode().pairs, (eOn < eOff ? on : off).bestNode().pairs);
+        QCOMPARE(best.bestNode().phi.deformationNormalizer, joint);
+    }
+
+    void theLaidAlongRunReusesTheNodesItSharesWithTheOther() {
+        // Nodes of the laid-along run with no limb laid along have the same φ(c) as in the
+        // run without: taken from it (CorrespondenceSearchOptions::reuse), the search must
+        // come out exactly as when it fits and evaluates them itself (warm start off: every
+        // evaluation is independent of the evaluator's history).
+        ProblemOptions po;
+        po.baseProxyFaces = po.animalProxyFaces = 1500;
+        po.deformerParameters["warm-start"] = 0;
+        const DesignProblem problem(makeDefaultShape("stool"), makeDefaultShape("octopus"), po);
+        EvaluatorPool pool(problem, host_, 2);
+        CorrespondenceSearchOptions o;
+        o.nodeBudget = 60;
+        o.alignment.rotateLimbs = false;
+        const CorrespondenceSearchResult plain = CorrespondenceSearch(problem, pool, o).run();
+        o.alignment.rotateLimbs = true;
+        const CorrespondenceSearchResult fresh = CorrespondenceSearch(problem, pool, o).run();
+        o.reuse = &plain;
+        const CorrespondenceSearchResult reusing = CorrespondenceSearch(problem, pool, o).run();
+        qInfo("stool + octopus: %d of %d laid-along nodes taken from the other run", reusing.reused,
+              static_cast<int>(reusing.nodes.size()));
+        QCOMPARE(fresh.reused, 0);
+        QVERIFY(reusing.reused > 0);
+        QVERIFY(reusing.reused < static_cast<int>(reusing.nodes.size()));  // the laid-along limbs are fitted
+        QCOMPARE(reusing.nodes.size(), fresh.nodes.size());
+        QCOMPARE(reusing.deformationNormalizer, fresh.deformationNormalizer);
+        QCOMPARE(reusing.best, fresh.best);
+        for (std::size_t i = 0; i < fresh.nodes.size(); ++i) {
+            QCOMPARE(reusing.nodes[i].pairs, fresh.nodes[i].pairs);
+            QCOMPARE(reusing.nodes[i].feasible(), fresh.nodes[i].feasible());
+            if (fresh.nodes[i].feasible())
+                QVERIFY2(std::abs(reusing.nodes[i].total({}) - fresh.nodes[i].total({})) < 1e-9,
+                         qPrintable(QString("node %1: %2 against %3").arg(i).arg(reusing.nodes[i].total({})).arg(fresh.nodes[i].total({}))));
+        }
+        // A run that laid limbs along is never reused.
+        o.reuse = &fresh;
+        QCOMPARE(CorrespondenceSearch(problem, pool, o).run().reused, 0);
+    }
+
+    void jointNormalizerIsTheMedianOverBothSearches() {
+        // Hand-built runs: raw deformations (value × own D_m) 2·1, 4·1 | 3·2, 5·2, 7·2 →
+        // {2, 4, 6, 10, 14}, median 6. Placements and roots do not count.
+        auto node = [](double value, int depth, bool placement) {
+            CorrespondenceNode n;
+            n.depth = depth;
+            n.placement = placement;
+            n.pairs = depth > 0 ? std::vector<std::pair<int, int>>{{1, 1}} : std::vector<std::pair<int, int>>{};
+            TermValue d;
+            d.id = "animal-deformation";
+            d.value = value;
+            d.normalisedBySearchDm = true;
+            TermValue g;
+            g.id = "gash";
+            g.value = 0.5;
+            n.terms = {d, g};
+            return n;
+        };
+        CorrespondenceSearchResult a, b;
+        a.deformationNormalizer = 1;
+        a.nodes = {node(0, 0, false), node(2, 1, false), node(4, 2, false), node(100, 0, true)};
+        b.deformationNormalizer = 2;
+        b.nodes = {node(3, 1, false), node(5, 1, false), node(7, 2, false)};
+        QCOMPARE(rawSearchDeformations(a), (std::vector<double>{2, 4}));
+        QCOMPARE(jointDeformationNormalizer({&a, &b}), 6.0);
+        renormalizeSearch(b, 6.0, {});
+        QCOMPARE(b.deformationNormalizer, 6.0);
+        QCOMPARE(b.nodes[0].terms[0].value, 1.0);  // 3·2/6
+        QCOMPARE(b.nodes[0].terms[1].value, 0.5);  // not normalised by D_m: unchanged
+        QCOMPARE(b.nodes[0].phi.deformationNormalizer, 6.0);
+        QCOMPARE(b.best, 0);  // the lowest total, 1.5
+        // A run that sampled its D_m counts only its samples.
+        b.normalizerSample = {2};
+        QCOMPARE(rawSearchDeformations(b).size(), std::size_t(1));
+        QCOMPARE(rawSearchDeformations(b)[0], 14.0);
+        QCOMPARE(jointDeformationNormalizer({}), 0.0);
     }
 
     void boundedStepsKeepTheOctopusFeasible() {

@@ -26,7 +26,7 @@ struct UnionFind {
 
 }  // namespace
 
-BaseDeformationModel::BaseDeformationModel(const Shape& base, const BaseModelOptions& options) : mesh_(base.mesh) {
+BaseDeformationModel::BaseDeformationModel(const Shape& base, const BaseModelOptions& options) : mesh_(base.mesh), restBox_(base.mesh.bounds()) {
     if (!base.segmented()) throw InputError(base.name, "the base shape has no segmentation");
     segmentation_ = densify(base.faceSegments);
     const int k = segmentation_.count();
@@ -78,7 +78,7 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base, const BaseModelOpt
                 lowestVertex_[part] = v;
         }
     }
-    const Eigen::AlignedBox3d box = mesh_.bounds();
+    const Eigen::AlignedBox3d& box = restBox_;
     const double reach = box.min()[upAxis_] + 0.01 * box.diagonal().norm();
     for (std::size_t p = 0; p < parts_.size(); ++p)
         if (lowestVertex_[p] >= 0 && mesh_.vertices[lowestVertex_[p]][upAxis_] <= reach) grounded_.push_back(static_cast<int>(p));
@@ -159,8 +159,8 @@ BaseDeformationModel::BaseDeformationModel(const Shape& base, const BaseModelOpt
     for (int v = 0; v < mesh_.vertexCount(); ++v) {
         const auto& list = vertexParts_[v];
         for (std::size_t i = 1; i < list.size(); ++i)
-            for (std::size_t k = 0; k < i; ++k) {
-                const std::pair<int, int> key{std::min(list[i], list[k]), std::max(list[i], list[k])};
+            for (std::size_t j = 0; j < i; ++j) {
+                const std::pair<int, int> key{std::min(list[i], list[j]), std::max(list[i], list[j])};
                 auto [it, fresh] = extremes.try_emplace(key);
                 for (int e = 0; e < 6; ++e) {
                     const int axis = e / 2;
@@ -264,10 +264,10 @@ std::vector<PartTransform> BaseDeformationModel::partTransforms(const std::vecto
     // Grounding: keep the lowest point along the up axis and the horizontal bbox centre.
     std::vector<Vec3> moved;
     applyTransforms(t, moved);
-    Eigen::AlignedBox3d restBox = mesh_.bounds(), newBox;
+    Eigen::AlignedBox3d newBox;
     for (const Vec3& v : moved) newBox.extend(v);
-    Vec3 shift = restBox.center() - newBox.center();
-    shift[upAxis_] = restBox.min()[upAxis_] - newBox.min()[upAxis_];
+    Vec3 shift = restBox_.center() - newBox.center();
+    shift[upAxis_] = restBox_.min()[upAxis_] - newBox.min()[upAxis_];
     for (auto& pt : t) pt.translation += shift;
     return t;
 }

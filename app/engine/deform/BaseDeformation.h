@@ -116,6 +116,7 @@ private:
     std::vector<double> groundLifts(const std::vector<PartTransform>& transforms) const;
 
     const TriangleMesh& mesh_;
+    Eigen::AlignedBox3d restBox_;  // mesh_'s bounds, kept: the grounding of every solve needs them
     DenseSegmentation segmentation_;
     std::vector<Part> parts_;
     std::vector<int> partOfSegment_;

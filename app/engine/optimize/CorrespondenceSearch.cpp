@@ -4,6 +4,7 @@
 #include "energy/AnimalPlacement.h"
 #include "energy/DesignProblem.h"
 #include "optimize/AlignmentClearance.h"
+#include "optimize/SearchNormalizer.h"
 
 #include <Eigen/Geometry>
 
@@ -97,6 +98,7 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
     up_ = Vec3::Zero();
     up_[upAxis] = problem.base().annotations.up.sign;
     const double diagonal = box.diagonal().norm();
+    baseDiagonal_ = diagonal;
     animalSymmetry_ = detectBilateralSymmetry(animalSegments_, upAxis, diagonal);
     baseSymmetry_ = detectBilateralSymmetry(baseSegments_, upAxis, diagonal);
     const bool symmetric = animalSymmetry_.symmetric() && baseSymmetry_.symmetric();
@@ -136,19 +138,14 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
         // of its own plane, times ±1 for whether the turn maps the animal's plane normal
         // onto the base's normal or its opposite.
         auto animalSide = [&](const SegmentPoints& a) {
-            const int m = animalSymmetry_.mirrorOf(a.id);
-            if (m < 0 || m == a.id) return 0;
+            const int own = sideOfMirrorPair(animalSymmetry_, animalSegments_, a);
+            if (own == 0) return 0;
             Vec3 n = Vec3::Zero();
             n[animalSymmetry_.normalAxis] = 1;
             const double flip = turned(centre_ + n, turn)[baseSymmetry_.normalAxis] - centre_[baseSymmetry_.normalAxis];
-            const int own = a.centroid[animalSymmetry_.normalAxis] > animalSymmetry_.planeOffset ? 1 : -1;
             return flip > 0 ? own : -own;
         };
-        auto baseSide = [&](const SegmentPoints& b) {
-            const int m = baseSymmetry_.mirrorOf(b.id);
-            if (m < 0 || m == b.id) return 0;
-            return b.centroid[baseSymmetry_.normalAxis] > baseSymmetry_.planeOffset ? 1 : -1;
-        };
+        auto baseSide = [&](const SegmentPoints& b) { return sideOfMirrorPair(baseSymmetry_, baseSegments_, b); };
         auto excluded = [&](int b) {
             return std::find(options_.excludedBaseSegments.begin(), options_.excludedBaseSegments.end(), b) !=
                    options_.excludedBaseSegments.end();
@@ -298,7 +295,7 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     evaluator.deformer().deform({handles.data(), handles.size()}, posed);
     double sq = 0;
     for (std::size_t k = 0; k < ids.size(); ++k) sq += (fromDeformerFrame(posed[ids[k]]) - fromDeformerFrame(aims[k])).squaredNorm();
-    fitResidual = ids.empty() ? 0 : std::sqrt(sq / static_cast<double>(ids.size())) / problem_.base().mesh.bounds().diagonal().norm();
+    fitResidual = ids.empty() ? 0 : std::sqrt(sq / static_cast<double>(ids.size())) / baseDiagonal_;
     for (std::size_t h = 0; h < handles.size(); ++h) out.animalHandles[h] = fromDeformerFrame(handles[h]);
     for (const auto& [h, position] : options_.pinnedHandles)
         if (h >= 0 && h < static_cast<int>(out.animalHandles.size())) out.animalHandles[h] = position;
@@ -377,7 +374,7 @@ double CorrespondenceSearch::similarityResidual(const Pairs& pairs, int turn) co
             sq += (s.apply(turned(rest[v], turn)) - alignedTarget(turn, a, b, rest[v], nullptr)).squaredNorm();
             ++count;
         }
-    return count == 0 ? 0.0 : std::sqrt(sq / static_cast<double>(count)) / problem_.base().mesh.bounds().diagonal().norm();
+    return count == 0 ? 0.0 : std::sqrt(sq / static_cast<double>(count)) / baseDiagonal_;
 }
 
 Vec3 CorrespondenceSearch::alignedTarget(int turn, int a, int b, const Vec3& restPoint,
@@ -400,7 +397,7 @@ std::vector<double> CorrespondenceSearch::fitBase(const Pairs& pairs, int turn, 
     // onto the deformed base): the first round moves the base most, the second settles σ.
     const std::vector<Vec3>& rest = problem_.animalProxy().mesh.vertices;
     const std::vector<Vec3>& baseRest = problem_.baseProxy().mesh.vertices;
-    const double diagonal = problem_.base().mesh.bounds().diagonal().norm();
+    const double diagonal = baseDiagonal_;
     std::vector<double> params;
     for (int round = 0; round < 2; ++round) {
         std::vector<BaseFitPair> fit;
@@ -456,12 +453,36 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         if (cancel && cancel->load()) throw CancelledError();
     };
 
+    // The other run's nodes by correspondence (options_.reuse), and the D_m the pool
+    // evaluates with at present (1 on level 1, then the provisional D_m).
+    std::map<std::pair<int, Pairs>, const CorrespondenceNode*> reusable;
+    if (options_.reuse && !options_.reuse->limbsAligned)
+        for (const CorrespondenceNode& n : options_.reuse->nodes)
+            if (!n.placement && n.depth > 0) reusable.emplace(std::make_pair(n.turn, n.pairs), &n);
+    double evaluatingNormalizer = 1.0;
+    auto reuseNode = [&](CorrespondenceNode& n) {
+        if (n.placement || reusable.empty()) return false;
+        for (const auto& [a, b] : n.pairs)
+            if (alignment(n.turn, a, b).map.rotated) return false;
+        const auto it = reusable.find({n.turn, n.pairs});
+        if (it == reusable.end()) return false;
+        const CorrespondenceNode& m = *it->second;
+        n.phi = m.phi;
+        n.fitResidual = m.fitResidual;
+        n.terms = m.terms;
+        for (TermValue& t : n.terms)
+            if (t.normalisedBySearchDm) t.value *= options_.reuse->deformationNormalizer / evaluatingNormalizer;
+        ++r.reused;
+        return true;
+    };
     // Fits (when needed) and evaluates nodes [from, end) in parallel.
     auto evaluateNodes = [&](std::size_t from) {
         checkCancel();
-        const std::size_t count = r.nodes.size() - from;
-        pool_.parallelFor(count, [&](EnergyEvaluator& e, std::size_t k) {
-            CorrespondenceNode& n = r.nodes[from + k];
+        std::vector<std::size_t> todo;
+        for (std::size_t i = from; i < r.nodes.size(); ++i)
+            if (!reuseNode(r.nodes[i])) todo.push_back(i);
+        pool_.parallelFor(todo.size(), [&](EnergyEvaluator& e, std::size_t k) {
+            CorrespondenceNode& n = r.nodes[todo[k]];
             if (n.placement)
                 for (const auto& [h, position] : options_.pinnedHandles)
                     if (h >= 0 && h < static_cast<int>(n.phi.animalHandles.size())) {
@@ -545,24 +566,15 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     pool_.setDeformationNormalizer(1.0);
     evaluateNodes(0);
 
-    // The raw animal deformation energy of a node (D of Eq. 3 before D_m), read from the
-    // terms that declare they divide by D_m (EnergyTerm::normalisedBySearchDm); -1 when
-    // it has none that is finite and positive. `scale` undoes the D_m the node was rescaled by.
-    auto rawDeformation = [](const CorrespondenceNode& n, double scale) {
-        for (const TermValue& t : n.terms)
-            if (t.normalisedBySearchDm && !t.disabled && std::isfinite(t.value) && t.value > 0) return t.value * scale;
-        return -1.0;
-    };
-    auto median = [](std::vector<double> v) {
-        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-        return v[v.size() / 2];
-    };
+    // The raw animal deformation energy of a node (D of Eq. 3 before D_m) is rawDeformation
+    // (SearchNormalizer.h); its second argument undoes the D_m the node was divided by. D_m
+    // is their upperMedian.
     // The provisional D_m: the median over this first level.
     std::vector<double> raw;
     for (const CorrespondenceNode& n : r.nodes)
         if (!n.placement && n.depth > 0)
             if (const double d = rawDeformation(n, 1.0); d > 0) raw.push_back(d);
-    if (!raw.empty()) r.deformationNormalizer = median(raw);
+    if (!raw.empty()) r.deformationNormalizer = upperMedian(raw);
     // The groups that are feasible on their own (a group whose own node is pruned prunes
     // every correspondence that contains it).
     std::set<std::pair<int, Pairs>> feasibleGroups;
@@ -636,7 +648,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         for (int tip : tips)
             if (const double d = rawDeformation(r.nodes[tip], 1.0); d > 0) r.normalizerSample.push_back(tip);
         if (!raw.empty()) {
-            r.deformationNormalizer = median(raw);
+            r.deformationNormalizer = upperMedian(raw);
             sampledNormalizer = true;
         }
     }
@@ -644,6 +656,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
         for (TermValue& t : n.terms)
             if (t.normalisedBySearchDm) t.value /= r.deformationNormalizer;
     pool_.setDeformationNormalizer(r.deformationNormalizer);
+    evaluatingNormalizer = r.deformationNormalizer;
     r.expanded = static_cast<int>(turns_.size());
     // Each group's own score: the total of its level-1 node (a pair's promise on its own).
     std::map<std::pair<int, Pairs>, double> groupScore;
@@ -732,7 +745,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
             if (!n.placement && n.depth > 0)
                 if (const double d = rawDeformation(n, provisional); d > 0) raw.push_back(d);
     if (!raw.empty()) {
-        r.deformationNormalizer = median(raw);
+        r.deformationNormalizer = upperMedian(raw);
         for (CorrespondenceNode& n : r.nodes)
             for (TermValue& t : n.terms)
                 if (t.normalisedBySearchDm) t.value *= provisional / r.deformationNormalizer;

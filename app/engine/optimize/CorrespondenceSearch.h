@@ -86,6 +86,8 @@ struct CorrespondenceNode {
     bool feasible() const;
 };
 
+struct CorrespondenceSearchResult;
+
 struct CorrespondenceSearchOptions {
     int nodeBudget = 240;            ///< nodes evaluated (roots included)
     /// Level 1 is always evaluated in full (every pair group under every turn: a group
@@ -152,6 +154,12 @@ struct CorrespondenceSearchOptions {
     /// Nearly similarity maps. With rotateLimbs (`--limb-alignment on`), limbs are laid along
     /// elongated base segments that are mostly free (at least half their area; not a mug's
     /// inside or a wheel): see SegmentAlignment.h.
+    /// A finished run of this search on the same problem without laid-along limbs (the
+    /// other half of OptimizerOptions::LimbAlignment::Best). A node whose local transforms
+    /// are the same here — none of its pairs has a limb laid along — has the same φ(c), so it
+    /// takes φ(c), fit residual and energies from that run's node instead of being fitted and
+    /// evaluated again. Ignored when null or when that run laid limbs along.
+    const CorrespondenceSearchResult* reuse = nullptr;
     AlignmentOptions alignment{.iterations = 12, .maxPoints = 200, .maxAnisotropy = 1.0, .minScale = 0.5, .maxScale = 2.0,
                                .rotateLimbs = false};
 };
@@ -165,6 +173,7 @@ struct CorrespondenceSearchResult {
     /// when D_m is the median over every visited node.
     std::vector<int> normalizerSample;
     int pruned = 0;                    ///< nodes with infinite energy (subtrees cut)
+    int reused = 0;                    ///< nodes taken from CorrespondenceSearchOptions::reuse, not evaluated
     int budget = 0;                    ///< the node budget held: nodeBudget, or level 1 + minDeepNodes when larger
     int expanded = 0;
     bool budgetExhausted = false;      ///< stopped by the node or time budget
@@ -239,6 +248,7 @@ private:
     std::map<std::tuple<int, int, int>, SegmentAlignment> alignments_;
     std::map<std::tuple<int, int, int>, std::vector<int>> alignmentTargets_;  ///< base proxy vertices each alignment aims at
     Configuration rest_;
+    double baseDiagonal_ = 1;  ///< the rest base's bounding-box diagonal (the unit of residuals)
     Vec3 centre_ = Vec3::Zero(), up_ = Vec3::UnitY();
 
     /// Where a local transform sends an animal point, on the (possibly deformed) base.

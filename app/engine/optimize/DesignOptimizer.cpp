@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "optimize/CmaEs.h"
+#include "optimize/SearchNormalizer.h"
 
 #include <Eigen/Geometry>
 
@@ -82,20 +83,39 @@ CorrespondenceSearchResult DesignOptimizer::searchCorrespondence(const std::func
     o.minGlobalScale = options_.minAnimalScale;
     o.maxGlobalScale = options_.maxAnimalScale;
     const std::vector<Configuration> roots = options_.placementRoots ? placementCandidates() : std::vector<Configuration>{};
+    // With both alignments the progress counts both runs as one: the second run has the
+    // same level 1 (the same pair groups), so the same budget, and continues the count.
+    const int runs = options_.limbAlignment == OptimizerOptions::LimbAlignment::Best ? 2 : 1;
+    int run = 0;
     auto runWith = [&](bool rotateLimbs) {
         o.alignment.rotateLimbs = rotateLimbs;
         CorrespondenceSearch search(problem_, pool_, o);
-        return search.run(roots,
-                          [&](const SearchProgress& s) {
-                              if (progress) progress({"search", s.nodes, s.budget, s.bestEnergy});
-                          },
-                          cancel);
+        CorrespondenceSearchResult r = search.run(roots,
+                                                  [&](const SearchProgress& s) {
+                                                      if (progress)
+                                                          progress({"search", run * s.budget + s.nodes, runs * s.budget, s.bestEnergy});
+                                                  },
+                                                  cancel);
+        ++run;
+        return r;
     };
     if (options_.limbAlignment != OptimizerOptions::LimbAlignment::Best)
         return runWith(options_.limbAlignment == OptimizerOptions::LimbAlignment::On);
-    // Both alignments; the lower total of φ̂ wins (a node with a correspondence before none, as
+    // Both alignments, as one search: one D_m, the median over both (SearchNormalizer.h),
+    // then the lower total of φ̂ wins (a node with a correspondence before none, as
     // selectBestNode would; a search with no feasible node loses).
-    CorrespondenceSearchResult plain = runWith(false), aligned = runWith(true);
+    // The second run takes the nodes without a laid-along limb from the first
+    // (CorrespondenceSearchOptions::reuse): their φ(c) is the same.
+    CorrespondenceSearchResult plain = runWith(false);
+    o.reuse = &plain;
+    CorrespondenceSearchResult aligned = runWith(true);
+    o.reuse = nullptr;
+    plain.reused = aligned.reused;  // reported whichever run is kept (SearchReport::reused)
+    if (const double joint = jointDeformationNormalizer({&plain, &aligned}); joint > 0) {
+        renormalizeSearch(plain, joint, o.weights);
+        renormalizeSearch(aligned, joint, o.weights);
+        pool_.setDeformationNormalizer(joint);
+    }
     auto rank = [&](const CorrespondenceSearchResult& r) {
         if (r.best < 0) return std::make_pair(2, 0.0);
         return std::make_pair(r.bestNode().pairs.empty() ? 1 : 0, r.bestNode().total(o.weights));

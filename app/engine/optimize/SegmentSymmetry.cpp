@@ -1,5 +1,6 @@
 #include "optimize/SegmentSymmetry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -60,6 +61,22 @@ BilateralSymmetry tryAxis(const std::vector<SegmentPoints>& segments, int axis, 
 }
 
 }  // namespace
+
+int sideOfMirrorPair(const BilateralSymmetry& symmetry, const std::vector<SegmentPoints>& segments, const SegmentPoints& segment) {
+    const int m = symmetry.mirrorOf(segment.id);
+    if (m < 0 || m == segment.id || !symmetry.symmetric()) return 0;
+    const auto partner = std::find_if(segments.begin(), segments.end(), [&](const SegmentPoints& t) { return t.id == m; });
+    const int axis = symmetry.normalAxis;
+    auto sign = [](double d) { return d > 0 ? 1 : (d < 0 ? -1 : 0); };
+    if (partner != segments.end()) {
+        if (segment.hasJunction && partner->hasJunction)
+            if (const int s = sign(segment.junction[axis] - partner->junction[axis]); s != 0) return s;
+        if (const int s = sign(segment.centroid[axis] - partner->centroid[axis]); s != 0) return s;
+        // Coincident in both (degenerate): the lower id takes the negative side.
+        return segment.id < m ? -1 : 1;
+    }
+    return segment.centroid[axis] > symmetry.planeOffset ? 1 : -1;
+}
 
 BilateralSymmetry detectBilateralSymmetry(const std::vector<SegmentPoints>& segments, int upAxis, double diagonal,
                                           double tolerance, double minCoverage) {

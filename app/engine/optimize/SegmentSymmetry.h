@@ -35,6 +35,14 @@ struct BilateralSymmetry {
     int side(const Vec3& p, double band) const;
 };
 
+/// Which side of the mirror plane a mirrored segment is on: −1 or +1, opposite for the two
+/// segments of a mirror pair; 0 for a segment without a distinct mirror. Decided within the
+/// pair (its junction against its mirror's, then its centroid against its mirror's), not by
+/// the plane alone: a posed animal's crossed legs (a walking horse's front legs both right of
+/// the plane) would otherwise both count as right, and the search would pair both onto the
+/// same side of the base.
+int sideOfMirrorPair(const BilateralSymmetry& symmetry, const std::vector<SegmentPoints>& segments, const SegmentPoints& segment);
+
 BilateralSymmetry detectBilateralSymmetry(const std::vector<SegmentPoints>& segments, int upAxis, double diagonal,
                                           double tolerance = 0.06, double minCoverage = 0.8);
 

@@ -60,6 +60,9 @@ struct SearchReport {
     std::vector<int> turns;
     /// The search whose φ̂ was kept laid limbs along the base's parts (OptimizerOptions::limbAlignment).
     bool limbsAligned = false;
+    /// With both alignments (LimbAlignment::Best): the nodes of the laid-along run taken from
+    /// the other run, not fitted and evaluated again (CorrespondenceSearchOptions::reuse).
+    int reused = 0;
     SymmetryReport animalSymmetry, baseSymmetry;
     std::vector<SearchNodeReport> best;  ///< the lowest-energy nodes, best first
 };

@@ -125,6 +125,7 @@ json searchReportJson(const SearchReport& r) {
     j["deformationNormalizerSample"] = r.deformationNormalizerSample;
     j["turns"] = r.turns;
     j["limbsAligned"] = r.limbsAligned;
+    j["reused"] = r.reused;
     j["animalSymmetry"] = symmetryJson(r.animalSymmetry);
     j["baseSymmetry"] = symmetryJson(r.baseSymmetry);
     j["best"] = json::array();
@@ -145,6 +146,7 @@ SearchReport searchReportFromJson(const json& j) {
     r.deformationNormalizerSample = j.value("deformationNormalizerSample", 0);  // absent before session 13
     r.turns = j.at("turns").get<std::vector<int>>();
     r.limbsAligned = j.value("limbsAligned", false);  // absent before session 17
+    r.reused = j.value("reused", 0);                   // absent before session 18
     r.animalSymmetry = symmetryFrom(j.at("animalSymmetry"));
     r.baseSymmetry = symmetryFrom(j.at("baseSymmetry"));
     for (const json& n : j.at("best")) r.best.push_back(nodeFrom(n));

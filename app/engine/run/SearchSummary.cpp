@@ -54,6 +54,7 @@ SearchReport summariseSearch(const CorrespondenceSearchResult& r, const DesignPr
     s.deformationNormalizerSample = static_cast<int>(r.normalizerSample.size());
     s.turns = r.turns;
     s.limbsAligned = r.limbsAligned;
+    s.reused = r.reused;
     s.animalSymmetry = symmetryReport(r.animalSymmetry, problem.animal());
     s.baseSymmetry = symmetryReport(r.baseSymmetry, problem.base());
     std::vector<int> order(r.nodes.size());
