@@ -130,6 +130,105 @@ private slots:
         QVERIFY(!alignSegment(tentacle, leg, o, {&middle, &seat}).map.rotated);
     }
 
+    void aLimbIsWrappedRoundAStoutPart() {
+        // A "tentacle" along +x from its root at (0, 0.3, 0), radius 0.04, length 1, bent round
+        // a "mug body": a cylinder of radius 0.3 about the y axis from y = 0 to 0.6. The
+        // tentacle's underside must lie on the body (at radius 0.3), its length round it (a
+        // turn of 1 / 0.34 rad at the centre line), lengths along it kept, and a mirrored
+        // limb turns away from the plane it is mirrored in.
+        std::vector<Vec3> tentacle, body, plate;
+        for (int i = 0; i <= 50; ++i)
+            for (int k = 0; k < 12; ++k) {
+                const double a = k * std::numbers::pi / 6;
+                tentacle.emplace_back(0.02 * i, 0.3 + 0.04 * std::cos(a), 0.04 * std::sin(a));
+            }
+        for (int i = 0; i <= 30; ++i)
+            for (int k = 0; k < 36; ++k) {
+                const double a = k * std::numbers::pi / 18;
+                body.emplace_back(0.3 * std::cos(a), 0.02 * i, 0.3 * std::sin(a));
+                plate.emplace_back(0.01 * i * std::cos(a), 0.01 * (k % 2), 0.01 * i * std::sin(a));
+            }
+        const Vec3 root(0, 0.3, 0), up = Vec3::UnitY(), front = Vec3::UnitZ();
+        const auto wrap = wrapLimb(tentacle, root, body, up, WrapSide{.mirrorNormal = front});
+        QVERIFY(wrap.has_value());
+        double innerMost = 1e9, outerMost = 0, lowest = 1e9, highest = -1e9;
+        for (const Vec3& p : tentacle) {
+            const Vec3 q = wrap->apply(p);
+            const double r = std::hypot(q.x(), q.z());
+            innerMost = std::min(innerMost, r), outerMost = std::max(outerMost, r);
+            lowest = std::min(lowest, q.y()), highest = std::max(highest, q.y());
+        }
+        qInfo("wrapped: radius %.4f..%.4f, height %.4f..%.4f, turn %.3f rad", innerMost, outerMost, lowest, highest, wrap->turnAngle());
+        QVERIFY(std::abs(innerMost - 0.3) < 0.01);           // the underside on the body
+        QVERIFY(std::abs(outerMost - 0.38) < 0.015);         // the upper side one diameter out
+        QVERIFY(lowest > 0.25 && highest < 0.35);            // round at the root's height
+        QVERIFY(std::abs(std::abs(wrap->turnAngle()) - 1.0 / 0.34) < 0.05);
+        const Vec3 middle(0.5, 0.3, 0);  // half way along: nearly a quarter turn round
+        QVERIFY(wrap->apply(middle).z() > 0.2);                // from +x towards +z: away from the plane z = 0
+        const Vec3 rootOn = wrap->rootTarget();
+        QVERIFY(std::abs(std::hypot(rootOn.x(), rootOn.z()) - 0.34) < 0.005 && rootOn.x() > 0.33);
+        // Lengths along the centre line are kept (an arc of radius 0.34).
+        const Vec3 a = wrap->apply(Vec3(0.5, 0.3, 0)), b = wrap->apply(Vec3(0.52, 0.3, 0));
+        QVERIFY(std::abs((a - b).norm() - 0.02) < 0.001);
+        // The mirror limb (normal −z) turns the other way.
+        const Vec3 back = -front;
+        QVERIFY(wrapLimb(tentacle, root, body, up, WrapSide{.mirrorNormal = back})->apply(middle).z() < -0.2);
+        // With the body on the −x side, the root goes onto the body's −x side.
+        QVERIFY(wrapLimb(tentacle, root, body, up, WrapSide{.bodyDirection = -Vec3::UnitX()})->rootTarget().x() < -0.33);
+        // A plate is not wrapped, nor a segment attached at its middle (a torso).
+        QVERIFY(!wrapLimb(tentacle, root, plate, up).has_value());
+        QVERIFY(!wrapLimb(tentacle, Vec3(0.5, 0.3, 0), body, up).has_value());
+    }
+
+    void tentaclesAreWrappedRoundTheMugBodyWhenLimbsAreFitted() {
+        // With limbs fitted to parts (the search's laid-along run), a tentacle paired with the
+        // default mug's body is bent round it: its points land near the body's surface (the
+        // mug's outer wall is a cylinder of radius 45 mm about the y axis, 0 ≤ y ≤ 110 mm),
+        // where the plain alignment scales the tentacle over the half body, mostly off it.
+        const Shape mug = makeDefaultShape("mug"), octopus = makeDefaultShape("octopus");
+        DesignProblem problem(mug, octopus, smallProxies());
+        EvaluatorPool pool(problem, host_, 1);
+        const int body = segmentByName(mug, "body"), tentacle = segmentByName(octopus, "tentacle-1");
+        const double diagonal = problem.base().mesh.bounds().diagonal().norm();
+        // The median distance of the aligned tentacle's vertices from the wall, in diagonals
+        // (the median: the curled tip stands off the wall by design).
+        auto medianDistanceFromWall = [&](const CorrespondenceSearch& search, int turn) {
+            std::vector<double> d;
+            const TriangleMesh& m = problem.animalProxy().mesh;
+            for (int f = 0; f < m.faceCount(); ++f)
+                if (problem.animalProxy().faceSegments[f] == tentacle) {
+                    const Vec3 p = search.alignment(turn, tentacle, body).map.apply(search.turned(m.vertices[m.faces[f][0]], turn));
+                    const double below = std::max({0.0, -p.y(), p.y() - 0.11});
+                    d.push_back(std::hypot(std::hypot(p.x(), p.z()) - 0.045, below) / diagonal);
+                }
+            std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+            return d[d.size() / 2];
+        };
+        double plainDistance = 0;
+        for (bool fitted : {false, true}) {
+            CorrespondenceSearchOptions o;
+            o.alignment.rotateLimbs = fitted;
+            CorrespondenceSearch search(problem, pool, o);
+            int wrapped = 0, seen = 0;
+            double distance = 0;
+            for (int turn : search.turns())
+                for (const auto& g : search.pairGroups(turn))
+                    for (const auto& [a, b] : g)
+                        if (a == tentacle && b == body) {
+                            ++seen;
+                            wrapped += search.alignment(turn, a, b).map.wrap != nullptr;
+                            distance += medianDistanceFromWall(search, turn);
+                        }
+            QVERIFY(seen > 0);
+            distance /= seen;
+            qInfo("limbs fitted %d: %d of %d tentacle-1 -> body alignments wrapped, median distance from the wall %.3f of the diagonal",
+                  fitted, wrapped, seen, distance);
+            QCOMPARE(wrapped, fitted ? seen : 0);
+            if (!fitted) plainDistance = distance;
+            else QVERIFY(distance < 0.04 && distance < 0.5 * plainDistance);
+        }
+    }
+
     void alignLimbsTurnsTentaclesOntoFreeLegsOnly() {
         // The search's option (`--limb-alignment on`): with it, a tentacle paired with the rocking
         // chair's leg is laid along the leg; without it, and onto the chair's rocker even with

@@ -198,6 +198,26 @@ CorrespondenceSearch::CorrespondenceSearch(const DesignProblem& problem, Evaluat
                 const AlignmentAnchors anchors{sa->hasJunction ? &sourceJunction : nullptr, sb->hasJunction ? &sb->junction : nullptr};
                 const bool alongFreePart = freeAreaFraction[b] >= 0.5;
                 SegmentAlignment aligned = alignSegment(source, target, alongFreePart ? options_.alignment : fixedAlignment, anchors);
+                if (alongFreePart && options_.alignment.rotateLimbs && !aligned.map.rotated && sa->hasJunction) {
+                    // Not laid along: a limb onto a stout part is wrapped round it (LimbWrap.h).
+                    // The body stays beside the part, on the side away from where the limb (a
+                    // mirrored pair: both limbs) attaches to it, and a mirrored limb turns round
+                    // its own side: two tentacles hug a mug's body from the octopus's side.
+                    std::vector<Vec3> wholePart;
+                    for (int v : sb->vertices) wholePart.push_back(base.mesh.vertices[v]);
+                    WrapSide wrapSide;
+                    Vec3 roots = sourceJunction;
+                    if (symmetric && side != 0) {
+                        wrapSide.mirrorNormal[baseSymmetry_.normalAxis] = side;
+                        if (const SegmentPoints* m = findSegment(animalSegments_, animalSymmetry_.mirrorOf(a)))
+                            roots = 0.5 * (sourceJunction + turned(m->junction, turn));
+                    }
+                    wrapSide.bodyDirection = centre_ - roots;
+                    if (auto wrap = wrapLimb(source, sourceJunction, wholePart, up_, wrapSide)) {
+                        aligned.map = AxisAffineMap{};
+                        aligned.map.wrap = std::make_shared<const LimbWrap>(std::move(*wrap));
+                    }
+                }
                 if (options_.clearRestrictedZones) {
                     // Meet b on its free side (AlignmentClearance.h).
                     std::vector<Vec3> moved;
@@ -272,6 +292,7 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
     std::vector<Vec3> sources, targets, aims;
     for (const auto& [a, b] : pairs) {
         const std::vector<int>& onB = alignmentTargets_.at({turn, a, b});
+        const double pull = alignment(turn, a, b).map.wrap ? 0.0 : options_.surfacePull;
         for (int v : evenSubset(findSegment(animalSegments_, a)->vertices, options_.pointsPerSegment)) {
             ids.push_back(v);
             sources.push_back(rest[v]);
@@ -279,10 +300,11 @@ bool CorrespondenceSearch::configurationFor(const Pairs& pairs, int turn, Energy
             // the aligned segment is pulled a fraction of the way onto the nearest point of
             // the base segment, so that the fit wraps a leg around a chair leg or a tentacle
             // around a mug's body instead of leaving it beside it.
+            // A wrapped limb (LimbWrap.h) already lies on its part: the wrap is its non-rigid step.
             const Vec3 aligned = alignedTarget(turn, a, b, rest[v], parts);
             aims.push_back(toDeformerFrame(aligned));
             const Vec3 nearest = baseVertices[nearestOf(aligned, onB, baseVertices)];
-            targets.push_back(toDeformerFrame(aligned + options_.surfacePull * (nearest - aligned)));
+            targets.push_back(toDeformerFrame(aligned + pull * (nearest - aligned)));
         }
     }
     std::map<int, Vec3> pins;  // in the deformer's frame
@@ -463,7 +485,7 @@ CorrespondenceSearchResult CorrespondenceSearch::run(const std::vector<Configura
     auto reuseNode = [&](CorrespondenceNode& n) {
         if (n.placement || reusable.empty()) return false;
         for (const auto& [a, b] : n.pairs)
-            if (alignment(n.turn, a, b).map.rotated) return false;
+            if (alignment(n.turn, a, b).map.fittedToPart()) return false;
         const auto it = reusable.find({n.turn, n.pairs});
         if (it == reusable.end()) return false;
         const CorrespondenceNode& m = *it->second;

@@ -151,12 +151,13 @@ struct CorrespondenceSearchOptions {
     std::vector<int> excludedBaseSegments;  ///< never paired (taken by another animal)
     /// Pose constraints (Section 9): handles held at these positions in every φ(c).
     std::map<int, Vec3> pinnedHandles;
-    /// Nearly similarity maps. With rotateLimbs (`--limb-alignment on`), limbs are laid along
-    /// elongated base segments that are mostly free (at least half their area; not a mug's
-    /// inside or a wheel): see SegmentAlignment.h.
+    /// Nearly similarity maps. With rotateLimbs (`--limb-alignment on`), limbs are fitted to
+    /// base segments that are mostly free (at least half their area; not a mug's inside or a
+    /// wheel): laid along elongated ones (SegmentAlignment.h), wrapped round stout ones, a
+    /// mug's or a vase's body (LimbWrap.h).
     /// A finished run of this search on the same problem without laid-along limbs (the
     /// other half of OptimizerOptions::LimbAlignment::Best). A node whose local transforms
-    /// are the same here — none of its pairs has a limb laid along — has the same φ(c), so it
+    /// are the same here — none of its pairs has a limb laid along or wrapped round — has the same φ(c), so it
     /// takes φ(c), fit residual and energies from that run's node instead of being fitted and
     /// evaluated again. Ignored when null or when that run laid limbs along.
     const CorrespondenceSearchResult* reuse = nullptr;

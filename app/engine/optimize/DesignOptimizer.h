@@ -61,7 +61,8 @@ struct OptimizerOptions {
     int searchMaxDepth = 4;
     int searchBranching = 8;  ///< CorrespondenceSearchOptions::branching (0: every group)
     int searchDescents = 0;  ///< CorrespondenceSearchOptions::deformationSampleDescents (0: D_m over the visited nodes)
-    /// AlignmentOptions::rotateLimbs of the search's local transforms (SegmentAlignment.h). The
+    /// AlignmentOptions::rotateLimbs of the search's local transforms (SegmentAlignment.h):
+    /// limbs laid along long free parts and wrapped round stout ones (LimbWrap.h). The
     /// rotation makes some designs (an octopus stool on its tentacles, a dolphin mug whose tail
     /// is the handle) and loses others (a cow wrapped round a mug); on the design-quality suite
     /// the energy told them apart (docs/results.md, session 17), so by default the search runs

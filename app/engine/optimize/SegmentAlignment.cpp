@@ -1,8 +1,8 @@
 #include "optimize/SegmentAlignment.h"
 
 #include "core/Error.h"
+#include "optimize/PrincipalAxes.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -42,32 +42,11 @@ Vec3 limitScales(Vec3 s, const AlignmentOptions& o) {
     return s;
 }
 
-struct PrincipalAxis {
-    Vec3 centroid = Vec3::Zero();
-    Vec3 axis = Vec3::UnitX();  ///< unit, the direction of largest variance
-    double major = 0, second = 0;  ///< the two largest principal standard deviations
-    bool elongated(double ratio) const { return major > ratio * second && major > 0; }
-};
-
-PrincipalAxis principalAxis(const std::vector<Vec3>& points) {
-    PrincipalAxis a;
-    for (const Vec3& p : points) a.centroid += p;
-    a.centroid /= static_cast<double>(points.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const Vec3& p : points) cov += (p - a.centroid) * (p - a.centroid).transpose();
-    cov /= static_cast<double>(points.size());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending eigenvalues
-    a.axis = eig.eigenvectors().col(2).normalized();
-    a.major = std::sqrt(std::max(eig.eigenvalues()[2], 0.0));
-    a.second = std::sqrt(std::max(eig.eigenvalues()[1], 0.0));
-    return a;
-}
-
 /// The limb rotation of the header comment, or nullopt to keep the identity.
 std::optional<Eigen::Matrix3d> limbRotation(const std::vector<Vec3>& source, const std::vector<Vec3>& target,
                                             const AlignmentOptions& o, const AlignmentAnchors& anchors) {
     if (!o.rotateLimbs || !anchors.source) return std::nullopt;
-    const PrincipalAxis s = principalAxis(source), t = principalAxis(target);
+    const PrincipalAxes s = principalAxes(source), t = principalAxes(target);
     if (!s.elongated(o.elongation) || !t.elongated(o.elongation)) return std::nullopt;
     const double along = s.axis.dot(*anchors.source - s.centroid);
     if (std::abs(along) < o.limbOffset * s.major) return std::nullopt;  // attached at its middle: not a limb
@@ -92,7 +71,7 @@ SegmentAlignment alignSegment(const std::vector<Vec3>& sourceIn, const std::vect
     if (const auto R = limbRotation(source, target, options, anchors)) {
         map.rotated = true;
         map.rotation = *R;
-        map.pivot = principalAxis(source).centroid;
+        map.pivot = principalAxes(source).centroid;
         for (Vec3& p : source) p = map.rotate(p);  // the ICP below fits s, t to the rotated points
     }
     Eigen::AlignedBox3d sb, tb;

@@ -16,11 +16,15 @@
 // leg. Start: bounding box onto bounding box (of the rotated points); then iterations of
 // (closest points both ways → per-axis least squares for s_k, t_k). The anisotropy is
 // limited (each s_k within a factor `maxAnisotropy` of the geometric mean) so that a
-// segment is stretched, not flattened into a plane.
+// segment is stretched, not flattened into a plane. A limb onto a stout part (a mug's body),
+// which has no long axis to lay it along, is bent round it instead (LimbWrap.h; the search
+// decides, CorrespondenceSearch.cpp).
 #include "geometry/TriangleMesh.h"
+#include "optimize/LimbWrap.h"
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
 namespace zm {
@@ -31,8 +35,14 @@ struct AxisAffineMap {
     bool rotated = false;  ///< false: rotation is the identity (and pivot unused)
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
     Vec3 pivot = Vec3::Zero();
+    /// Set: the limb is bent round a stout part (LimbWrap.h) and the map is wrap(p) + shift
+    /// (scale and rotation unused). Shared: the search copies alignments per node.
+    std::shared_ptr<const LimbWrap> wrap;
+    /// The limb is fitted to the part's shape (laid along it or wrapped round it), not only
+    /// moved and scaled onto it.
+    bool fittedToPart() const { return rotated || wrap != nullptr; }
     Vec3 rotate(const Vec3& p) const { return rotated ? Vec3(rotation * (p - pivot) + pivot) : p; }
-    Vec3 apply(const Vec3& p) const { return scale.cwiseProduct(rotate(p)) + shift; }
+    Vec3 apply(const Vec3& p) const { return wrap ? Vec3(wrap->apply(p) + shift) : Vec3(scale.cwiseProduct(rotate(p)) + shift); }
 };
 
 struct SegmentAlignment {
