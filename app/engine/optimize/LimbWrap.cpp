@@ -71,7 +71,8 @@ Vec3 LimbWrap::apply(const Vec3& p) const {
     const Vec3 round = up_.cross(n);                                            // along θ
     // The path's tangent: round the axis, rising as the limb did until the part ends.
     const double rise = rawHeight == height ? risePerLength_ : 0.0;
-    const Vec3 tangent = (turnPerLength_ * (partRadius(theta, height) + innerSide(t)) * round + rise * up_).normalized();
+    Vec3 tangent = turnPerLength_ * (partRadius(theta, height) + innerSide(t)) * round + rise * up_;
+    tangent = tangent.norm() > 1e-12 ? Vec3(tangent.normalized()) : Vec3(turnPerLength_ >= 0 ? round : Vec3(-round));  // on the axis itself
     // along → tangent, inward → −n, binormal → n × tangent (the limb's frame is right-handed).
     return axisPoint_ + height * up_ + (partRadius(theta, height) + innerSide(t) - u) * n + w * n.cross(tangent);
 }
