@@ -232,6 +232,7 @@ void SetRunSettingCommand::updateText() {
         case RunSetting::PlacementsCompete:
             setText(r.placementsCompete ? tr("Let placements compete") : tr("Use placements only as the fallback"));
             break;
+        case RunSetting::LimbAlignment: setText(tr("Set limb alignment to %1").arg(r.limbAlignment)); break;
         case RunSetting::AutomaticRemovals:
             setText(r.automaticRemovals ? tr("Remove covered base segments automatically")
                                         : tr("Keep covered base segments"));

@@ -57,6 +57,8 @@ struct DesignJobRequest {
     /// Let the rest poses and rigid placements win the search on energy alone
     /// (CorrespondenceSearchOptions::placementsCompete); off: they are only the fallback.
     bool placementsCompete = false;
+    /// Whether the search fits limbs to the base's parts (OptimizerOptions::limbAlignment).
+    OptimizerOptions::LimbAlignment limbAlignment = OptimizerOptions::LimbAlignment::Best;
     int threads = 2;
     double voxelSize = 0;         ///< merge voxel size; 0 = bounding-box diagonal / 256
     /// Continue from an earlier run's problem and cached search (no new search; base and

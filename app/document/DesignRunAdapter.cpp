@@ -96,6 +96,7 @@ zm::DesignRequest engineRequest(const DesignJobRequest& request) {
     r.proxyFaces = request.proxyFaces;
     r.optimizer.seed = request.seed;
     r.optimizer.placementsCompete = request.placementsCompete;
+    r.optimizer.limbAlignment = request.limbAlignment;
     r.optimizer.threads = request.threads;
     r.optimizer.maxGenerations = request.generations;
     r.optimizer.weights = request.weights;

@@ -279,6 +279,13 @@ bool ProjectDocument::setPlacementsCompete(bool compete) {
     return pushRunSettings(RunSetting::PlacementsCompete, r, false);
 }
 
+bool ProjectDocument::setLimbAlignment(const QString& mode) {
+    if (!RunSettings::isLimbAlignment(mode)) return false;
+    RunSettings r = contents_.run;
+    r.limbAlignment = mode;
+    return pushRunSettings(RunSetting::LimbAlignment, r, false);
+}
+
 bool ProjectDocument::setAutomaticRemovals(bool on) {
     RunSettings r = contents_.run;
     r.automaticRemovals = on;
@@ -451,7 +458,7 @@ void ProjectDocument::setContents(ProjectContents contents, const QString& fileP
     for (auto it = contents_.termParameters.cbegin(); it != contents_.termParameters.cend(); ++it)
         for (auto p = it->cbegin(); p != it->cend(); ++p) emit termParameterChanged(it.key(), p.key());
     for (RunSetting r : {RunSetting::ProxyFaces, RunSetting::Generations, RunSetting::Seed, RunSetting::PlacementsCompete,
-                         RunSetting::AutomaticRemovals, RunSetting::RemoveBaseSegments})
+                         RunSetting::LimbAlignment, RunSetting::AutomaticRemovals, RunSetting::RemoveBaseSegments})
         emit runSettingChanged(r);
     if (pathChanged) emit filePathChanged(filePath_);
     for (auto it = suggestions_.cbegin(); it != suggestions_.cend(); ++it) emit suggestionChanged(it.key());

@@ -154,6 +154,7 @@ public:
     bool setGenerations(int generations, bool mergeWithPrevious = false);  ///< [0, kMaxGenerations]
     bool setSeed(int seed, bool mergeWithPrevious = false);            ///< [0, kMaxSeed]
     bool setPlacementsCompete(bool compete);
+    bool setLimbAlignment(const QString& mode);  ///< "best", "on" or "off" (RunSettings::limbAlignment)
     bool setAutomaticRemovals(bool on);
     /// Adds the base segment to the segments the next merge removes, or takes it out.
     bool setBaseSegmentRemoved(int segment, bool removed);

@@ -735,6 +735,11 @@ void runSettingsFromJson(const Reader& r, const QJsonObject& design, RunSettings
     lenient(RunSetting::Seed, [&](const QJsonValue& v, const QString& p) { run.seed = integer(v, p, 0, RunSettings::kMaxSeed); });
     lenient(RunSetting::PlacementsCompete,
             [&](const QJsonValue& v, const QString& p) { run.placementsCompete = r.boolean(v, p); });
+    lenient(RunSetting::LimbAlignment, [&](const QJsonValue& v, const QString& p) {
+        const QString value = r.string(v, p);
+        if (!RunSettings::isLimbAlignment(value)) r.fail(p, tr("must be best, on or off, not %1").arg(value));
+        run.limbAlignment = value;
+    });
     lenient(RunSetting::AutomaticRemovals,
             [&](const QJsonValue& v, const QString& p) { run.automaticRemovals = r.boolean(v, p); });
     lenient(RunSetting::RemoveBaseSegments, [&](const QJsonValue& v, const QString& p) {
@@ -754,6 +759,7 @@ QJsonObject runSettingsToJson(const RunSettings& run, QJsonObject design) {
     design.insert(runSettingKey(RunSetting::Generations), run.generations);
     design.insert(runSettingKey(RunSetting::Seed), run.seed);
     design.insert(runSettingKey(RunSetting::PlacementsCompete), run.placementsCompete);
+    design.insert(runSettingKey(RunSetting::LimbAlignment), run.limbAlignment);
     design.insert(runSettingKey(RunSetting::AutomaticRemovals), run.automaticRemovals);
     QJsonArray remove;
     for (int id : run.removeBaseSegments) remove.append(id);

@@ -10,7 +10,7 @@
 // JSON path ("p.zoomorph: shapes[1].segments[0].distance: expected a number or \"inf\"").
 //
 // One exception to all-or-nothing: the energy-term settings (design.weights, design.terms)
-// and the run settings (design.proxyFaces, generations, seed, placementsCompete,
+// and the run settings (design.proxyFaces, generations, seed, placementsCompete, limbAlignment,
 // automaticRemovals, removeBaseSegments: RunSettings.h) are read leniently. A missing key
 // keeps its default; a damaged entry (a wrong type, a weight outside [0, 10], a seed
 // that is no integer) is left at its default and reported in `warnings`, one line naming

@@ -10,6 +10,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -199,6 +200,17 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
     seed_->setKeyboardTracking(false);
     seed_->setToolTip(tr("Random seed of the refinement: the same seed gives the same design"));
     runForm->addRow(tr("Seed:"), seed_);
+    limbAlignment_ = new QComboBox(run);
+    limbAlignment_->setObjectName(QStringLiteral("limbAlignment"));
+    limbAlignment_->addItem(tr("Best of both"), QStringLiteral("best"));
+    limbAlignment_->addItem(tr("Fitted to the parts"), QStringLiteral("on"));
+    limbAlignment_->addItem(tr("Moved and scaled only"), QStringLiteral("off"));
+    limbAlignment_->setToolTip(tr("How the search aligns an animal's limbs with the base's parts (Sec. 7.1, "
+                                  "zoomorph --limb-alignment): fitted, a limb is laid along a long part (a tentacle "
+                                  "down a chair leg) or wrapped round a stout one (round a mug's body); moved and "
+                                  "scaled only, it keeps its shape. Best of both searches both ways and keeps the "
+                                  "lower energy"));
+    runForm->addRow(tr("Limbs:"), limbAlignment_);
     rv->addLayout(runForm);
     placementsCompete_ = new QCheckBox(tr("Let placements without a correspondence compete"), run);
     placementsCompete_->setObjectName(QStringLiteral("placementsCompete"));
@@ -385,6 +397,10 @@ DesignDock::DesignDock(doc::ProjectDocument* document, std::shared_ptr<doc::Plug
         if (!doc_->setPlacementsCompete(on)) showRunSetting(doc::RunSetting::PlacementsCompete);
         edits_.changed(nullptr);
     });
+    connect(limbAlignment_, &QComboBox::currentIndexChanged, this, [this](int index) {
+        if (!doc_->setLimbAlignment(limbAlignment_->itemData(index).toString())) showRunSetting(doc::RunSetting::LimbAlignment);
+        edits_.changed(nullptr);
+    });
     connect(automaticRemovals_, &QCheckBox::toggled, this, [this](bool on) {
         if (!doc_->setAutomaticRemovals(on)) showRunSetting(doc::RunSetting::AutomaticRemovals);
         edits_.changed(nullptr);
@@ -442,6 +458,9 @@ void DesignDock::showRunSetting(doc::RunSetting setting) {
         case doc::RunSetting::PlacementsCompete:
             show(placementsCompete_, [&](QCheckBox* c) { c->setChecked(r.placementsCompete); });
             break;
+        case doc::RunSetting::LimbAlignment:
+            show(limbAlignment_, [&](QComboBox* c) { c->setCurrentIndex(std::max(0, c->findData(r.limbAlignment))); });
+            break;
         case doc::RunSetting::AutomaticRemovals:
             show(automaticRemovals_, [&](QCheckBox* c) { c->setChecked(r.automaticRemovals); });
             break;
@@ -458,8 +477,8 @@ void DesignDock::showRunSetting(doc::RunSetting setting) {
 
 void DesignDock::showRunSettings() {
     for (doc::RunSetting s : {doc::RunSetting::ProxyFaces, doc::RunSetting::Generations, doc::RunSetting::Seed,
-                              doc::RunSetting::PlacementsCompete, doc::RunSetting::AutomaticRemovals,
-                              doc::RunSetting::RemoveBaseSegments})
+                              doc::RunSetting::PlacementsCompete, doc::RunSetting::LimbAlignment,
+                              doc::RunSetting::AutomaticRemovals, doc::RunSetting::RemoveBaseSegments})
         showRunSetting(s);
 }
 
@@ -816,6 +835,9 @@ doc::DesignJobRequest DesignDock::designRequest() const {
     request.generations = run.generations;
     request.seed = static_cast<std::uint64_t>(run.seed);
     request.placementsCompete = run.placementsCompete;
+    request.limbAlignment = run.limbAlignment == QLatin1String("on")    ? OptimizerOptions::LimbAlignment::On
+                            : run.limbAlignment == QLatin1String("off") ? OptimizerOptions::LimbAlignment::Off
+                                                                        : OptimizerOptions::LimbAlignment::Best;
     request.automaticRemovals = run.automaticRemovals;
     request.removeBaseSegments = doc_->baseSegmentRemovals(request.baseId);
     return request;

@@ -43,6 +43,7 @@
 
 class QAction;
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QListWidget;
 class QLabel;
@@ -101,6 +102,7 @@ public:
     QSpinBox* generationsBox() const { return generations_; }
     QSpinBox* seedBox() const { return seed_; }
     QCheckBox* placementsCompeteBox() const { return placementsCompete_; }
+    QComboBox* limbAlignmentBox() const { return limbAlignment_; }
     QLabel* designStatus() const { return designStatus_; }
     QLabel* reselectLabel() const { return reselect_; }
     QPushButton* refineFromButton() const { return refineFrom_; }
@@ -216,6 +218,7 @@ private:
     QSpinBox* generations_;
     QSpinBox* seed_;
     QCheckBox* placementsCompete_;
+    QComboBox* limbAlignment_;
     std::optional<doc::EnergyResult> last_;
     std::shared_ptr<doc::PluginService> plugins_;
     QLabel* reselect_;

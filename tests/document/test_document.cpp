@@ -401,12 +401,15 @@ private slots:
         QCOMPARE(d.generations, engine.maxGenerations);
         QCOMPARE(static_cast<std::uint64_t>(d.seed), engine.seed);
         QCOMPARE(d.placementsCompete, engine.placementsCompete);
+        QCOMPARE(d.limbAlignment, QStringLiteral("best"));
+        QVERIFY(engine.limbAlignment == OptimizerOptions::LimbAlignment::Best);
         QVERIFY(d.removeBaseSegments.isEmpty());
         const DesignJobRequest job;
         QCOMPARE(job.proxyFaces, d.proxyFaces);
         QCOMPARE(job.generations, d.generations);
         QCOMPARE(job.seed, static_cast<std::uint64_t>(d.seed));
         QCOMPARE(job.placementsCompete, d.placementsCompete);
+        QVERIFY(job.limbAlignment == engine.limbAlignment);
         QCOMPARE(job.automaticRemovals, d.automaticRemovals);
         ProjectDocument doc;
         QCOMPARE(doc.runSettings(), d);
@@ -432,6 +435,7 @@ private slots:
             {RunSetting::Generations, [&] { return doc.setGenerations(42); }, QStringLiteral("Set generations to 42")},
             {RunSetting::Seed, [&] { return doc.setSeed(12345); }, QStringLiteral("Set seed to 12345")},
             {RunSetting::PlacementsCompete, [&] { return doc.setPlacementsCompete(true); }, QStringLiteral("Let placements compete")},
+            {RunSetting::LimbAlignment, [&] { return doc.setLimbAlignment(QStringLiteral("off")); }, QStringLiteral("Set limb alignment to off")},
             {RunSetting::AutomaticRemovals, [&] { return doc.setAutomaticRemovals(false); }, QStringLiteral("Keep covered base segments")},
             {RunSetting::RemoveBaseSegments, [&] { return doc.setBaseSegmentRemoved(b, true); },
              QStringLiteral("Remove base segment %1").arg(b)},
@@ -461,6 +465,7 @@ private slots:
         QCOMPARE(set.generations, 42);
         QCOMPARE(set.seed, 12345);
         QVERIFY(set.placementsCompete);
+        QCOMPARE(set.limbAlignment, QStringLiteral("off"));
         QVERIFY(!set.automaticRemovals);
         QCOMPARE(set.removeBaseSegments, (QList<int>{a, b}));  // sorted
         QCOMPARE(doc.baseSegmentRemovals(doc.baseId()), (std::vector<int>{a, b}));
@@ -471,6 +476,7 @@ private slots:
         QVERIFY(!doc.setGenerations(-1));
         QVERIFY(!doc.setGenerations(RunSettings::kMaxGenerations + 1));
         QVERIFY(!doc.setSeed(-5));
+        QVERIFY(!doc.setLimbAlignment(QStringLiteral("sideways")));
         QVERIFY(!doc.setBaseSegmentRemoved(12345, false));
         QCOMPARE(stack->count(), count);
         // Undo everything: the defaults; redo everything: the values.
@@ -488,6 +494,7 @@ private slots:
         QCOMPARE(design.value(QStringLiteral("generations")).toInt(), 42);
         QCOMPARE(design.value(QStringLiteral("seed")).toInt(), 12345);
         QCOMPARE(design.value(QStringLiteral("placementsCompete")), QJsonValue(true));
+        QCOMPARE(design.value(QStringLiteral("limbAlignment")), QJsonValue(QStringLiteral("off")));
         QCOMPARE(design.value(QStringLiteral("automaticRemovals")), QJsonValue(false));
         QCOMPARE(design.value(QStringLiteral("removeBaseSegments")).toArray(), (QJsonArray{a, b}));
         QStringList warnings;
@@ -498,7 +505,7 @@ private slots:
         QSignalSpy reopened(&again, &ProjectDocument::runSettingChanged);
         again.setContents(std::move(c), path);
         QCOMPARE(again.runSettings(), set);
-        QCOMPARE(reopened.count(), 6);  // every setting announced once
+        QCOMPARE(reopened.count(), 7);  // every setting announced once
         QCOMPARE(again.undoStack()->count(), 0);
         QCOMPARE(serializeProject(again.contents(), path), serializeProject(doc.contents(), path));
         // A run on another shape uses only the segments it has.
@@ -572,7 +579,7 @@ private slots:
             "shapes": [{"id": "s1", "source": {"library": "chair"}, "name": "my chair", "role": "base", "up": "+y"}],
             "base": "s1",
             "design": {"weights": {"registration": 2.5}, "proxyFaces": "many", "generations": 12, "seed": 2.5,
-                       "placementsCompete": 1, "automaticRemovals": false, "removeBaseSegments": [1, "x"]}})");
+                       "placementsCompete": 1, "limbAlignment": "sideways", "automaticRemovals": false, "removeBaseSegments": [1, "x"]}})");
         QStringList warnings;
         ProjectContents c = loadProject(path, cachedResolver(), nullptr, &warnings);
         const QString all = warnings.join('\n');
@@ -580,6 +587,7 @@ private slots:
             absolute + ": design.proxyFaces: expected a number (ignored: the default is used)",
             absolute + ": design.seed: expected an integer (ignored: the default is used)",
             absolute + ": design.placementsCompete: expected true or false (ignored: the default is used)",
+            absolute + ": design.limbAlignment: must be best, on or off, not sideways (ignored: the default is used)",
             absolute + ": design.removeBaseSegments[1]: expected a number (ignored: the default is used)",
         };
         QCOMPARE(warnings.size(), expected.size());
@@ -594,6 +602,7 @@ private slots:
         QCOMPARE(doc.runSettings().proxyFaces, defaults.proxyFaces);
         QCOMPARE(doc.runSettings().seed, defaults.seed);
         QCOMPARE(doc.runSettings().placementsCompete, defaults.placementsCompete);
+        QCOMPARE(doc.runSettings().limbAlignment, defaults.limbAlignment);
         QVERIFY(doc.runSettings().removeBaseSegments.isEmpty());
         // Out of range is damaged too; missing keys are the defaults (a project from before session 12).
         writeFile(path, R"({"format": "zoomorph-project", "version": 1, "shapes": [],
@@ -1236,15 +1245,18 @@ private slots:
         QCOMPARE(finished.count(), 1);
 
         // The Design dock's "Let placements without a correspondence compete" reaches the
-        // search, and the session's re-selection keeps that rule.
+        // search, and the session's re-selection keeps that rule; so does its "Limbs: fitted to
+        // the parts" (one search, limbs laid along or wrapped: OptimizerOptions::limbAlignment).
         finished.clear();
         r.placementsCompete = true;
+        r.limbAlignment = OptimizerOptions::LimbAlignment::On;
         r.generations = 1;
         QVERIFY(job.start(r));
         QVERIFY(finished.wait(300000));
         const DesignJobResult competing = finished.at(0).at(0).value<DesignJobResult>();
         QVERIFY2(competing.status == DesignJobResult::Status::Ok, qPrintable(competing.error));
         QVERIFY(competing.result->session->search->placementsCompete);
+        QVERIFY(competing.result->session->search->limbsAligned);
         QCOMPARE(competing.result->session->selectedNode({}), selectBestNode(*competing.result->session->search, {}));
     }
 

@@ -18,6 +18,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
@@ -59,6 +60,7 @@ class TestStudioRunSettings : public QObject {
         QCOMPARE(dock()->generationsBox()->value(), r.generations);
         QCOMPARE(dock()->seedBox()->value(), r.seed);
         QCOMPARE(dock()->placementsCompeteBox()->isChecked(), r.placementsCompete);
+        QCOMPARE(dock()->limbAlignmentBox()->currentData().toString(), r.limbAlignment);
         QCOMPARE(dock()->automaticRemovalsBox()->isChecked(), r.automaticRemovals);
         QListWidget* list = dock()->removeSegmentsList();
         for (int i = 0; i < list->count(); ++i)
@@ -106,6 +108,8 @@ private slots:
             {[&] { dock()->generationsBox()->setValue(40); }, QStringLiteral("Set generations to 40")},
             {[&] { dock()->seedBox()->setValue(777); }, QStringLiteral("Set seed to 777")},
             {[&] { dock()->placementsCompeteBox()->click(); }, QStringLiteral("Let placements compete")},
+            {[&] { dock()->limbAlignmentBox()->setCurrentIndex(dock()->limbAlignmentBox()->findData(QStringLiteral("on"))); },
+             QStringLiteral("Set limb alignment to on")},
             {[&] { dock()->automaticRemovalsBox()->click(); }, QStringLiteral("Keep covered base segments")},
             {[&] { list->item(1)->setCheckState(Qt::Checked); }, QStringLiteral("Remove base segment %1").arg(segment)},
         };
@@ -130,6 +134,7 @@ private slots:
         QCOMPARE(r.generations, 40);
         QCOMPARE(r.seed, 777);
         QVERIFY(r.placementsCompete);
+        QCOMPARE(r.limbAlignment, QStringLiteral("on"));
         QVERIFY(!r.automaticRemovals);
         QCOMPARE(r.removeBaseSegments, QList<int>{segment});
         // The document changes (as a script would): the widgets follow.
@@ -147,6 +152,7 @@ private slots:
         QCOMPARE(q.generations, 40);
         QCOMPARE(q.seed, std::uint64_t(777));
         QVERIFY(q.placementsCompete);
+        QVERIFY(q.limbAlignment == zm::OptimizerOptions::LimbAlignment::On);
         QVERIFY(!q.automaticRemovals);
         QCOMPARE(q.removeBaseSegments, std::vector<int>{r.removeBaseSegments.first()});
         QVERIFY(doc()->setGenerations(9));
